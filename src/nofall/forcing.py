@@ -1,0 +1,212 @@
+"""Pivot-acceleration laws a(t) = xi''(t) [m/s^2], t in seconds.
+
+Every law is one finite Fourier sum, the representation the compiled kernels take:
+
+    a(t) = offset + sum_k A_k sin(omega_k t + phi_k)
+
+so ``bound()`` = |offset| + sum |A_k| >= sup |a| and ``lipschitz()`` = sum |A_k omega_k| >= sup |a'|
+are exact upper bounds, and a is smooth (hence Lipschitz, as the paper assumes).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from nofall import _validate
+
+FAMILIES = ("constant", "harmonic", "multiharmonic", "random_smooth")
+
+
+def _vector(name: str, values: Any) -> tuple[float, ...]:
+    try:
+        seq = list(np.atleast_1d(np.asarray(values, dtype=object)).ravel())
+    except Exception:  # pragma: no cover - numpy accepts almost anything as object
+        raise ValueError(f"{name} must be a list of finite numbers, got {values!r}") from None
+    return tuple(_validate.finite(f"{name}[{i}]", v) for i, v in enumerate(seq))
+
+
+@dataclass(frozen=True)
+class Forcing:
+    """a(t) as a Fourier sum; build it with the class methods, not the constructor."""
+
+    family: str
+    offset: float = 0.0
+    amplitudes: tuple[float, ...] = ()
+    omegas: tuple[float, ...] = ()
+    phases: tuple[float, ...] = ()
+    params: dict = field(default_factory=dict, compare=False)
+
+    def __post_init__(self) -> None:
+        if self.family not in FAMILIES:
+            raise ValueError(f"forcing family must be one of {FAMILIES}, got {self.family!r}")
+        object.__setattr__(self, "offset", _validate.finite("offset", self.offset))
+        amps = _vector("amplitudes", self.amplitudes) if len(self.amplitudes) else ()
+        oms = _vector("omegas", self.omegas) if len(self.omegas) else ()
+        phs = _vector("phases", self.phases) if len(self.phases) else ()
+        if not (len(amps) == len(oms) == len(phs)):
+            raise ValueError(
+                f"amplitudes, omegas and phases must have equal lengths, got {len(amps)}, {len(oms)}, {len(phs)}"
+            )
+        for i, w in enumerate(oms):
+            if w < 0.0:
+                raise ValueError(f"omegas[{i}] must be >= 0, got {w!r}")
+        object.__setattr__(self, "amplitudes", amps)
+        object.__setattr__(self, "omegas", oms)
+        object.__setattr__(self, "phases", phs)
+
+    # -- construction ------------------------------------------------------------------------
+    @classmethod
+    def constant(cls, a: float) -> "Forcing":
+        """a(t) = a."""
+        a = _validate.finite("a", a)
+        return cls("constant", offset=a, params={"a": a})
+
+    @classmethod
+    def harmonic(cls, amplitude: float, omega: float, phase: float = 0.0) -> "Forcing":
+        """a(t) = amplitude sin(omega t + phase), amplitude >= 0 [m/s^2], omega > 0 [rad/s]."""
+        A = _validate.nonnegative("amplitude", amplitude)
+        w = _validate.positive("omega", omega)
+        ph = _validate.finite("phase", phase)
+        return cls("harmonic", 0.0, (A,), (w,), (ph,), params={"amplitude": A, "omega": w, "phase": ph})
+
+    @classmethod
+    def multiharmonic(
+        cls, amplitudes: ArrayLike, omegas: ArrayLike, phases: ArrayLike | None = None, offset: float = 0.0
+    ) -> "Forcing":
+        """a(t) = offset + sum_k amplitudes[k] sin(omegas[k] t + phases[k]); phases default to 0."""
+        amps = _vector("amplitudes", amplitudes)
+        oms = _vector("omegas", omegas)
+        phs = _vector("phases", phases) if phases is not None else (0.0,) * len(amps)
+        if len(amps) == 0:
+            raise ValueError("amplitudes must not be empty, got []")
+        off = _validate.finite("offset", offset)
+        return cls(
+            "multiharmonic", off, amps, oms, phs,
+            params={"amplitudes": list(amps), "omegas": list(oms), "phases": list(phs), "offset": off},
+        )
+
+    @classmethod
+    def random_smooth(cls, amplitude: float, max_omega: float, n_modes: int = 8, seed: int = 0) -> "Forcing":
+        """A seeded random Fourier sum with frequencies in (0, max_omega] and sup|a| <= amplitude.
+
+        Frequencies are uniform on (0, max_omega], phases uniform on [0, 2 pi), and the weights are
+        normal deviates scaled so that sum |A_k| = amplitude (so ``bound()`` equals ``amplitude``).
+        The same seed gives the same law on every machine (numpy's PCG64 generator).
+        """
+        A = _validate.nonnegative("amplitude", amplitude)
+        wmax = _validate.positive("max_omega", max_omega)
+        n = _validate.integer("n_modes", n_modes, minimum=1)
+        s = _validate.integer("seed", seed, minimum=0)
+        rng = np.random.default_rng(s)
+        oms = wmax * (1.0 - rng.random(n))  # in (0, wmax]
+        phs = 2.0 * math.pi * rng.random(n)
+        w = rng.standard_normal(n)
+        amps = A * w / np.sum(np.abs(w))
+        return cls(
+            "random_smooth", 0.0, tuple(amps.tolist()), tuple(oms.tolist()), tuple(phs.tolist()),
+            params={"amplitude": A, "max_omega": wmax, "n_modes": n, "seed": s},
+        )
+
+    @classmethod
+    def from_spec(cls, spec: str) -> "Forcing":
+        """Parse ``family:key=value,key=value`` (the command line's ``--forcing``).
+
+        Lists (multiharmonic) are separated by ``;`` or ``/``: ``multiharmonic:amplitudes=3/1,omegas=2/5``.
+        """
+        if not isinstance(spec, str) or not spec.strip():
+            raise ValueError(f"forcing spec must be 'family:key=value,...', got {spec!r}")
+        family, _, rest = spec.strip().partition(":")
+        family = family.strip()
+        kwargs: dict[str, Any] = {}
+        for item in filter(None, (s.strip() for s in rest.split(","))):
+            key, eq, val = item.partition("=")
+            if not eq or not key.strip():
+                raise ValueError(f"forcing parameter must be key=value, got {item!r} in {spec!r}")
+            key = key.strip()
+            parts = [v for v in val.replace(";", "/").split("/") if v.strip()]
+            try:
+                nums = [float(v) for v in parts]
+            except ValueError:
+                raise ValueError(f"forcing parameter {key} must be numeric, got {val!r} in {spec!r}") from None
+            if key in ("n_modes", "seed"):
+                if len(nums) != 1 or not nums[0].is_integer():
+                    raise ValueError(f"forcing parameter {key} must be an integer, got {val!r}")
+                kwargs[key] = int(nums[0])
+            else:
+                kwargs[key] = nums if key in ("amplitudes", "omegas", "phases") else (nums[0] if len(nums) == 1 else nums)
+        return cls.from_dict({"family": family, **kwargs})
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Forcing":
+        """Build from ``{"family": ..., **parameters}`` (the config's and the CLI's form)."""
+        if not isinstance(d, dict) or "family" not in d:
+            raise ValueError(f"forcing must be a mapping with a 'family' key, got {d!r}")
+        d = dict(d)
+        family = d.pop("family")
+        makers = {
+            "constant": (cls.constant, {"a"}, {"a"}),
+            "harmonic": (cls.harmonic, {"amplitude", "omega", "phase"}, {"amplitude", "omega"}),
+            "multiharmonic": (cls.multiharmonic, {"amplitudes", "omegas", "phases", "offset"}, {"amplitudes", "omegas"}),
+            "random_smooth": (cls.random_smooth, {"amplitude", "max_omega", "n_modes", "seed"}, {"amplitude", "max_omega"}),
+        }
+        if family not in makers:
+            raise ValueError(f"unknown forcing family {family!r}; known: {', '.join(FAMILIES)}")
+        maker, allowed, required = makers[family]
+        unknown = sorted(set(d) - allowed)
+        if unknown:
+            raise ValueError(f"unknown parameter(s) {unknown} for forcing family {family!r}; allowed: {sorted(allowed)}")
+        missing = sorted(required - set(d))
+        if missing:
+            raise ValueError(f"missing parameter(s) {missing} for forcing family {family!r}")
+        return maker(**d)
+
+    def to_dict(self) -> dict:
+        """The parameters this law was built from, with its family (inverse of ``from_dict``)."""
+        return {"family": self.family, **self.params}
+
+    # -- evaluation ------------------------------------------------------------------------------
+    def arrays(self) -> tuple[float, np.ndarray, np.ndarray, np.ndarray]:
+        """(offset, amplitudes, omegas, phases) as float64 arrays: the compiled kernels' input."""
+        return (
+            self.offset,
+            np.asarray(self.amplitudes, dtype=np.float64),
+            np.asarray(self.omegas, dtype=np.float64),
+            np.asarray(self.phases, dtype=np.float64),
+        )
+
+    def __call__(self, t: ArrayLike) -> np.ndarray | float:
+        """a(t) [m/s^2]; vectorised over t."""
+        t = np.asarray(t, dtype=float)
+        out = np.full(t.shape, self.offset)
+        for A, w, ph in zip(self.amplitudes, self.omegas, self.phases):
+            out = out + A * np.sin(w * t + ph)
+        return out if out.ndim else float(out)
+
+    def derivative(self, t: ArrayLike) -> np.ndarray | float:
+        """a'(t) [m/s^3]."""
+        t = np.asarray(t, dtype=float)
+        out = np.zeros(t.shape)
+        for A, w, ph in zip(self.amplitudes, self.omegas, self.phases):
+            out = out + A * w * np.cos(w * t + ph)
+        return out if out.ndim else float(out)
+
+    def bound(self) -> float:
+        """|offset| + sum |A_k|, an upper bound of sup_t |a(t)|."""
+        return abs(self.offset) + float(sum(abs(A) for A in self.amplitudes))
+
+    def lipschitz(self) -> float:
+        """sum |A_k omega_k|, an upper bound of sup_t |a'(t)| (the Lipschitz constant of a)."""
+        return float(sum(abs(A * w) for A, w in zip(self.amplitudes, self.omegas)))
+
+    @property
+    def is_constant(self) -> bool:
+        return all(A == 0.0 or w == 0.0 for A, w in zip(self.amplitudes, self.omegas))
+
+    def max_omega(self) -> float:
+        """Largest angular frequency with a non-zero amplitude (0 for a constant law)."""
+        return max((w for A, w in zip(self.amplitudes, self.omegas) if A != 0.0), default=0.0)

@@ -1,0 +1,117 @@
+"""The pendulum, its vector field and the Filippov set at p = 0.
+
+Conventions (DESIGN.md §1): SI units, q in radians measured from the horizontal (q = 0 and q = pi
+are the horizontal positions, q = pi/2 is upright), p = dq/dt in rad/s, pivot acceleration a in m/s^2.
+
+    N(q, p, t) = a cos q + g sin q - l p^2        (signed normal force per unit mass)
+    F(q, t)    = (a sin q - g cos q) / l          (dp/dt without friction)
+    dp/dt      = F - (mu / l) |N| sign(p)          for p != 0
+
+At p = 0 the right-hand side is the interval [F - mu|N0|/l, F + mu|N0|/l], N0 = a cos q + g sin q.
+All functions here are plain numpy and broadcast over arrays; the compiled solvers re-implement the
+same formulas and are tested against these.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from nofall import _validate
+
+#: Mode codes shared by every solver: slip with p > 0, slip with p < 0, stick (p = 0, q frozen).
+SLIP_POS, SLIP_NEG, STICK = 1, -1, 0
+MODE_NAMES = {SLIP_POS: "slip+", SLIP_NEG: "slip-", STICK: "stick"}
+
+
+@dataclass(frozen=True)
+class Pendulum:
+    """An inverted pendulum of length ``l`` [m] under gravity ``g`` [m/s^2] with Coulomb friction ``mu``.
+
+    ``allow_negative_mu=True`` admits mu < 0 (anti-friction): a non-physical control model used only
+    by the right-uniqueness check, which must see inequality (4) of the paper fail.
+    """
+
+    l: float = 1.0
+    g: float = 9.81
+    mu: float = 0.0
+    allow_negative_mu: bool = False
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "l", _validate.positive("l", self.l))
+        object.__setattr__(self, "g", _validate.positive("g", self.g))
+        mu = _validate.finite("mu", self.mu)
+        if mu < 0.0 and not self.allow_negative_mu:
+            raise ValueError(f"mu must be >= 0, got {self.mu!r} (anti-friction needs allow_negative_mu=True)")
+        object.__setattr__(self, "mu", mu)
+
+    def as_tuple(self) -> tuple[float, float, float]:
+        """(l, g, mu), the order the compiled kernels take."""
+        return (self.l, self.g, self.mu)
+
+
+def normal_force(pend: Pendulum, q: ArrayLike, p: ArrayLike, a: ArrayLike) -> np.ndarray:
+    """Signed normal-force term N = a cos q + g sin q - l p^2 [m/s^2]."""
+    q = np.asarray(q, dtype=float)
+    return np.asarray(a) * np.cos(q) + pend.g * np.sin(q) - pend.l * np.asarray(p, dtype=float) ** 2
+
+
+def tangential(pend: Pendulum, q: ArrayLike, a: ArrayLike) -> np.ndarray:
+    """F = (a sin q - g cos q)/l [1/s^2]: the angular acceleration without friction."""
+    q = np.asarray(q, dtype=float)
+    return (np.asarray(a) * np.sin(q) - pend.g * np.cos(q)) / pend.l
+
+
+def slip_accel(pend: Pendulum, q: ArrayLike, p: ArrayLike, a: ArrayLike, s: ArrayLike) -> np.ndarray:
+    """dp/dt on the slip branch of direction ``s`` (+1 or -1): F - (mu/l)|N| s."""
+    return tangential(pend, q, a) - (pend.mu / pend.l) * np.abs(normal_force(pend, q, p, a)) * np.asarray(s)
+
+
+def rhs(pend: Pendulum, q: ArrayLike, p: ArrayLike, a: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    """Equation (1) of the paper for p != 0: (dq/dt, dp/dt). At p = 0 it returns the frictionless F."""
+    p = np.asarray(p, dtype=float)
+    return p, slip_accel(pend, q, p, a, np.sign(p))
+
+
+def filippov_interval(pend: Pendulum, q: ArrayLike, a: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    """The set of admissible dp/dt at p = 0: [F - mu|N0|/l, F + mu|N0|/l]."""
+    F = tangential(pend, q, a)
+    w = (abs(pend.mu) / pend.l) * np.abs(normal_force(pend, q, 0.0, a))
+    return F - w, F + w
+
+
+def stick_margin(pend: Pendulum, q: ArrayLike, a: ArrayLike) -> np.ndarray:
+    """(mu |a cos q + g sin q| - |a sin q - g cos q|)/l [1/s^2]; >= 0 exactly where a state at p = 0 sticks."""
+    q = np.asarray(q, dtype=float)
+    a = np.asarray(a)
+    n0 = a * np.cos(q) + pend.g * np.sin(q)
+    ft = a * np.sin(q) - pend.g * np.cos(q)
+    return (pend.mu * np.abs(n0) - np.abs(ft)) / pend.l
+
+
+def sticks(pend: Pendulum, q: ArrayLike, a: ArrayLike) -> np.ndarray:
+    """True where 0 lies in the Filippov set at p = 0 (the stick inequality of DESIGN.md §1)."""
+    return stick_margin(pend, q, a) >= 0.0
+
+
+def normal_jump(pend: Pendulum, q: ArrayLike, a: ArrayLike) -> np.ndarray:
+    """n.f+ - n.f- on p = 0, equal to -(2 mu / l)|N0| (<= 0 for mu >= 0: transversality)."""
+    return -(2.0 * pend.mu / pend.l) * np.abs(normal_force(pend, q, 0.0, a))
+
+
+def energy(pend: Pendulum, q: ArrayLike, p: ArrayLike, a: float = 0.0) -> np.ndarray:
+    """E = p^2/2 + (g/l) sin q + (a/l) cos q [1/s^2] for a constant pivot acceleration a.
+
+    dE/dt = -(mu/l)|N||p| <= 0 along solutions; with mu = 0 it is conserved.
+    """
+    q = np.asarray(q, dtype=float)
+    return 0.5 * np.asarray(p, dtype=float) ** 2 + (pend.g * np.sin(q) + a * np.cos(q)) / pend.l
+
+
+def p_star(pend: Pendulum, a_max: float) -> float:
+    """The paper's a-priori speed bound: for p^2 > p*^2 = (g + max|a|)(1 + 1/mu)/l, dp/dt points back to 0."""
+    if pend.mu <= 0.0:
+        return float("inf")
+    return float(np.sqrt((pend.g + abs(a_max)) * (1.0 + 1.0 / pend.mu) / pend.l))

@@ -1,0 +1,115 @@
+"""The public entry points: ``simulate`` one trajectory, ``simulate_batch`` many end states."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from nofall import _validate
+from nofall.forcing import Forcing
+from nofall.model import Pendulum
+from nofall.solvers import get_solver
+from nofall.solvers.trajectory import BatchResult, Trajectory
+
+
+def check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit) -> tuple[float, float, float, float, float, float]:
+    """Validate the common arguments of a run; returns the floats (q0, p0, t0, t1, rtol, atol)."""
+    if not isinstance(pend, Pendulum):
+        raise ValueError(f"pend must be a nofall.Pendulum, got {type(pend).__name__}")
+    if not isinstance(forcing, Forcing):
+        raise ValueError(f"forcing must be a nofall.Forcing, got {type(forcing).__name__}")
+    q0 = _validate.finite("q0", q0)
+    p0 = _validate.finite("p0", p0)
+    t0 = _validate.finite("t0", t0)
+    t1 = _validate.finite("t1", t1)
+    if t1 < t0:
+        raise ValueError(f"t1 must be >= t0, got t1={t1!r} < t0={t0!r}")
+    rtol = _validate.positive("rtol", rtol)
+    atol = _validate.positive("atol", atol)
+    if stop_on_exit and not (0.0 <= q0 <= math.pi):
+        raise ValueError(f"q0 must lie in [0, pi] when stop_on_exit=True, got {q0!r}")
+    return q0, p0, t0, t1, rtol, atol
+
+
+def simulate(
+    pend: Pendulum,
+    forcing: Forcing,
+    q0: float,
+    p0: float,
+    t0: float = 0.0,
+    t1: float = 10.0,
+    solver: str = "event",
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    stop_on_exit: bool = True,
+    **solver_options,
+) -> Trajectory:
+    """Solve the inclusion from (q0 [rad], p0 [rad/s]) at t0 to t1 [s] with the named solver.
+
+    With ``stop_on_exit`` the run ends at the first exit from [0, pi] (status "exit_left"/"exit_right");
+    otherwise it continues to t1 and the status still reports the first exit. ``solver_options`` are
+    passed to the solver (e.g. ``h`` for "timestep", ``eps`` for "regularized", ``max_steps``).
+    """
+    q0, p0, t0, t1, rtol, atol = check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit)
+    solve = get_solver(solver)
+    return solve(pend, forcing, q0, p0, t0, t1, rtol=rtol, atol=atol, stop_on_exit=bool(stop_on_exit), **solver_options)
+
+
+def simulate_batch(
+    pend: Pendulum,
+    forcing: Forcing,
+    q0s: ArrayLike,
+    p0s: ArrayLike,
+    t0: float = 0.0,
+    t1: float = 10.0,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    solver: str = "event",
+    stop_on_exit: bool = True,
+    **solver_options,
+) -> BatchResult:
+    """End states of many trajectories from (q0s[i], p0s[i]); arrays are broadcast against each other.
+
+    The event solver runs the batch in compiled code, in parallel over trajectories (each trajectory
+    is computed independently, so results do not depend on the number of threads). Other solvers loop.
+    """
+    q0s, p0s = np.broadcast_arrays(np.asarray(q0s, dtype=float).ravel(), np.asarray(p0s, dtype=float).ravel())
+    if q0s.size == 0:
+        raise ValueError("q0s must not be empty, got an empty array")
+    for name, arr in (("q0s", q0s), ("p0s", p0s)):
+        bad = np.flatnonzero(~np.isfinite(arr))
+        if bad.size:
+            raise ValueError(f"{name} must be finite, got {arr[bad[0]]!r} at index {bad[0]}")
+    # Validate scalars (and the first start) once, with the single-run rules.
+    check_run(pend, forcing, q0s[0], p0s[0], t0, t1, rtol, atol, stop_on_exit)
+    if stop_on_exit:
+        bad = np.flatnonzero((q0s < 0.0) | (q0s > math.pi))
+        if bad.size:
+            raise ValueError(f"q0s must lie in [0, pi] when stop_on_exit=True, got {q0s[bad[0]]!r} at index {bad[0]}")
+    if solver == "event":
+        from nofall.solvers.event import solve_batch
+
+        return solve_batch(pend, forcing, q0s, p0s, float(t0), float(t1), float(rtol), float(atol), bool(stop_on_exit), **solver_options)
+    trajs = [
+        simulate(pend, forcing, q, p, t0, t1, solver=solver, rtol=rtol, atol=atol, stop_on_exit=stop_on_exit, **solver_options)
+        for q, p in zip(q0s, p0s)
+    ]
+    return batch_from_trajectories(trajs, solver)
+
+
+def batch_from_trajectories(trajs: list[Trajectory], solver: str) -> BatchResult:
+    """Summarise full trajectories as a ``BatchResult`` (for the loop-based solvers)."""
+    return BatchResult(
+        status=np.array([tr.status for tr in trajs]),
+        t_end=np.array([tr.t_end for tr in trajs]),
+        q_end=np.array([tr.q_end for tr in trajs]),
+        p_end=np.array([tr.p_end for tr in trajs]),
+        mode_end=np.array([tr.mode_end for tr in trajs]),
+        n_stick=np.array([tr.count("stick") for tr in trajs]),
+        n_events=np.array([len(tr.events) for tr in trajs]),
+        exit_time=np.array([tr.exit_time for tr in trajs]),
+        n_steps=np.array([tr.stats.get("n_steps", 0) for tr in trajs]),
+        solver=solver,
+    )

@@ -1,0 +1,26 @@
+"""Solvers of the Filippov inclusion; each module exposes ``solve(...) -> Trajectory``.
+
+- ``event``       adaptive Dormand-Prince 5(4) with events and exact mode switching (numba): the workhorse
+- ``timestep``    Moreau-Jean time-stepping, implicit in p, the inclusion solved exactly per step (order 1)
+- ``regularized`` sign(p) replaced by tanh(p/eps), scipy Radau (error O(eps))
+- ``reference``   scipy solve_ivp on each smooth arc, events and stick logic in Python (slow, independent)
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import Callable
+
+from nofall.solvers.trajectory import BatchResult, Event, Trajectory
+
+SOLVERS = ("event", "timestep", "regularized", "reference")
+
+
+def get_solver(name: str) -> Callable[..., Trajectory]:
+    """The ``solve`` function of solver ``name`` (imported on first use)."""
+    if name not in SOLVERS:
+        raise ValueError(f"solver must be one of {SOLVERS}, got {name!r}")
+    return importlib.import_module(f"nofall.solvers.{name}").solve
+
+
+__all__ = ["SOLVERS", "get_solver", "Trajectory", "BatchResult", "Event"]
