@@ -1,0 +1,256 @@
+"""The ``nofall`` command line: ``nofall simulate ...`` (later: ``shoot``, ``equilibria``, ``verify``).
+
+Conventions as in the library: SI units, q [rad] from the horizontal (q = 0 and q = pi horizontal,
+pi/2 upright), p = dq/dt [rad/s], t [s], pivot acceleration a(t) [m/s^2].
+
+Exit codes: 0 on success (whatever the pendulum did: surviving and falling are both results), 1 if the
+solver reported status "failed" (outputs are still written, for inspection), 2 on bad input. Bad input
+prints ``nofall: error: <message naming the parameter>`` to stderr and writes no file: every argument
+is checked before anything is computed or written.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+import nofall
+from nofall import _validate
+
+PROG = "nofall"
+
+
+class UsageError(Exception):
+    """Bad command-line input; the message names the parameter. Reported as exit status 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors raise ``UsageError`` instead of exiting.
+
+    argparse would print ``nofall simulate: error: ...`` and call ``sys.exit``; raising lets ``main``
+    report every error in one format and return the code (so it can be called in-process).
+    """
+
+    def error(self, message: str):  # type: ignore[override]
+        raise UsageError(f"{message} (see '{self.prog} --help')")
+
+
+# -- simulate ------------------------------------------------------------------------------------
+
+_SIMULATE_EPILOG = """\
+forcing families (--forcing FAMILY:key=value,...; a(t) in m/s^2, omega in rad/s, phase in rad):
+  constant:a=2                                   a(t) = a
+  harmonic:amplitude=5,omega=3[,phase=0]         a(t) = amplitude sin(omega t + phase)
+  multiharmonic:amplitudes=3/1,omegas=2/5[,phases=0/0][,offset=0]
+                                                 a(t) = offset + sum_k A_k sin(omega_k t + phase_k)
+  random_smooth:amplitude=4,max_omega=6[,n_modes=8][,seed=0]
+                                                 seeded random Fourier sum, sup|a| <= amplitude
+
+outputs:
+  OUT (.csv)            trajectory samples: t [s], q [rad], p [rad/s], mode (+1 slip+, -1 slip-, 0 stick)
+  OUT stem + .json      metadata sidecar: every parameter, the forcing, solver, status, event counts
+  <stem>_events.csv     event log: t [s], kind, q [rad], p [rad/s] (+ its own .json sidecar)
+  --plot (.png/.pdf)    q(t), p(t) and the phase portrait, stick episodes shaded
+
+example:
+  nofall simulate --mu 0.3 --forcing harmonic:amplitude=5,omega=3 --q0 1.2 --p0 0.5 --t1 20 --out traj.csv
+"""
+
+
+def _add_simulate(sub: argparse._SubParsersAction) -> None:
+    from nofall.solvers import SOLVERS
+
+    ps = sub.add_parser(
+        "simulate",
+        help="solve one trajectory of the inclusion and write it as CSV (+ plot)",
+        description=(
+            "Solve the dry-friction inverted pendulum with a horizontally driven pivot from (q0, p0) at\n"
+            "t0 to t1, write the samples and the event log as CSV with JSON metadata sidecars, and\n"
+            "optionally plot them."
+        ),
+        epilog=_SIMULATE_EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    model = ps.add_argument_group("model")
+    model.add_argument("--l", type=float, default=1.0, metavar="L", help="rod length l [m], > 0 (default: %(default)s)")
+    model.add_argument("--g", type=float, default=9.81, metavar="G", help="gravity g [m/s^2], > 0 (default: %(default)s)")
+    model.add_argument("--mu", type=float, required=True, metavar="MU", help="Coulomb friction coefficient mu [-], >= 0 (required)")
+    model.add_argument(
+        "--forcing", required=True, metavar="SPEC",
+        help="pivot acceleration a(t) [m/s^2] as FAMILY:key=value,... (required; families below)",
+    )
+    run = ps.add_argument_group("initial state and time span")
+    run.add_argument("--q0", type=float, required=True, metavar="Q0",
+                     help="initial angle q0 [rad] from the horizontal, in [0, pi] unless --no-stop-on-exit (required)")
+    run.add_argument("--p0", type=float, default=0.0, metavar="P0", help="initial angular velocity p0 = dq/dt [rad/s] (default: %(default)s)")
+    run.add_argument("--t0", type=float, default=0.0, metavar="T0", help="initial time t0 [s] (default: %(default)s)")
+    run.add_argument("--t1", type=float, required=True, metavar="T1", help="final time t1 [s], >= t0 (required)")
+    run.add_argument(
+        "--stop-on-exit", action=argparse.BooleanOptionalAction, default=True,
+        help="stop at the first exit from [0, pi] (q < 0 or q > pi); with --no-stop-on-exit continue to t1 "
+             "(the status still reports the first exit) (default: stop)",
+    )
+    num = ps.add_argument_group("solver")
+    num.add_argument("--solver", choices=SOLVERS, default="event",
+                     help="event: adaptive Dormand-Prince 5(4) with exact mode switching; timestep: Moreau-Jean "
+                          "(order 1, step --h); regularized: tanh(p/eps) friction, Radau; reference: scipy "
+                          "solve_ivp per arc (slow) (default: %(default)s)")
+    num.add_argument("--rtol", type=float, default=1e-10, metavar="RTOL", help="relative tolerance [-], > 0 (default: %(default)s)")
+    num.add_argument("--atol", type=float, default=1e-12, metavar="ATOL",
+                     help="absolute tolerance [rad, rad/s], > 0 (default: %(default)s)")
+    num.add_argument("--h", type=float, default=None, metavar="H",
+                     help="time step h [s], > 0, of --solver timestep only (default: the solver's)")
+    num.add_argument("--eps", type=float, default=None, metavar="EPS",
+                     help="regularisation width eps [rad/s], > 0, of --solver regularized only (default: the solver's)")
+    out = ps.add_argument_group("output")
+    out.add_argument("--out", required=True, metavar="OUT.csv",
+                     help="trajectory CSV path (required); also writes OUT.json and OUT_events.csv (+ .json)")
+    out.add_argument("--plot", default=None, metavar="FIG", help="also draw the trajectory to FIG (.png or .pdf)")
+    ps.set_defaults(func=_simulate)
+
+
+def _events_path(out: Path) -> Path:
+    return out.with_name(f"{out.stem}_events.csv")
+
+
+def _check_simulate(args: argparse.Namespace) -> tuple[Any, Any, dict]:
+    """Build (pendulum, forcing, solver options) from ``args``; raise ``UsageError`` on bad input."""
+    from nofall.simulation import check_run
+
+    try:
+        pend = nofall.Pendulum(l=args.l, g=args.g, mu=args.mu)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    try:
+        forcing = nofall.Forcing.from_spec(args.forcing)
+    except ValueError as exc:
+        raise UsageError(f"--forcing: {exc}") from None
+    try:
+        check_run(pend, forcing, args.q0, args.p0, args.t0, args.t1, args.rtol, args.atol, args.stop_on_exit)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    options: dict[str, float] = {}
+    for name, solver in (("h", "timestep"), ("eps", "regularized")):
+        value = getattr(args, name)
+        if value is None:
+            continue
+        if args.solver != solver:
+            raise UsageError(f"--{name} applies only to --solver {solver}, got --solver {args.solver}")
+        try:
+            options[name] = _validate.positive(name, value)
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
+    out = Path(args.out)
+    if out.suffix.lower() != ".csv":
+        # the sidecar is OUT with suffix .json: any other suffix could make the two collide
+        raise UsageError(f"--out must be a .csv path, got {args.out!r}")
+    if out.exists() and out.is_dir():
+        raise UsageError(f"--out must be a file path, got the directory {args.out!r}")
+    if args.plot is not None:
+        from nofall.figures.trajectory import FORMATS
+
+        if Path(args.plot).suffix.lower() not in FORMATS:
+            raise UsageError(f"--plot must end in one of {', '.join(FORMATS)}, got {args.plot!r}")
+    return pend, forcing, options
+
+
+def _simulate(args: argparse.Namespace, argv: Sequence[str]) -> int:
+    from nofall.io import config_hash, write_table
+    from nofall.solvers.trajectory import EVENT_KINDS
+
+    pend, forcing, options = _check_simulate(args)
+    try:
+        traj = nofall.simulate(
+            pend, forcing, args.q0, args.p0, args.t0, args.t1, solver=args.solver,
+            rtol=args.rtol, atol=args.atol, stop_on_exit=args.stop_on_exit, **options,
+        )
+    except ValueError as exc:  # a solver refusing an option: still bad input, nothing written yet
+        raise UsageError(str(exc)) from None
+
+    counts = traj.event_counts()
+    params = {k: v for k, v in vars(args).items() if k != "func"}
+    meta = {
+        "command": "simulate",
+        "argv": list(argv),
+        "parameters": params,
+        "config_hash": config_hash(params),
+        "pendulum": {"l": pend.l, "g": pend.g, "mu": pend.mu},
+        "forcing": forcing.to_dict(),
+        "solver": traj.solver,
+        "solver_options": options,
+        "status": traj.status,
+        "message": traj.message,
+        "exit_time": traj.exit_time,
+        "t_end": traj.t_end,
+        "event_counts": counts,
+        "stats": dict(traj.stats),
+    }
+    out = Path(args.out)
+    units = {"t": "s", "q": "rad (from the horizontal)", "p": "rad/s", "mode": "+1 slip+, -1 slip-, 0 stick (motion ending at t)"}
+    write_table(out, {"t": traj.t, "q": traj.q, "p": traj.p, "mode": traj.mode}, metadata={**meta, "units": units},
+                columns=["t", "q", "p", "mode"])
+    ev = traj.events
+    ev_units = {"t": "s", "kind": f"one of {', '.join(EVENT_KINDS)}", "q": "rad", "p": "rad/s"}
+    write_table(
+        _events_path(out),
+        {"t": [e.t for e in ev], "kind": [e.kind for e in ev], "q": [e.q for e in ev], "p": [e.p for e in ev]},
+        metadata={**meta, "units": ev_units, "trajectory_table": out.name},
+        columns=["t", "kind", "q", "p"],
+    )
+    if args.plot is not None:
+        from nofall.figures.trajectory import plot_trajectory
+
+        plot_trajectory(traj, [args.plot])
+
+    exit_time = traj.exit_time
+    print(f"status:      {traj.status}" + (f" ({traj.message})" if traj.message else ""))
+    print(f"exit time:   {exit_time!r} s" if math.isfinite(exit_time) else "exit time:   none (stayed in [0, pi])")
+    print(f"t_end:       {traj.t_end!r} s")
+    print(f"final state: q = {traj.q_end!r} rad, p = {traj.p_end!r} rad/s, mode {traj.mode_end}")
+    print("events:      " + ", ".join(f"{k} {counts[k]}" for k in EVENT_KINDS))
+    written = [str(out), str(out.with_suffix(".json")), str(_events_path(out))]
+    if args.plot is not None:
+        written.append(str(args.plot))
+    print("wrote:       " + ", ".join(written))
+    return 1 if traj.status == "failed" else 0
+
+
+# -- entry point ---------------------------------------------------------------------------------
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The top-level parser; each command adds a subparser whose ``func(args, argv)`` returns the exit code."""
+    parser = _Parser(
+        prog=PROG,
+        description=(
+            "Numerics for an inverted pendulum with Coulomb dry friction whose pivot moves horizontally "
+            "(a Filippov inclusion). Units SI; q [rad] from the horizontal, p = dq/dt [rad/s], t [s]."
+        ),
+        epilog="Run 'nofall COMMAND --help' for the options of a command.",
+    )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {nofall.__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True, parser_class=_Parser)
+    _add_simulate(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line on ``argv`` (default ``sys.argv[1:]``); returns the exit status."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+        func: Callable[[argparse.Namespace, Sequence[str]], int] = args.func
+        return func(args, argv)
+    except UsageError as exc:
+        print(f"{PROG}: error: {exc}", file=sys.stderr)
+        return 2
+    except SystemExit as exc:  # --help and --version exit through argparse
+        return exc.code if isinstance(exc.code, int) else 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

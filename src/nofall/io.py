@@ -1,0 +1,154 @@
+"""Result files: CSV tables with a JSON metadata sidecar, written atomically.
+
+A table ``x.csv`` always comes with ``x.json`` holding its provenance (package version, config hash,
+seed, column descriptions, anything the caller adds). Both are written to a temporary file in the same
+directory and renamed into place, so a reader (or an interrupted job) never sees a half-written file.
+Floats are written with ``repr`` precision (17 significant digits) so that tables are bit-exact and
+byte-identical between identical runs.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import json
+import math
+import os
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any, Iterable, Iterator, Mapping, Sequence
+
+import numpy as np
+
+import nofall
+
+
+@contextmanager
+def atomic_write(path: str | os.PathLike, mode: str = "w") -> Iterator[Any]:
+    """Open a temporary sibling of ``path`` for writing; rename it onto ``path`` only on success."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, mode, **({"newline": ""} if "b" not in mode else {})) as fh:
+            yield fh
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; results are ordinary files
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def config_hash(config: Mapping[str, Any]) -> str:
+    """SHA-256 of the config serialised canonically (sorted keys), first 16 hex digits."""
+    blob = json.dumps(config, sort_keys=True, default=_json_default, separators=(",", ":"))
+    return hashlib.sha256(blob.encode()).hexdigest()[:16]
+
+
+def _json_default(x: Any) -> Any:
+    if isinstance(x, np.integer):
+        return int(x)
+    if isinstance(x, np.floating):
+        return _clean_float(float(x))
+    if isinstance(x, np.ndarray):
+        return [_json_default(v) if isinstance(v, (np.generic, np.ndarray)) else v for v in x.tolist()]
+    if isinstance(x, (set, tuple)):
+        return list(x)
+    raise TypeError(f"not JSON serialisable: {type(x).__name__}")
+
+
+def _clean_float(x: float) -> float | str:
+    return x if math.isfinite(x) else repr(x)  # JSON has no NaN/inf: keep them as strings
+
+
+def _clean(obj: Any) -> Any:
+    if isinstance(obj, float):
+        return _clean_float(obj)
+    if isinstance(obj, dict):
+        return {str(k): _clean(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_clean(v) for v in obj]
+    if isinstance(obj, np.generic):
+        return _clean(obj.item())
+    if isinstance(obj, np.ndarray):
+        return _clean(obj.tolist())
+    return obj
+
+
+def write_json(path: str | os.PathLike, data: Mapping[str, Any]) -> None:
+    """Write ``data`` as indented, key-sorted JSON (NaN/inf become strings), atomically."""
+    with atomic_write(path) as fh:
+        json.dump(_clean(dict(data)), fh, indent=2, sort_keys=True)
+        fh.write("\n")
+
+
+def read_json(path: str | os.PathLike) -> dict:
+    with open(path) as fh:
+        return json.load(fh)
+
+
+def _fmt(v: Any) -> str:
+    if isinstance(v, (float, np.floating)):
+        return repr(float(v))
+    if isinstance(v, (bool, np.bool_)):
+        return "true" if v else "false"
+    if isinstance(v, (np.integer,)):
+        return str(int(v))
+    return str(v)
+
+
+def write_table(
+    path: str | os.PathLike,
+    rows: Sequence[Mapping[str, Any]] | Mapping[str, Sequence[Any]],
+    metadata: Mapping[str, Any] | None = None,
+    columns: Sequence[str] | None = None,
+) -> None:
+    """Write a CSV table and its JSON sidecar (same stem, ``.json``).
+
+    ``rows`` is a list of dicts (one per row) or a dict of equal-length columns. The sidecar holds
+    ``metadata`` plus the package version and the column names.
+    """
+    if isinstance(rows, Mapping):
+        cols = list(columns or rows.keys())
+        n = {len(rows[c]) for c in cols}
+        if len(n) > 1:
+            raise ValueError(f"columns of unequal length: { {c: len(rows[c]) for c in cols} }")
+        records: Iterable[Mapping[str, Any]] = (
+            {c: rows[c][i] for c in cols} for i in range(n.pop() if n else 0)
+        )
+    else:
+        cols = list(columns or (rows[0].keys() if rows else []))
+        records = rows
+    path = Path(path)
+    with atomic_write(path) as fh:
+        w = csv.writer(fh, lineterminator="\n")
+        w.writerow(cols)
+        for r in records:
+            w.writerow([_fmt(r[c]) for c in cols])
+    meta = {"nofall_version": nofall.__version__, "columns": cols, "table": path.name}
+    meta.update(metadata or {})
+    write_json(path.with_suffix(".json"), meta)
+
+
+def read_table(path: str | os.PathLike) -> dict[str, np.ndarray]:
+    """Read a CSV written by ``write_table`` into columns (numeric where every entry parses)."""
+    with open(path, newline="") as fh:
+        reader = csv.reader(fh)
+        header = next(reader)
+        data = list(reader)
+    out: dict[str, np.ndarray] = {}
+    for j, c in enumerate(header):
+        col = [r[j] for r in data]
+        try:
+            out[c] = np.array([float(v) for v in col])
+        except ValueError:
+            out[c] = np.array(col)
+    return out

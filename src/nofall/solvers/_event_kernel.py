@@ -1,0 +1,557 @@
+"""Compiled core of the event-driven Filippov solver (numba, nopython, cached).
+
+One trajectory is a sequence of *arcs*: slip arcs with fixed s = sign(p) and sigma = sign(N), on which
+the vector field is smooth,
+
+    q' = p,   p' = (a sin q - g cos q)/l - (mu/l) sigma s N,   N = a cos q + g sin q - l p^2,
+
+integrated with Dormand-Prince 5(4), and stick arcs (p = 0, q frozen) that last while the stick margin
+m(t) = mu |a cos q + g sin q| - |a sin q - g cos q| stays >= 0. Arcs end at events located on the
+dense output: s p = 0 (stop: stick or cross), sigma N = 0 (normal flip), q = 0 / q = pi (exit);
+stick arcs end at release, m(t) < 0. The state is carried as scalars (q, p) so that no array is
+allocated inside the stepping loop; only the optional recording writes to caller-owned buffers.
+
+The defences against the known pitfalls (DESIGN.md §3) are marked PITFALL in the code.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from nofall.solvers import _dopri5 as T
+
+# Codes shared with trajectory.py (EVENT_KINDS, STATUSES) and model.py (modes).
+EV_CROSS, EV_STICK, EV_RELEASE, EV_FLIP, EV_EXIT_LEFT, EV_EXIT_RIGHT = 0, 1, 2, 3, 4, 5
+ST_SURVIVED, ST_EXIT_LEFT, ST_EXIT_RIGHT, ST_FAILED = 0, 1, 2, 3
+FAIL_NONE, FAIL_MAX_STEPS, FAIL_MAX_EVENTS, FAIL_STEP_UNDERFLOW, FAIL_NONFINITE, FAIL_BUFFER = 0, 1, 2, 3, 4, 5
+
+C2, C3, C4, C5 = T.C2, T.C3, T.C4, T.C5
+A21 = T.A21
+A31, A32 = T.A31, T.A32
+A41, A42, A43 = T.A41, T.A42, T.A43
+A51, A52, A53, A54 = T.A51, T.A52, T.A53, T.A54
+A61, A62, A63, A64, A65 = T.A61, T.A62, T.A63, T.A64, T.A65
+B1, B3, B4, B5, B6 = T.B1, T.B3, T.B4, T.B5, T.B6
+E1, E3, E4, E5, E6, E7 = T.E1, T.E3, T.E4, T.E5, T.E6, T.E7
+P10, P11, P12, P13 = T.P1
+P31, P32, P33 = T.P3[1], T.P3[2], T.P3[3]
+P41, P42, P43 = T.P4[1], T.P4[2], T.P4[3]
+P51, P52, P53 = T.P5[1], T.P5[2], T.P5[3]
+P61, P62, P63 = T.P6[1], T.P6[2], T.P6[3]
+P71, P72, P73 = T.P7[1], T.P7[2], T.P7[3]
+
+SAFETY, FAC_MIN, FAC_MAX = 0.9, 0.2, 10.0
+N_SAMPLES = 8  # dense-output samples per step for the sign and minimum tests of s p
+BISECT_ITERS = 60  # bisection on [0, 1] in theta: 2^-60 < machine epsilon
+STICK_SAMPLES_PER_PERIOD = 256.0
+
+# Pitfall guards (DESIGN.md §3), all on by default. Tests switch one off at a time to show that each
+# is load-bearing: the same run then fails, loops into the event cap, or loses accuracy.
+G_TOUCH = 1  # look for interior minima of s p on the dense output (p touching 0 inside a step)
+G_FRESH = 2  # an arc starting on p = 0: skip the root at its start, shrink the first step if needed
+G_TANGENCY = 4  # release from stick only when the margin drops below -eta (round-off band)
+G_NORMAL = 8  # N = 0 as an event (flip sigma); off: sigma is frozen for the whole arc
+G_ALL = 15
+
+
+@njit(cache=True, inline="always")
+def accel(t, off, amp, om, ph):
+    """a(t) = off + sum_k amp_k sin(om_k t + ph_k) [m/s^2]."""
+    a = off
+    for k in range(amp.shape[0]):
+        a += amp[k] * math.sin(om[k] * t + ph[k])
+    return a
+
+
+@njit(cache=True, inline="always")
+def slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph):
+    """(q', p', N) on the slip branch (s, sigma)."""
+    a = accel(t, off, amp, om, ph)
+    sq = math.sin(q)
+    cq = math.cos(q)
+    n = a * cq + g * sq - l * p * p
+    return p, (a * sq - g * cq) / l - (mu / l) * sig * s * n, n
+
+
+@njit(cache=True, inline="always")
+def stick_margin(t, q, g, mu, off, amp, om, ph):
+    """m = mu |a cos q + g sin q| - |a sin q - g cos q| [m/s^2]; >= 0 where p = 0 sticks."""
+    a = accel(t, off, amp, om, ph)
+    sq = math.sin(q)
+    cq = math.cos(q)
+    return mu * abs(a * cq + g * sq) - abs(a * sq - g * cq)
+
+
+@njit(cache=True, inline="always")
+def tangential_l(t, q, g, off, amp, om, ph):
+    """l F = a sin q - g cos q (its sign is the direction a state at p = 0 leaves into)."""
+    a = accel(t, off, amp, om, ph)
+    return a * math.sin(q) - g * math.cos(q)
+
+
+@njit(cache=True, inline="always")
+def normal0(t, q, g, off, amp, om, ph):
+    a = accel(t, off, amp, om, ph)
+    return a * math.cos(q) + g * math.sin(q)
+
+
+@njit(cache=True, inline="always")
+def poly(y0, h, c0, c1, c2, c3, th):
+    """Dense output y(theta) = y0 + h theta (c0 + theta (c1 + theta (c2 + theta c3)))."""
+    return y0 + h * th * (c0 + th * (c1 + th * (c2 + th * c3)))
+
+
+@njit(cache=True, inline="always")
+def dpoly(c0, c1, c2, c3, th):
+    """d y / d theta divided by h."""
+    return c0 + th * (2.0 * c1 + th * (3.0 * c2 + th * 4.0 * c3))
+
+
+@njit(cache=True)
+def bisect_poly_root(y0, h, c0, c1, c2, c3, sgn, lo, hi):
+    """First theta in [lo, hi] where sgn*y(theta) <= 0, given sgn*y(lo) > 0 >= sgn*y(hi)."""
+    for _ in range(BISECT_ITERS):
+        mid = 0.5 * (lo + hi)
+        if mid <= lo or mid >= hi:
+            break
+        if sgn * poly(y0, h, c0, c1, c2, c3, mid) > 0.0:
+            lo = mid
+        else:
+            hi = mid
+    return hi
+
+
+@njit(cache=True)
+def bisect_dpoly_root(c0, c1, c2, c3, sgn, lo, hi):
+    """theta in [lo, hi] where sgn*y' changes from < 0 to >= 0 (a minimum of sgn*y)."""
+    for _ in range(BISECT_ITERS):
+        mid = 0.5 * (lo + hi)
+        if mid <= lo or mid >= hi:
+            break
+        if sgn * dpoly(c0, c1, c2, c3, mid) < 0.0:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+@njit(cache=True)
+def bisect_normal_root(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, sig, l, g, off, amp, om, ph):
+    """theta in [0, 1] where sigma N(theta) on the dense output changes sign (positive at 0)."""
+    lo, hi = 0.0, 1.0
+    for _ in range(BISECT_ITERS):
+        mid = 0.5 * (lo + hi)
+        if mid <= lo or mid >= hi:
+            break
+        qm = poly(q0, h, cq0, cq1, cq2, cq3, mid)
+        pm = poly(p0, h, cp0, cp1, cp2, cp3, mid)
+        a = accel(t + mid * h, off, amp, om, ph)
+        if sig * (a * math.cos(qm) + g * math.sin(qm) - l * pm * pm) > 0.0:
+            lo = mid
+        else:
+            hi = mid
+    return hi
+
+
+@njit(cache=True)
+def err_norm(eq, ep, q, qn, p, pn, rtol, atol):
+    """RMS norm of the error estimate, scaled by atol + rtol max(|y_old|, |y_new|)."""
+    sq = atol + rtol * max(abs(q), abs(qn))
+    sp = atol + rtol * max(abs(p), abs(pn))
+    return math.sqrt(0.5 * ((eq / sq) ** 2 + (ep / sp) ** 2))
+
+
+@njit(cache=True)
+def initial_step(t, q, p, dq, dp, s, sig, direction_h, rtol, atol, l, g, mu, off, amp, om, ph):
+    """Hairer-Wanner starting step (Solving ODEs I, §II.4): one extra RHS evaluation."""
+    sq_ = atol + rtol * abs(q)
+    sp_ = atol + rtol * abs(p)
+    d0 = math.sqrt(0.5 * ((q / sq_) ** 2 + (p / sp_) ** 2))
+    d1 = math.sqrt(0.5 * ((dq / sq_) ** 2 + (dp / sp_) ** 2))
+    h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
+    h0 = min(h0, direction_h)
+    dq1, dp1, _ = slip_field(t + h0, q + h0 * dq, p + h0 * dp, s, sig, l, g, mu, off, amp, om, ph)
+    d2 = math.sqrt(0.5 * (((dq1 - dq) / sq_) ** 2 + ((dp1 - dp) / sp_) ** 2)) / h0
+    if max(d1, d2) <= 1e-15:
+        h1 = max(1e-6, h0 * 1e-3)
+    else:
+        h1 = (0.01 / max(d1, d2)) ** (1.0 / 5.0)
+    return min(100.0 * h0, h1, direction_h)
+
+
+@njit(cache=True)
+def integrate(
+    q0, p0, t0, t1, l, g, mu, off, amp, om, ph, lip_a, omega_max,
+    rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, record,
+    tb, qb, pb, mb, et, ek, eq_, ep_,
+):
+    """Integrate one trajectory from (q0, p0) at t0 to t1.
+
+    Returns (status, t, q, p, mode, n_rec, n_ev, n_stick, n_steps, n_rejected, n_rhs, exit_time, fail).
+    With ``record`` the samples go to (tb, qb, pb, mb) and the events to (et, ek, eq_, ep_); when a
+    buffer fills, the run stops with fail = FAIL_BUFFER and the caller retries with larger buffers.
+    """
+    cap = tb.shape[0] if record else 0
+    ecap = et.shape[0] if record else 0
+    n_rec = 0
+    n_ev = 0
+    n_stick = 0
+    n_steps = 0
+    n_rej = 0
+    n_rhs = 0
+    status = ST_SURVIVED
+    exit_time = np.nan
+    fail = FAIL_NONE
+    watch = (q0 >= 0.0) and (q0 <= math.pi)  # boundary events only while the solution is in [0, pi]
+    pi = math.pi
+    scale = g + abs(off)
+    for k in range(amp.shape[0]):
+        scale += abs(amp[k])
+    eta = 64.0 * 2.220446049250313e-16 * scale * (1.0 + abs(mu))  # round-off band of the margin
+    if not (guards & G_TANGENCY):
+        eta = 0.0
+    t = t0
+    q = q0
+    p = p0
+
+    # ---- initial mode
+    if p > 0.0:
+        mode = 1
+    elif p < 0.0:
+        mode = -1
+    else:
+        if stick_margin(t, q, g, mu, off, amp, om, ph) >= -eta:
+            mode = 0
+        else:
+            mode = 1 if tangential_l(t, q, g, off, amp, om, ph) > 0.0 else -1
+    fresh = p == 0.0  # arc starts on p = 0: s p has a root at the arc's start
+    sig = 1.0
+    h = -1.0  # no step size yet
+    if record:
+        tb[0] = t
+        qb[0] = q
+        pb[0] = p
+        mb[0] = mode
+        n_rec = 1
+
+    while t < t1:
+        if mode == 0:
+            # ---------------- stick arc: q frozen, p = 0, find the release time
+            if lip_a == 0.0:
+                t = t1  # constant forcing: the margin is constant, the stick is permanent
+                break
+            lm = (abs(mu) * abs(math.cos(q)) + abs(math.sin(q))) * lip_a  # |dm/dt| <= lm
+            dt_s = 2.0 * pi / (omega_max * STICK_SAMPLES_PER_PERIOD)
+            released = False
+            tc = t
+            while tc < t1:
+                mc = stick_margin(tc, q, g, mu, off, amp, om, ph)
+                # Rigorous skip: m cannot reach 0 within mc/lm; otherwise sample on dt_s.
+                dt = max(mc / lm, dt_s) if mc > 0.0 else dt_s
+                tn = min(tc + dt, t1)
+                mn = stick_margin(tn, q, g, mu, off, amp, om, ph)
+                # PITFALL: tangencies (m touching 0 within round-off, e.g. A = mu g at q = pi/2)
+                # would give stick/release cycles that move nothing; only m < -eta releases, and
+                # (at a start or a stop) m >= -eta sticks, so the two tests agree.
+                if mn < -eta:
+                    lo, hi = tc, tn
+                    for _ in range(BISECT_ITERS):
+                        mid = 0.5 * (lo + hi)
+                        if mid <= lo or mid >= hi:
+                            break
+                        if stick_margin(mid, q, g, mu, off, amp, om, ph) < 0.0:
+                            hi = mid
+                        else:
+                            lo = mid
+                    t = hi
+                    released = True
+                    break
+                tc = tn
+            if not released:
+                t = t1
+                break
+            mode = 1 if tangential_l(t, q, g, off, amp, om, ph) > 0.0 else -1
+            fresh = True
+            if record:
+                if n_rec >= cap or n_ev >= ecap:
+                    fail = FAIL_BUFFER
+                    break
+                tb[n_rec] = t
+                qb[n_rec] = q
+                pb[n_rec] = 0.0
+                mb[n_rec] = 0
+                n_rec += 1
+                et[n_ev] = t
+                ek[n_ev] = EV_RELEASE
+                eq_[n_ev] = q
+                ep_[n_ev] = 0.0
+            n_ev += 1
+            if n_ev >= max_events:
+                fail = FAIL_MAX_EVENTS
+                break
+            continue
+
+        # ---------------- slip arc with s = mode
+        s = float(mode)
+        n0 = normal0(t, q, g, off, amp, om, ph) - l * p * p
+        sig = 1.0 if n0 >= 0.0 else -1.0
+        dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
+        n_rhs += 1
+        if h <= 0.0:
+            h = initial_step(t, q, p, dq, dp, s, sig, min(max_step, t1 - t), rtol, atol, l, g, mu, off, amp, om, ph)
+            n_rhs += 1
+        arc_done = False
+        redo = 0
+        while not arc_done:
+            if n_steps + n_rej >= max_steps:
+                fail = FAIL_MAX_STEPS
+                break
+            hmin = 1e-14 * max(1.0, abs(t))
+            h = min(h, max_step, t1 - t)
+            last = h == t1 - t  # this step lands on t1 exactly
+            if h < hmin:
+                if t1 - t < hmin:  # round-off short of t1
+                    t = t1
+                    arc_done = True
+                    break
+                fail = FAIL_STEP_UNDERFLOW
+                break
+            # -- one Dormand-Prince step (k1 = dq, dp by FSAL)
+            k1q, k1p = dq, dp
+            k2q, k2p, _ = slip_field(t + C2 * h, q + h * A21 * k1q, p + h * A21 * k1p, s, sig, l, g, mu, off, amp, om, ph)
+            k3q, k3p, _ = slip_field(t + C3 * h, q + h * (A31 * k1q + A32 * k2q), p + h * (A31 * k1p + A32 * k2p),
+                                     s, sig, l, g, mu, off, amp, om, ph)
+            k4q, k4p, _ = slip_field(t + C4 * h, q + h * (A41 * k1q + A42 * k2q + A43 * k3q),
+                                     p + h * (A41 * k1p + A42 * k2p + A43 * k3p), s, sig, l, g, mu, off, amp, om, ph)
+            k5q, k5p, _ = slip_field(t + C5 * h, q + h * (A51 * k1q + A52 * k2q + A53 * k3q + A54 * k4q),
+                                     p + h * (A51 * k1p + A52 * k2p + A53 * k3p + A54 * k4p),
+                                     s, sig, l, g, mu, off, amp, om, ph)
+            k6q, k6p, _ = slip_field(t + h, q + h * (A61 * k1q + A62 * k2q + A63 * k3q + A64 * k4q + A65 * k5q),
+                                     p + h * (A61 * k1p + A62 * k2p + A63 * k3p + A64 * k4p + A65 * k5p),
+                                     s, sig, l, g, mu, off, amp, om, ph)
+            qn = q + h * (B1 * k1q + B3 * k3q + B4 * k4q + B5 * k5q + B6 * k6q)
+            pn = p + h * (B1 * k1p + B3 * k3p + B4 * k4p + B5 * k5p + B6 * k6p)
+            k7q, k7p, nn7 = slip_field(t + h, qn, pn, s, sig, l, g, mu, off, amp, om, ph)
+            n_rhs += 6
+            erq = h * (E1 * k1q + E3 * k3q + E4 * k4q + E5 * k5q + E6 * k6q + E7 * k7q)
+            erp = h * (E1 * k1p + E3 * k3p + E4 * k4p + E5 * k5p + E6 * k6p + E7 * k7p)
+            err = err_norm(erq, erp, q, qn, p, pn, rtol, atol)
+            if not (math.isfinite(err) and math.isfinite(qn) and math.isfinite(pn)):
+                n_rej += 1
+                h *= 0.1
+                if h < hmin:
+                    fail = FAIL_NONFINITE
+                    break
+                continue
+            if err > 1.0:
+                n_rej += 1
+                h *= max(FAC_MIN, SAFETY * err ** -0.2)
+                continue
+            # -- accepted (for now): dense-output coefficients
+            cq0 = P10 * k1q
+            cq1 = P11 * k1q + P31 * k3q + P41 * k4q + P51 * k5q + P61 * k6q + P71 * k7q
+            cq2 = P12 * k1q + P32 * k3q + P42 * k4q + P52 * k5q + P62 * k6q + P72 * k7q
+            cq3 = P13 * k1q + P33 * k3q + P43 * k4q + P53 * k5q + P63 * k6q + P73 * k7q
+            cp0 = P10 * k1p
+            cp1 = P11 * k1p + P31 * k3p + P41 * k4p + P51 * k5p + P61 * k6p + P71 * k7p
+            cp2 = P12 * k1p + P32 * k3p + P42 * k4p + P52 * k5p + P62 * k6p + P72 * k7p
+            cp3 = P13 * k1p + P33 * k3p + P43 * k4p + P53 * k5p + P63 * k6p + P73 * k7p
+
+            # -- normal force sign: sigma N must stay > 0 on the arc (|N| = sigma N there)
+            th_n = 2.0
+            if (guards & G_NORMAL) and sig * nn7 < 0.0:
+                if sig * nn > 0.0:
+                    th_n = bisect_normal_root(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
+                                              sig, l, g, off, amp, om, ph)
+                elif redo < 3:
+                    # N ~ 0 at the step start (after a flip, or started at N = 0): the branch was
+                    # guessed wrong or N only touched 0; retake the step on the other branch.
+                    sig = -sig
+                    redo += 1
+                    dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
+                    n_rhs += 1
+                    continue
+
+            # -- s p = 0: sign changes and interior minima on the dense output
+            th_p = 2.0
+            k_start = 0
+            if fresh and (guards & G_FRESH):
+                # PITFALL: the arc starts on p = 0, so s p has a root at theta = 0; look for roots
+                # only after s p has become positive. If it never does in this step, the true
+                # reversal may lie inside it: shrink the step instead of returning the start.
+                for k in range(1, N_SAMPLES + 1):
+                    if s * poly(p, h, cp0, cp1, cp2, cp3, k / N_SAMPLES) > 0.0:
+                        k_start = k
+                        break
+                if k_start == 0:
+                    if h > 64.0 * hmin:
+                        n_rej += 1
+                        h *= 0.125
+                        continue
+                    th_p = 1.0  # a departure too short to resolve: treat the step end as a new stop
+            if th_p > 1.0:
+                prev = k_start / N_SAMPLES
+                dprev = s * dpoly(cp0, cp1, cp2, cp3, prev)
+                for k in range(k_start + 1, N_SAMPLES + 1):
+                    th = k / N_SAMPLES
+                    if s * poly(p, h, cp0, cp1, cp2, cp3, th) <= 0.0:
+                        th_p = bisect_poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, th)
+                        break
+                    dth = s * dpoly(cp0, cp1, cp2, cp3, th)
+                    # PITFALL: p may touch 0 inside a step and be of sign s at both ends.
+                    if (guards & G_TOUCH) and dprev < 0.0 and dth >= 0.0:
+                        thm = bisect_dpoly_root(cp0, cp1, cp2, cp3, s, prev, th)
+                        if s * poly(p, h, cp0, cp1, cp2, cp3, thm) <= 0.0:
+                            th_p = bisect_poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, thm)
+                            break
+                    prev = th
+                    dprev = dth
+
+            # -- exits: q is monotone on a slip arc (q' = p has the sign s), so end values decide
+            th_x = 2.0
+            x_kind = -1
+            if watch:
+                if s < 0.0 and qn < 0.0:
+                    th_x = 0.0 if q <= 0.0 else bisect_poly_root(q, h, cq0, cq1, cq2, cq3, 1.0, 0.0, 1.0)
+                    x_kind = EV_EXIT_LEFT
+                elif s > 0.0 and qn > pi:
+                    th_x = 0.0 if q >= pi else bisect_poly_root(q - pi, h, cq0, cq1, cq2, cq3, -1.0, 0.0, 1.0)
+                    x_kind = EV_EXIT_RIGHT
+
+            n_steps += 1
+            redo = 0
+            # next step size from the controller (applies after an event too)
+            fac = FAC_MAX if err == 0.0 else min(FAC_MAX, max(FAC_MIN, SAFETY * err ** -0.2))
+            th_ev = min(th_n, th_p, th_x)
+            if th_ev > 1.0:
+                # no event: move to the step's end
+                t = t1 if last else t + h
+                q = qn
+                p = pn
+                dq, dp, nn = k7q, k7p, nn7
+                fresh = False
+                if record:
+                    if n_rec >= cap:
+                        fail = FAIL_BUFFER
+                        break
+                    tb[n_rec] = t
+                    qb[n_rec] = q
+                    pb[n_rec] = p
+                    mb[n_rec] = mode
+                    n_rec += 1
+                h = h * fac
+                continue
+
+            # -- an event at theta = th_ev
+            te = t + th_ev * h
+            qe = poly(q, h, cq0, cq1, cq2, cq3, th_ev)
+            pe = poly(p, h, cp0, cp1, cp2, cp3, th_ev)
+            if th_ev == th_x:
+                kind = x_kind
+                qe = 0.0 if kind == EV_EXIT_LEFT else pi
+            elif th_ev == th_p:
+                pe = 0.0
+                if stick_margin(te, qe, g, mu, off, amp, om, ph) >= -eta:
+                    kind = EV_STICK
+                    new_mode = 0
+                else:
+                    new_mode = 1 if tangential_l(te, qe, g, off, amp, om, ph) > 0.0 else -1
+                    kind = EV_CROSS if new_mode != mode else -1  # touch and go: no mode change
+            else:
+                kind = EV_FLIP
+            if record:
+                if n_rec >= cap or n_ev >= ecap:
+                    fail = FAIL_BUFFER
+                    break
+                tb[n_rec] = te
+                qb[n_rec] = qe
+                pb[n_rec] = pe
+                mb[n_rec] = mode
+                n_rec += 1
+                if kind >= 0:
+                    et[n_ev] = te
+                    ek[n_ev] = kind
+                    eq_[n_ev] = qe
+                    ep_[n_ev] = pe
+            if kind >= 0:
+                n_ev += 1
+            t = te
+            q = qe
+            p = pe
+            # the step size carries over to what follows the event: the controller's h was fine here
+            if kind == EV_EXIT_LEFT or kind == EV_EXIT_RIGHT:
+                if status == ST_SURVIVED:
+                    status = ST_EXIT_LEFT if kind == EV_EXIT_LEFT else ST_EXIT_RIGHT
+                    exit_time = te
+                watch = False
+                if stop_on_exit:
+                    arc_done = True
+                    t1 = te  # stop here
+                    break
+                dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
+                n_rhs += 1
+                fresh = False
+            elif kind == EV_FLIP:
+                sig = -sig
+                dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
+                n_rhs += 1
+                fresh = False
+            else:  # s p = 0
+                if kind == EV_STICK:
+                    n_stick += 1
+                    mode = 0
+                else:
+                    mode = new_mode
+                fresh = True
+                arc_done = True
+            if n_ev >= max_events:
+                fail = FAIL_MAX_EVENTS
+                break
+        if fail != FAIL_NONE:
+            break
+        if stop_on_exit and status != ST_SURVIVED:
+            break
+
+    if fail != FAIL_NONE:
+        status = ST_FAILED
+    elif record and (n_rec == 0 or tb[n_rec - 1] < t):
+        if n_rec >= cap:
+            fail = FAIL_BUFFER
+            status = ST_FAILED
+        else:
+            tb[n_rec] = t
+            qb[n_rec] = q
+            pb[n_rec] = p
+            mb[n_rec] = mode
+            n_rec += 1
+    return status, t, q, p, mode, n_rec, n_ev, n_stick, n_steps, n_rej, n_rhs, exit_time, fail
+
+
+@njit(cache=True, parallel=True)
+def integrate_batch(
+    q0s, p0s, t0, t1, l, g, mu, off, amp, om, ph, lip_a, omega_max,
+    rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards,
+    status, t_end, q_end, p_end, mode_end, n_stick, n_events, exit_time, n_steps, fail,
+):
+    """``integrate`` without recording for every start; results written to the output arrays."""
+    dummy = np.empty(1)
+    dummyi = np.empty(1, dtype=np.int64)
+    for i in prange(q0s.shape[0]):
+        r = integrate(
+            q0s[i], p0s[i], t0, t1, l, g, mu, off, amp, om, ph, lip_a, omega_max,
+            rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, False,
+            dummy, dummy, dummy, dummyi, dummy, dummyi, dummy, dummy,
+        )
+        status[i] = r[0]
+        t_end[i] = r[1]
+        q_end[i] = r[2]
+        p_end[i] = r[3]
+        mode_end[i] = r[4]
+        n_events[i] = r[6]
+        n_stick[i] = r[7]
+        n_steps[i] = r[8]
+        exit_time[i] = r[11]
+        fail[i] = r[12]

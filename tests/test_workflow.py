@@ -1,0 +1,111 @@
+"""The Snakemake workflow: lint, config validation before any job, and the quick DAG end to end."""
+
+from __future__ import annotations
+
+import filecmp
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+QUICK = ROOT / "config" / "quick.yaml"
+
+
+def snakemake(*args: str, cwd: Path = ROOT, timeout: float = 600) -> subprocess.CompletedProcess:
+    cmd = [str(SNAKEMAKE), "--snakefile", str(ROOT / "Snakefile"), *args]
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+
+
+def test_lint_is_clean(tmp_path):
+    r = snakemake("--lint", "--directory", str(tmp_path))
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out
+    assert "Lints for" not in out, out
+
+
+@pytest.mark.parametrize(
+    "bad_yaml, key",
+    [
+        # a negative friction coefficient in an orbit case
+        ("validation:\n  orbit:\n    cases:\n      - {name: x, mu: -1, a: 0.0, q0: 1.0, p0: 0.0, t1: 1.0}\n", "mu"),
+        # a misspelt key is rejected, not ignored
+        ("validation:\n  orbit:\n    bogus_key: 1\n", "bogus_key"),
+        # an empty list of cases
+        ("validation:\n  apriori:\n    cases: []\n", "cases"),
+        # a work-precision ladder needs at least two runs
+        ("validation:\n  work_precision:\n    ladders:\n      event: [1.0e-6]\n", "event"),
+        # a tolerance must be > 0
+        ("validation:\n  orbit:\n    settings: {event: 0.0}\n", "event"),
+    ],
+)
+def test_bad_config_fails_before_any_job(tmp_path, bad_yaml, key):
+    cfg = tmp_path / "bad.yaml"
+    cfg.write_text(bad_yaml)
+    r = snakemake("-n", "--directory", str(tmp_path), "--configfile", str(cfg))
+    out = r.stdout + r.stderr
+    assert r.returncode != 0, out
+    assert "Error validating config file" in out, out
+    assert key in out, out
+    assert "Job stats" not in out  # the DAG was never built
+    assert not (tmp_path / "results").exists()
+
+
+def test_quick_config_is_valid_and_plans_every_validation_output(tmp_path):
+    r = snakemake("-n", "--directory", str(tmp_path), "--configfile", str(QUICK))
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out
+    for rule in ("validation_orbits", "validation_work_precision", "validation_orders", "validation_energy",
+                 "validation_apriori", "validation_numbers", "validation_figure_work_precision"):
+        assert rule in out, rule
+
+
+def _summary(workdir: Path) -> list[dict[str, str]]:
+    r = snakemake("--summary", "--directory", str(workdir), "--configfile", str(QUICK))
+    assert r.returncode == 0, r.stderr
+    lines = [ln.split("\t") for ln in r.stdout.splitlines() if ln.strip()]
+    header = lines[0]
+    return [dict(zip(header, ln)) for ln in lines[1:]]
+
+
+@pytest.mark.slow
+def test_quick_dag_end_to_end_and_deterministic(tmp_path):
+    a, b = tmp_path / "a", tmp_path / "b"
+    a.mkdir()
+    b.mkdir()
+    r = snakemake("-j2", "--directory", str(a), "--configfile", str(QUICK), timeout=900)
+    assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
+    rows = _summary(a)
+    assert rows, "the summary lists no outputs"
+    for row in rows:
+        assert (a / row["output_file"]).is_file(), row["output_file"]
+        assert row["status"] == "ok", row
+    outputs = {row["output_file"] for row in rows}
+    for ext in ("pdf", "png"):
+        for fig in ("orbit_errors", "work_precision", "energy", "apriori"):
+            assert f"results/validation/figures/{fig}.{ext}" in outputs
+    # every job left a log and a benchmark (the archive reads the wall times from the benchmarks)
+    assert len(list((a / "results" / "benchmarks").glob("*.tsv"))) >= 10
+    assert all(p.stat().st_size > 0 for p in (a / "results" / "benchmarks").glob("*.tsv"))
+
+    numbers = json.loads((a / "results" / "validation" / "numbers.json").read_text())["numbers"]
+    assert numbers["apriori_fraction"] == 1.0
+    assert numbers["orbit_max_error_event"] <= 1e-9
+    assert 4.0 <= numbers["order_constant_event"] <= 7.0
+    meta = json.loads((a / "results" / "validation" / "orbit_errors.json").read_text())
+    assert {"config_hash", "nofall_version", "seed"} <= set(meta)
+
+    # The result tables are byte-identical in a fresh run with one core; only *_timing.csv (wall
+    # clock) may differ. Tables only: the figures are not needed for that.
+    # (the target goes first: --configfile takes every following word as a file)
+    r = snakemake("results/validation/numbers.json", "-j1", "--directory", str(b), "--configfile", str(QUICK),
+                  timeout=900)
+    assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
+    va, vb = a / "results" / "validation", b / "results" / "validation"
+    tables = sorted(p.name for p in vb.glob("*.csv") if not p.name.endswith("_timing.csv"))
+    assert "orbit_errors.csv" in tables and "orders.csv" in tables
+    for name in tables + ["numbers.json"]:
+        assert filecmp.cmp(va / name, vb / name, shallow=False), f"{name} differs between -j2 and -j1 runs"

@@ -1,0 +1,58 @@
+# Helpers shared by all the .smk files: config validation (before any job) and output paths.
+from snakemake.utils import validate
+
+
+# Fills in the schema's defaults and rejects unknown keys and out-of-range values before the DAG is
+# built, so a misspelt parameter fails here, naming the key, instead of in a job.
+validate(config, "../schemas/config.schema.yaml")
+
+
+RESULTS = "results"
+VALIDATION = f"{RESULTS}/validation"
+LOGS = f"{RESULTS}/logs"
+BENCHMARKS = f"{RESULTS}/benchmarks"
+
+#: The software environment of every rule (relative to the rule files in workflow/rules/).
+NOFALL_ENV = "../envs/nofall.yaml"
+
+#: Work-precision cases: (a) constant a against the closed form, (b) harmonic forcing with stick-slip.
+WP_CASES = ("constant", "forced")
+#: Figures of the validation family (each one PDF and one PNG).
+VALIDATION_FIGURES = ("orbit_errors", "work_precision", "energy", "apriori")
+
+
+def validation_path(name):
+    """Path of a validation output, e.g. validation_path("orbit_errors.csv")."""
+    return f"{VALIDATION}/{name}"
+
+
+def figure_path(name, ext):
+    """Path of a validation figure ``name`` in format ``ext`` ("pdf" or "png")."""
+    return f"{VALIDATION}/figures/{name}.{ext}"
+
+
+def log_path(rule_name):
+    """Log file of one job (``rule_name`` may contain wildcards)."""
+    return f"{LOGS}/{rule_name}.log"
+
+
+def benchmark_path(rule_name):
+    """Benchmark table (wall time, memory) of one job, read later by the archive step."""
+    return f"{BENCHMARKS}/{rule_name}.tsv"
+
+
+def validation_targets():
+    """Every output of the validation family (the tables come in through the figures and numbers)."""
+    figures = [figure_path(f, ext) for f in VALIDATION_FIGURES for ext in ("pdf", "png")]
+    tables = [
+        validation_path(n)
+        for n in ("orbit_errors.csv", "orders.csv", "energy.csv", "apriori.csv", "apriori_samples.csv")
+    ]
+    tables += [validation_path(f"work_precision_{c}.csv") for c in WP_CASES]
+    tables += [validation_path(f"work_precision_{c}_timing.csv") for c in WP_CASES]
+    return figures + tables + [validation_path("numbers.json")]
+
+
+def all_targets():
+    """The default target: every result family included by the Snakefile."""
+    return validation_targets()

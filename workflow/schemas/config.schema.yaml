@@ -1,0 +1,252 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  Configuration of the nofall workflow: scientific parameters only (threads, cores and paths come from
+  the command line or workflow/profiles/). Validated by workflow/rules/common.smk before any job;
+  `default` keys fill in missing values, `additionalProperties: false` rejects unknown (misspelt) keys.
+  Units: SI; angles q [rad] from the horizontal, p = dq/dt [rad/s], pivot acceleration a [m/s^2], t [s].
+type: object
+additionalProperties: false
+
+$defs:
+  positive:
+    type: number
+    exclusiveMinimum: 0
+  tolerance:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 0.1
+  angle:
+    description: initial angle q0 [rad]; the validation runs stop at an exit, so it must lie in [0, pi]
+    type: number
+    minimum: 0
+    maximum: 3.141592653589793
+  velocity:
+    description: initial angular velocity p0 [rad/s]
+    type: number
+  friction:
+    description: Coulomb friction coefficient mu (dimensionless, >= 0)
+    type: number
+    minimum: 0
+  ladder:
+    description: accuracy parameters of one solver, one run each (a work-precision ladder)
+    type: array
+    minItems: 2
+    uniqueItems: true
+    items: {$ref: "#/$defs/tolerance"}
+
+  forcing:
+    description: >
+      pivot acceleration a(t) [m/s^2] as nofall.Forcing.from_dict takes it: a family and its parameters
+    type: object
+    additionalProperties: false
+    required: [family]
+    properties:
+      family: {enum: [constant, harmonic, multiharmonic, random_smooth]}
+      a: {type: number, description: "constant: a [m/s^2]"}
+      amplitude: {type: number, minimum: 0, description: "harmonic / random_smooth: amplitude [m/s^2]"}
+      omega: {$ref: "#/$defs/positive", description: "harmonic: angular frequency [rad/s]"}
+      phase: {type: number, description: "harmonic: phase [rad]"}
+      amplitudes: {type: array, minItems: 1, items: {type: number}}
+      omegas: {type: array, minItems: 1, items: {type: number, minimum: 0}}
+      phases: {type: array, minItems: 1, items: {type: number}}
+      offset: {type: number}
+      max_omega: {$ref: "#/$defs/positive"}
+      n_modes: {type: integer, minimum: 1}
+      seed: {type: integer, minimum: 0}
+    allOf:
+      - if: {properties: {family: {const: constant}}}
+        then: {required: [a]}
+      - if: {properties: {family: {const: harmonic}}}
+        then: {required: [amplitude, omega]}
+      - if: {properties: {family: {const: multiharmonic}}}
+        then: {required: [amplitudes, omegas]}
+      - if: {properties: {family: {const: random_smooth}}}
+        then: {required: [amplitude, max_omega]}
+
+  constant_a_case:
+    description: one arc under a constant pivot acceleration, from (q0, p0) at t = 0 to t1
+    type: object
+    additionalProperties: false
+    required: [name, mu, a, q0, p0, t1]
+    properties:
+      name: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+      mu: {$ref: "#/$defs/friction"}
+      a: {type: number, description: "constant pivot acceleration [m/s^2]"}
+      q0: {$ref: "#/$defs/angle"}
+      p0: {$ref: "#/$defs/velocity"}
+      t1: {$ref: "#/$defs/positive", description: "end time [s]"}
+
+properties:
+  pendulum:
+    description: the pendulum shared by every result family (friction mu is set per case)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      l: {$ref: "#/$defs/positive", default: 1.0, description: "rod length [m]"}
+      g: {$ref: "#/$defs/positive", default: 9.81, description: "gravity [m/s^2]"}
+
+  validation:
+    description: integrator validation (DESIGN.md §2-3) -> results/validation/
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      seed:
+        type: integer
+        minimum: 0
+        default: 20240607
+        description: seed of every random draw of the validation family (numpy PCG64)
+
+      orbit:
+        description: every solver against the constant-a closed form on a set of arcs
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          settings:
+            description: accuracy parameter of each solver (rtol = atol for event/reference, h, eps)
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              event: {$ref: "#/$defs/tolerance", default: 1.0e-12}
+              reference: {$ref: "#/$defs/tolerance", default: 1.0e-12}
+              timestep: {$ref: "#/$defs/tolerance", default: 1.0e-5}
+              regularized: {$ref: "#/$defs/tolerance", default: 1.0e-5}
+          regularized_tol:
+            $ref: "#/$defs/tolerance"
+            default: 1.0e-10
+            description: rtol = atol of the stiff integrator inside the regularised solver
+          cases:
+            type: array
+            minItems: 1
+            items: {$ref: "#/$defs/constant_a_case"}
+            default:
+              - {name: stop_and_stick, mu: 0.5, a: 0.0, q0: 1.2, p0: 1.0, t1: 2.0}
+
+      work_precision:
+        description: error against right-hand-side evaluations and wall time, observed orders
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          ladders:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              event: {$ref: "#/$defs/ladder", default: [1.0e-4, 1.0e-6, 1.0e-8, 1.0e-10, 1.0e-12]}
+              reference: {$ref: "#/$defs/ladder", default: [1.0e-4, 1.0e-6, 1.0e-8, 1.0e-10, 1.0e-12]}
+              timestep: {$ref: "#/$defs/ladder", default: [1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5]}
+              regularized: {$ref: "#/$defs/ladder", default: [1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5]}
+          regularized_tol: {$ref: "#/$defs/tolerance", default: 1.0e-10}
+          reference_tol:
+            $ref: "#/$defs/tolerance"
+            default: 1.0e-13
+            description: rtol = atol of the tight run the forced case is measured against
+          fit_floor:
+            $ref: "#/$defs/positive"
+            default: 1.0e-11
+            description: errors below this floor (round-off, reference accuracy) are left out of the order fits
+          fit_max_tol:
+            $ref: "#/$defs/tolerance"
+            default: 1.0e-6
+            description: >
+              adaptive solvers: only runs at tol <= fit_max_tol enter the order fit (at looser tolerances
+              the cost is dominated by fixed per-arc and per-event work, not by the order)
+          timing_repeats:
+            type: integer
+            minimum: 1
+            default: 3
+            description: each run is timed this many times; the minimum goes to the *_timing.csv table
+          constant:
+            description: case (a), measured against the constant-a closed form
+            $ref: "#/$defs/constant_a_case"
+            default: {name: constant, mu: 0.2, a: 0.0, q0: 1.0, p0: 1.5, t1: 1.0}
+          forced:
+            description: case (b), harmonic forcing with stick-slip, measured against a tight run
+            type: object
+            additionalProperties: false
+            required: [mu, forcing, q0, p0, t1]
+            default:
+              mu: 1.0
+              forcing: {family: harmonic, amplitude: 9.0, omega: 8.0}
+              q0: 1.686
+              p0: 0.0
+              t1: 4.0
+            properties:
+              mu: {$ref: "#/$defs/friction"}
+              forcing: {$ref: "#/$defs/forcing"}
+              q0: {$ref: "#/$defs/angle"}
+              p0: {$ref: "#/$defs/velocity"}
+              t1: {$ref: "#/$defs/positive"}
+
+      energy:
+        description: energy conservation for mu = 0 and dissipation for mu > 0 under constant a
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          conservative:
+            type: object
+            additionalProperties: false
+            default: {a: 1.0, q0: 1.0, p0: 0.0, t1: 10.0}
+            required: [a, q0, p0, t1]
+            properties:
+              a: {type: number}
+              q0: {type: number}
+              p0: {type: number}
+              t1: {$ref: "#/$defs/positive"}
+          dissipative:
+            type: object
+            additionalProperties: false
+            default: {mu: 0.2, a: 1.0, q0: 1.0, p0: 3.0, t1: 10.0}
+            required: [mu, a, q0, p0, t1]
+            properties:
+              mu: {type: number, exclusiveMinimum: 0}
+              a: {type: number}
+              q0: {type: number}
+              p0: {type: number}
+              t1: {$ref: "#/$defs/positive"}
+          ladders:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              event: {$ref: "#/$defs/ladder", default: [1.0e-6, 1.0e-9, 1.0e-12]}
+              reference: {$ref: "#/$defs/ladder", default: [1.0e-6, 1.0e-9, 1.0e-12]}
+              timestep: {$ref: "#/$defs/ladder", default: [1.0e-3, 1.0e-4]}
+              regularized: {$ref: "#/$defs/ladder", default: [1.0e-3, 1.0e-4]}
+          regularized_tol: {$ref: "#/$defs/tolerance", default: 1.0e-10}
+
+      apriori:
+        description: the paper's a-priori bound p^2 > p*^2 => dp/dt points back toward 0
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          n_samples: {type: integer, minimum: 1, default: 100000}
+          n_plot:
+            type: integer
+            minimum: 1
+            default: 2000
+            description: samples per case kept in the table the scatter figure is drawn from
+          p_factor:
+            type: number
+            exclusiveMinimum: 1
+            default: 3.0
+            description: "|p| is drawn uniformly in (p*, p_factor p*]"
+          cases:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              additionalProperties: false
+              required: [name, mu, forcing]
+              properties:
+                name: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+                mu: {type: number, exclusiveMinimum: 0}
+                forcing: {$ref: "#/$defs/forcing"}
+            default:
+              - {name: harmonic, mu: 0.5, forcing: {family: harmonic, amplitude: 3.0, omega: 2.0}}
