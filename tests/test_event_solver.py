@@ -285,3 +285,19 @@ def test_batch_bad_input():
         simulate_batch(pend, f, [], 0.0, 0.0, 1.0)
     with pytest.raises(ValueError, match="p0s"):
         simulate_batch(pend, f, [1.0, 1.1], [0.0, float("inf")], 0.0, 1.0)
+
+
+def test_release_in_a_dip_shorter_than_the_stick_scan():
+    # PITFALL: A = mu g (1 + 1e-6) at q = pi/2: the margin mu g - |a(t)| is negative only for
+    # ~3.5e-4 s around each peak of a, far shorter than the stick scan's sample spacing
+    # (2 pi / w / 256 = 6.1e-3 s). The minimum test between samples finds the release at the
+    # closed-form time A sin(w t + phase) = mu g; without it the pendulum stays stuck. The margin's
+    # slope there is ~0.03 m/s^3 and bisection stops at ~1e-16 s, so 1e-10 s is ample.
+    mu, w, ph = 0.5, 4.0, 0.3
+    A = mu * G * (1.0 + 1e-6)
+    pend, f = Pendulum(1.0, G, mu), Forcing.harmonic(A, w, phase=ph)
+    tr = simulate(pend, f, math.pi / 2, 0.0, 0.0, 1.0)
+    assert tr.events[0].kind == "release"
+    assert abs(tr.events[0].t - (math.asin(mu * G / A) - ph) / w) < 1e-10
+    off = simulate(pend, f, math.pi / 2, 0.0, 0.0, 1.0, _guards=K.G_ALL & ~K.G_DIP)
+    assert off.events == [] and off.mode_end == "stick"

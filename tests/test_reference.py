@@ -114,7 +114,7 @@ def test_normal_flip_matches_closed_form():
 def test_lying_flat_sticks_iff_mu_a_at_least_g(q0, side):
     # mu |a| >= g: (q0, 0) on the horizontal is held by friction for ever.
     tr = run(Pendulum(mu=1.0), Forcing.constant(10.0), q0, 0.0, t1=5.0)
-    assert tr.status == "survived" and [e.kind for e in tr.events] == ["stick"]
+    assert tr.status == "survived" and tr.events == []  # a start at rest logs no event
     assert np.all(tr.q == q0) and np.all(tr.p == 0.0) and np.all(tr.mode == 0)
     # mu |a| < g: it falls off at once (slip into sign(F), pointing outward on the horizontal)
     tr = run(Pendulum(mu=1.0), Forcing.constant(5.0), q0, 0.0, t1=5.0)
@@ -137,7 +137,7 @@ def test_harmonic_stick_slip_events_and_release_instants():
     tr = run(pend, forcing, math.pi / 2, 0.0, t1=10.0)
     assert tr.status == "survived"
     assert tr.count("stick") >= 10
-    assert tr.events[0].kind == "stick" and tr.events[0].t == 0.0
+    assert tr.events[0].kind == "release" and tr.mode[0] == 0  # starts stuck: no event at t0
     for e, nxt in stick_intervals(tr):
         assert nxt is None or nxt.kind == "release"
         t_end = tr.t_end if nxt is None else nxt.t
@@ -147,7 +147,7 @@ def test_harmonic_stick_slip_events_and_release_instants():
         assert model.stick_margin(pend, e.q, forcing(e.t)) >= -1e-9
     releases = [e for e in tr.events if e.kind == "release"]
     for i, e in enumerate(tr.events):
-        if e.kind == "release":
+        if e.kind == "release" and i > 0:
             assert tr.events[i - 1].kind == "stick"
     for r in releases:
         h = float(model.stick_margin(pend, r.q, forcing(r.t)))
@@ -164,7 +164,7 @@ def test_tangent_margin_is_not_a_release():
     # A = mu g at q = pi/2: h = mu g - |a| touches 0 at every peak of |a| and never goes below -eta.
     mu = 0.5
     tr = run(Pendulum(mu=mu), Forcing.harmonic(mu * G, 4.0), math.pi / 2, 0.0, t1=20.0)
-    assert [e.kind for e in tr.events] == ["stick"] and tr.status == "survived" and tr.t_end == 20.0
+    assert tr.events == [] and tr.status == "survived" and tr.t_end == 20.0
 
 
 def test_release_in_a_dip_between_scan_points():
@@ -176,10 +176,10 @@ def test_release_in_a_dip_between_scan_points():
     mu, w, ph = 0.5, 4.0, 0.3
     A = mu * G * (1.0 + 1e-6)
     tr = run(Pendulum(mu=mu), Forcing.harmonic(A, w, phase=ph), math.pi / 2, 0.0, t1=1.0)
-    assert [e.kind for e in tr.events[:2]] == ["stick", "release"]
+    assert tr.events[0].kind == "release"
     eta = tr.stats["eta"]
     t_r = (math.asin((mu * G + eta * L) / A) - ph) / w
-    assert abs(tr.events[1].t - t_r) < 1e-10
+    assert abs(tr.events[0].t - t_r) < 1e-10
 
 
 def test_energy_nonincreasing_with_friction():

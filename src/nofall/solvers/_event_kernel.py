@@ -46,7 +46,7 @@ P71, P72, P73 = T.P7[1], T.P7[2], T.P7[3]
 SAFETY, FAC_MIN, FAC_MAX = 0.9, 0.2, 10.0
 N_SAMPLES = 8  # dense-output samples per step for the sign and minimum tests of s p
 BISECT_ITERS = 60  # bisection on [0, 1] in theta: 2^-60 < machine epsilon
-STICK_SAMPLES_PER_PERIOD = 256.0
+STICK_SAMPLES_PER_PERIOD = 64.0  # minima between samples are found from dm/dt sign changes
 
 # Pitfall guards (DESIGN.md §3), all on by default. Tests switch one off at a time to show that each
 # is load-bearing: the same run then fails, loops into the event cap, or loses accuracy.
@@ -54,7 +54,8 @@ G_TOUCH = 1  # look for interior minima of s p on the dense output (p touching 0
 G_FRESH = 2  # an arc starting on p = 0: skip the root at its start, shrink the first step if needed
 G_TANGENCY = 4  # release from stick only when the margin drops below -eta (round-off band)
 G_NORMAL = 8  # N = 0 as an event (flip sigma); off: sigma is frozen for the whole arc
-G_ALL = 15
+G_DIP = 16  # in a stick, look for minima of the margin between samples (short release windows)
+G_ALL = 31
 
 
 @njit(cache=True, inline="always")
@@ -83,6 +84,37 @@ def stick_margin(t, q, g, mu, off, amp, om, ph):
     sq = math.sin(q)
     cq = math.cos(q)
     return mu * abs(a * cq + g * sq) - abs(a * sq - g * cq)
+
+
+@njit(cache=True, inline="always")
+def stick_margin_rate(t, q, g, mu, off, amp, om, ph):
+    """dm/dt at frozen q (one-sided where N0 or lF vanish) [m/s^3]."""
+    a = accel(t, off, amp, om, ph)
+    ad = 0.0
+    for k in range(amp.shape[0]):
+        ad += amp[k] * om[k] * math.cos(om[k] * t + ph[k])
+    sq = math.sin(q)
+    cq = math.cos(q)
+    n0 = a * cq + g * sq
+    fl = a * sq - g * cq
+    sn = 1.0 if n0 > 0.0 else (-1.0 if n0 < 0.0 else 0.0)
+    sf = 1.0 if fl > 0.0 else (-1.0 if fl < 0.0 else 0.0)
+    return (mu * sn * cq - sf * sq) * ad
+
+
+@njit(cache=True)
+def release_time(tc, tn, q, g, mu, off, amp, om, ph):
+    """Bisect [tc, tn] (m(tn) < 0) for the first time the stick margin is negative."""
+    lo, hi = tc, tn
+    for _ in range(BISECT_ITERS):
+        mid = 0.5 * (lo + hi)
+        if mid <= lo or mid >= hi:
+            break
+        if stick_margin(mid, q, g, mu, off, amp, om, ph) < 0.0:
+            hi = mid
+        else:
+            lo = mid
+    return hi
 
 
 @njit(cache=True, inline="always")
@@ -247,9 +279,11 @@ def integrate(
             dt_s = 2.0 * pi / (omega_max * STICK_SAMPLES_PER_PERIOD)
             released = False
             tc = t
+            mc = stick_margin(tc, q, g, mu, off, amp, om, ph)
+            dc = stick_margin_rate(tc, q, g, mu, off, amp, om, ph)
             while tc < t1:
-                mc = stick_margin(tc, q, g, mu, off, amp, om, ph)
-                # Rigorous skip: m cannot reach 0 within mc/lm; otherwise sample on dt_s.
+                # Rigorous skip: m cannot fall below 0 within mc/lm. Otherwise sample on dt_s and
+                # look inside each sample interval for a minimum (a sign change of dm/dt from - to +).
                 dt = max(mc / lm, dt_s) if mc > 0.0 else dt_s
                 tn = min(tc + dt, t1)
                 mn = stick_margin(tn, q, g, mu, off, amp, om, ph)
@@ -257,19 +291,27 @@ def integrate(
                 # would give stick/release cycles that move nothing; only m < -eta releases, and
                 # (at a start or a stop) m >= -eta sticks, so the two tests agree.
                 if mn < -eta:
+                    t = release_time(tc, tn, q, g, mu, off, amp, om, ph)
+                    released = True
+                    break
+                dn = stick_margin_rate(tn, q, g, mu, off, amp, om, ph)
+                if (guards & G_DIP) and dt <= dt_s and dc < 0.0 and dn > 0.0:
+                    # PITFALL: a release in a dip of m shorter than the sample spacing.
                     lo, hi = tc, tn
                     for _ in range(BISECT_ITERS):
                         mid = 0.5 * (lo + hi)
                         if mid <= lo or mid >= hi:
                             break
-                        if stick_margin(mid, q, g, mu, off, amp, om, ph) < 0.0:
-                            hi = mid
-                        else:
+                        if stick_margin_rate(mid, q, g, mu, off, amp, om, ph) < 0.0:
                             lo = mid
-                    t = hi
-                    released = True
-                    break
-                tc = tn
+                        else:
+                            hi = mid
+                    tm = 0.5 * (lo + hi)
+                    if stick_margin(tm, q, g, mu, off, amp, om, ph) < -eta:
+                        t = release_time(tc, tm, q, g, mu, off, amp, om, ph)
+                        released = True
+                        break
+                tc, mc, dc = tn, mn, dn
             if not released:
                 t = t1
                 break

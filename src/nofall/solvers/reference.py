@@ -364,7 +364,8 @@ def solve(
     def at_rest(q_r: float, t_r: float, prev: int | None) -> int:
         """Mode after arriving at p = 0 (prev: the slip direction that arrived, None at the start)."""
         if float(m.h(q_r, t_r)) >= -eta:
-            run.events.append(Event(float(t_r), "stick", float(q_r), 0.0))
+            if prev is not None:  # a start at rest logs no event (the convention of every solver)
+                run.events.append(Event(float(t_r), "stick", float(q_r), 0.0))
             return STICK
         s_new = _sign(m.F(q_r, t_r))
         if prev is not None and s_new != prev:
