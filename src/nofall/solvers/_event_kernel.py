@@ -87,34 +87,52 @@ def stick_margin(t, q, g, mu, off, amp, om, ph):
 
 
 @njit(cache=True, inline="always")
-def stick_margin_rate(t, q, g, mu, off, amp, om, ph):
-    """dm/dt at frozen q (one-sided where N0 or lF vanish) [m/s^3]."""
-    a = accel(t, off, amp, om, ph)
+def frozen_margin(t, sq, cq, g, mu, off, amp, om, ph):
+    """(m, dm/dt) at a frozen angle with sin q = sq, cos q = cq [m/s^2, m/s^3].
+
+    dm/dt is one-sided where N0 or lF vanish; a stick arc only evaluates trigonometric functions of
+    the forcing phase, since q does not move.
+    """
+    a = off
     ad = 0.0
     for k in range(amp.shape[0]):
-        ad += amp[k] * om[k] * math.cos(om[k] * t + ph[k])
-    sq = math.sin(q)
-    cq = math.cos(q)
+        arg = om[k] * t + ph[k]
+        a += amp[k] * math.sin(arg)
+        ad += amp[k] * om[k] * math.cos(arg)
     n0 = a * cq + g * sq
     fl = a * sq - g * cq
     sn = 1.0 if n0 > 0.0 else (-1.0 if n0 < 0.0 else 0.0)
     sf = 1.0 if fl > 0.0 else (-1.0 if fl < 0.0 else 0.0)
-    return (mu * sn * cq - sf * sq) * ad
+    return mu * abs(n0) - abs(fl), (mu * sn * cq - sf * sq) * ad
 
 
 @njit(cache=True)
-def release_time(tc, tn, q, g, mu, off, amp, om, ph):
-    """Bisect [tc, tn] (m(tn) < 0) for the first time the stick margin is negative."""
-    lo, hi = tc, tn
-    for _ in range(BISECT_ITERS):
-        mid = 0.5 * (lo + hi)
-        if mid <= lo or mid >= hi:
+def release_time(ta, fa, tb, fb, sq, cq, g, mu, off, amp, om, ph):
+    """First t in [ta, tb] with m(t) < 0, given m(ta) = fa >= 0 > fb = m(tb).
+
+    Illinois regula falsi on the bracket; returns a time where m < 0 (so sign(F) is defined there).
+    """
+    if fa < 0.0:
+        return ta
+    side = 0
+    for _ in range(4 * BISECT_ITERS):
+        if tb - ta <= 4.0 * 2.220446049250313e-16 * max(abs(ta), abs(tb), 1.0):
             break
-        if stick_margin(mid, q, g, mu, off, amp, om, ph) < 0.0:
-            hi = mid
+        c = (ta * fb - tb * fa) / (fb - fa)
+        if not (ta < c < tb):
+            c = 0.5 * (ta + tb)
+        fc, _ = frozen_margin(c, sq, cq, g, mu, off, amp, om, ph)
+        if fc >= 0.0:
+            ta, fa = c, fc
+            if side == 1:
+                fb *= 0.5
+            side = 1
         else:
-            lo = mid
-    return hi
+            tb, fb = c, fc
+            if side == -1:
+                fa *= 0.5
+            side = -1
+    return tb
 
 
 @njit(cache=True, inline="always")
@@ -170,22 +188,44 @@ def bisect_dpoly_root(c0, c1, c2, c3, sgn, lo, hi):
     return 0.5 * (lo + hi)
 
 
+@njit(cache=True, inline="always")
+def sig_normal_on_dense(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, sig, l, g, off, amp, om, ph, th):
+    """sigma N at theta on the step's dense output."""
+    qm = poly(q0, h, cq0, cq1, cq2, cq3, th)
+    pm = poly(p0, h, cp0, cp1, cp2, cp3, th)
+    a = accel(t + th * h, off, amp, om, ph)
+    return sig * (a * math.cos(qm) + g * math.sin(qm) - l * pm * pm)
+
+
 @njit(cache=True)
-def bisect_normal_root(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, sig, l, g, off, amp, om, ph):
-    """theta in [0, 1] where sigma N(theta) on the dense output changes sign (positive at 0)."""
-    lo, hi = 0.0, 1.0
-    for _ in range(BISECT_ITERS):
-        mid = 0.5 * (lo + hi)
-        if mid <= lo or mid >= hi:
+def normal_root(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, sig, l, g, off, amp, om, ph, fa, fb):
+    """theta in [0, 1] where sigma N on the dense output reaches 0 (fa = value at 0 > 0 >= fb at 1).
+
+    Illinois regula falsi (a bracketing method, superlinear): each evaluation costs trigonometric
+    functions, so ~10 evaluations instead of bisection's ~50. Returns a theta with sigma N <= 0.
+    """
+    a, b = 0.0, 1.0
+    side = 0
+    for _ in range(4 * BISECT_ITERS):
+        if b - a <= 4.0 * 2.220446049250313e-16:
             break
-        qm = poly(q0, h, cq0, cq1, cq2, cq3, mid)
-        pm = poly(p0, h, cp0, cp1, cp2, cp3, mid)
-        a = accel(t + mid * h, off, amp, om, ph)
-        if sig * (a * math.cos(qm) + g * math.sin(qm) - l * pm * pm) > 0.0:
-            lo = mid
+        c = (a * fb - b * fa) / (fb - fa)
+        if not (a < c < b):
+            c = 0.5 * (a + b)
+        fc = sig_normal_on_dense(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, sig, l, g, off, amp, om, ph, c)
+        if fc > 0.0:
+            a, fa = c, fc
+            if side == 1:
+                fb *= 0.5
+            side = 1
         else:
-            hi = mid
-    return hi
+            b, fb = c, fc
+            if fc == 0.0:
+                break
+            if side == -1:
+                fa *= 0.5
+            side = -1
+    return b
 
 
 @njit(cache=True)
@@ -278,23 +318,23 @@ def integrate(
             lm = (abs(mu) * abs(math.cos(q)) + abs(math.sin(q))) * lip_a  # |dm/dt| <= lm
             dt_s = 2.0 * pi / (omega_max * STICK_SAMPLES_PER_PERIOD)
             released = False
+            sq0 = math.sin(q)
+            cq0_ = math.cos(q)
             tc = t
-            mc = stick_margin(tc, q, g, mu, off, amp, om, ph)
-            dc = stick_margin_rate(tc, q, g, mu, off, amp, om, ph)
+            mc, dc = frozen_margin(tc, sq0, cq0_, g, mu, off, amp, om, ph)
             while tc < t1:
                 # Rigorous skip: m cannot fall below 0 within mc/lm. Otherwise sample on dt_s and
                 # look inside each sample interval for a minimum (a sign change of dm/dt from - to +).
                 dt = max(mc / lm, dt_s) if mc > 0.0 else dt_s
                 tn = min(tc + dt, t1)
-                mn = stick_margin(tn, q, g, mu, off, amp, om, ph)
+                mn, dn = frozen_margin(tn, sq0, cq0_, g, mu, off, amp, om, ph)
                 # PITFALL: tangencies (m touching 0 within round-off, e.g. A = mu g at q = pi/2)
                 # would give stick/release cycles that move nothing; only m < -eta releases, and
                 # (at a start or a stop) m >= -eta sticks, so the two tests agree.
                 if mn < -eta:
-                    t = release_time(tc, tn, q, g, mu, off, amp, om, ph)
+                    t = release_time(tc, mc, tn, mn, sq0, cq0_, g, mu, off, amp, om, ph)
                     released = True
                     break
-                dn = stick_margin_rate(tn, q, g, mu, off, amp, om, ph)
                 if (guards & G_DIP) and dt <= dt_s and dc < 0.0 and dn > 0.0:
                     # PITFALL: a release in a dip of m shorter than the sample spacing.
                     lo, hi = tc, tn
@@ -302,13 +342,15 @@ def integrate(
                         mid = 0.5 * (lo + hi)
                         if mid <= lo or mid >= hi:
                             break
-                        if stick_margin_rate(mid, q, g, mu, off, amp, om, ph) < 0.0:
+                        _, dmid = frozen_margin(mid, sq0, cq0_, g, mu, off, amp, om, ph)
+                        if dmid < 0.0:
                             lo = mid
                         else:
                             hi = mid
                     tm = 0.5 * (lo + hi)
-                    if stick_margin(tm, q, g, mu, off, amp, om, ph) < -eta:
-                        t = release_time(tc, tm, q, g, mu, off, amp, om, ph)
+                    fm, _ = frozen_margin(tm, sq0, cq0_, g, mu, off, amp, om, ph)
+                    if fm < -eta:
+                        t = release_time(tc, mc, tm, fm, sq0, cq0_, g, mu, off, amp, om, ph)
                         released = True
                         break
                 tc, mc, dc = tn, mn, dn
@@ -351,7 +393,8 @@ def integrate(
             if n_steps + n_rej >= max_steps:
                 fail = FAIL_MAX_STEPS
                 break
-            hmin = 1e-14 * max(1.0, abs(t))
+            # Relative to t only: events can lie ~1e-15 s after a start (e.g. p0 = 1e-14 under gravity).
+            hmin = 16.0 * 2.220446049250313e-16 * abs(t) + 1e-300
             h = min(h, max_step, t1 - t)
             last = h == t1 - t  # this step lands on t1 exactly
             if h < hmin:
@@ -406,8 +449,8 @@ def integrate(
             th_n = 2.0
             if (guards & G_NORMAL) and sig * nn7 < 0.0:
                 if sig * nn > 0.0:
-                    th_n = bisect_normal_root(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
-                                              sig, l, g, off, amp, om, ph)
+                    th_n = normal_root(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
+                                       sig, l, g, off, amp, om, ph, sig * nn, sig * nn7)
                 elif redo < 3:
                     # N ~ 0 at the step start (after a flip, or started at N = 0): the branch was
                     # guessed wrong or N only touched 0; retake the step on the other branch.
@@ -491,6 +534,9 @@ def integrate(
             te = t + th_ev * h
             qe = poly(q, h, cq0, cq1, cq2, cq3, th_ev)
             pe = poly(p, h, cp0, cp1, cp2, cp3, th_ev)
+            # q is monotone on a slip arc; keep the interpolant's round-off from moving it backwards
+            # (which could put a stop at q = 0 just outside [0, pi]).
+            qe = max(qe, q) if s > 0.0 else min(qe, q)
             if th_ev == th_x:
                 kind = x_kind
                 qe = 0.0 if kind == EV_EXIT_LEFT else pi
