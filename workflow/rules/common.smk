@@ -1,4 +1,6 @@
 # Helpers shared by all the .smk files: config validation (before any job) and output paths.
+from pathlib import Path
+
 from snakemake.utils import validate
 
 
@@ -11,6 +13,10 @@ RESULTS = "results"
 VALIDATION = f"{RESULTS}/validation"
 LOGS = f"{RESULTS}/logs"
 BENCHMARKS = f"{RESULTS}/benchmarks"
+
+#: The library's modules: an input of every rule, so that a change to the numerics reruns what depends
+#: on it (Snakemake tracks a rule's own script and parameters, not the modules the script imports).
+LIBRARY_SOURCES = sorted(str(p) for p in Path(workflow.basedir, "src", "nofall").rglob("*.py"))
 
 #: The software environment of every rule (relative to the rule files in workflow/rules/).
 NOFALL_ENV = "../envs/nofall.yaml"

@@ -8,6 +8,8 @@ wildcard_constraints:
 
 
 rule validation_orbits:
+    input:
+        lib=LIBRARY_SOURCES,
     output:
         table=report(
             validation_path("orbit_errors.csv"),
@@ -31,6 +33,8 @@ rule validation_orbits:
 
 
 rule validation_work_precision:
+    input:
+        lib=LIBRARY_SOURCES,
     output:
         table=validation_path("work_precision_{wp_case}.csv"),
         meta=validation_path("work_precision_{wp_case}.json"),
@@ -52,6 +56,7 @@ rule validation_work_precision:
 
 rule validation_orders:
     input:
+        lib=LIBRARY_SOURCES,
         tables=expand(rules.validation_work_precision.output.table, wp_case=WP_CASES),
     output:
         table=report(
@@ -75,6 +80,8 @@ rule validation_orders:
 
 
 rule validation_energy:
+    input:
+        lib=LIBRARY_SOURCES,
     output:
         table=report(
             validation_path("energy.csv"),
@@ -98,6 +105,8 @@ rule validation_energy:
 
 
 rule validation_apriori:
+    input:
+        lib=LIBRARY_SOURCES,
     output:
         table=report(
             validation_path("apriori.csv"),
@@ -124,6 +133,7 @@ rule validation_apriori:
 
 rule validation_figure_orbit_errors:
     input:
+        lib=LIBRARY_SOURCES,
         table=rules.validation_orbits.output.table,
     output:
         pdf=report(
@@ -145,6 +155,7 @@ rule validation_figure_orbit_errors:
 
 rule validation_figure_work_precision:
     input:
+        lib=LIBRARY_SOURCES,
         tables=expand(rules.validation_work_precision.output.table, wp_case=WP_CASES),
         timing=expand(rules.validation_work_precision.output.timing, wp_case=WP_CASES),
     output:
@@ -167,6 +178,7 @@ rule validation_figure_work_precision:
 
 rule validation_figure_energy:
     input:
+        lib=LIBRARY_SOURCES,
         table=rules.validation_energy.output.table,
     output:
         pdf=report(
@@ -188,6 +200,7 @@ rule validation_figure_energy:
 
 rule validation_figure_apriori:
     input:
+        lib=LIBRARY_SOURCES,
         table=rules.validation_apriori.output.table,
         samples=rules.validation_apriori.output.samples,
     output:
@@ -210,6 +223,7 @@ rule validation_figure_apriori:
 
 rule validation_numbers:
     input:
+        lib=LIBRARY_SOURCES,
         orbits=rules.validation_orbits.output.table,
         orders=rules.validation_orders.output.table,
         energy=rules.validation_energy.output.table,
