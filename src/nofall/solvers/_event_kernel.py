@@ -228,6 +228,15 @@ def normal_root(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, sig, l, g,
     return b
 
 
+@njit(cache=True, inline="always")
+def put4(a, b, c, d, i, va, vb, vc, vd):
+    """Write one record (a sample t, q, p, mode or an event t, kind, q, p) at index i."""
+    a[i] = va
+    b[i] = vb
+    c[i] = vc
+    d[i] = vd
+
+
 @njit(cache=True)
 def err_norm(eq, ep, q, qn, p, pn, rtol, atol):
     """RMS norm of the error estimate, scaled by atol + rtol max(|y_old|, |y_new|)."""
@@ -303,10 +312,7 @@ def integrate(
     sig = 1.0
     h = -1.0  # no step size yet
     if record:
-        tb[0] = t
-        qb[0] = q
-        pb[0] = p
-        mb[0] = mode
+        put4(tb, qb, pb, mb, 0, t, q, p, mode)
         n_rec = 1
 
     while t < t1:
@@ -363,15 +369,9 @@ def integrate(
                 if n_rec >= cap or n_ev >= ecap:
                     fail = FAIL_BUFFER
                     break
-                tb[n_rec] = t
-                qb[n_rec] = q
-                pb[n_rec] = 0.0
-                mb[n_rec] = 0
+                put4(tb, qb, pb, mb, n_rec, t, q, 0.0, 0)
                 n_rec += 1
-                et[n_ev] = t
-                ek[n_ev] = EV_RELEASE
-                eq_[n_ev] = q
-                ep_[n_ev] = 0.0
+                put4(et, ek, eq_, ep_, n_ev, t, EV_RELEASE, q, 0.0)
             n_ev += 1
             if n_ev >= max_events:
                 fail = FAIL_MAX_EVENTS
@@ -522,10 +522,7 @@ def integrate(
                     if n_rec >= cap:
                         fail = FAIL_BUFFER
                         break
-                    tb[n_rec] = t
-                    qb[n_rec] = q
-                    pb[n_rec] = p
-                    mb[n_rec] = mode
+                    put4(tb, qb, pb, mb, n_rec, t, q, p, mode)
                     n_rec += 1
                 h = h * fac
                 continue
@@ -554,16 +551,10 @@ def integrate(
                 if n_rec >= cap or n_ev >= ecap:
                     fail = FAIL_BUFFER
                     break
-                tb[n_rec] = te
-                qb[n_rec] = qe
-                pb[n_rec] = pe
-                mb[n_rec] = mode
+                put4(tb, qb, pb, mb, n_rec, te, qe, pe, mode)
                 n_rec += 1
                 if kind >= 0:
-                    et[n_ev] = te
-                    ek[n_ev] = kind
-                    eq_[n_ev] = qe
-                    ep_[n_ev] = pe
+                    put4(et, ek, eq_, ep_, n_ev, te, kind, qe, pe)
             if kind >= 0:
                 n_ev += 1
             t = te
@@ -610,10 +601,7 @@ def integrate(
             fail = FAIL_BUFFER
             status = ST_FAILED
         else:
-            tb[n_rec] = t
-            qb[n_rec] = q
-            pb[n_rec] = p
-            mb[n_rec] = mode
+            put4(tb, qb, pb, mb, n_rec, t, q, p, mode)
             n_rec += 1
     return status, t, q, p, mode, n_rec, n_ev, n_stick, n_steps, n_rej, n_rhs, exit_time, fail
 
