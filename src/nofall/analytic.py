@@ -83,17 +83,8 @@ def stick_set(pend: Pendulum, a: float) -> list[tuple[float, float]]:
     mu |a| >= g, its copies shifted by -+pi (reaching q = 0 and q = pi) are clipped, merged, sorted.
     mu = 0 gives one interval of zero width (the frictionless equilibrium); mu < 0 gives [].
     """
-    pend = _check_pend(pend)
     a = _validate.finite("a", a)
-    if pend.mu < 0.0:
-        return []
-    c, w = _branch_centre(pend, a), math.atan(pend.mu)
-    out = []
-    for k in (-1, 0, 1):
-        lo, hi = max(c - w + k * math.pi, 0.0), min(c + w + k * math.pi, math.pi)
-        if lo <= hi:
-            out.append((lo, hi))
-    return _merge(out)
+    return permanent_stick_set(pend, a, a)  # a constant law is the range [a, a]
 
 
 def _check_a_range(a_min: Any, a_max: Any) -> tuple[float, float]:
