@@ -12,6 +12,15 @@ configfile: os.path.join(workflow.basedir, "config", "config.yaml")
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/validation.smk"
+include: "workflow/rules/uniqueness.smk"
+include: "workflow/rules/continuity.smk"
+include: "workflow/rules/wazewski.smk"
+include: "workflow/rules/sweeps.smk"
+include: "workflow/rules/equilibria.smk"
+# Last: they collect what the result families registered in common.smk's registries.
+include: "workflow/rules/paper.smk"
+include: "workflow/rules/notebooks.smk"
+include: "workflow/rules/archive.smk"
 
 
 rule all:

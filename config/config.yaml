@@ -68,3 +68,21 @@ validation:
       - {name: low_friction, mu: 0.05, forcing: {family: harmonic, amplitude: 9.0, omega: 8.0}}
       - {name: random_smooth, mu: 1.0, forcing: {family: random_smooth, amplitude: 12.0, max_omega: 10.0, n_modes: 8, seed: 3}}
       - {name: constant, mu: 0.3, forcing: {family: constant, a: -20.0}}
+
+# >>> uniqueness (workflow/schemas/uniqueness.schema.yaml)
+# <<< uniqueness
+
+# >>> continuity (workflow/schemas/continuity.schema.yaml)
+# <<< continuity
+
+# >>> wazewski (workflow/schemas/wazewski.schema.yaml)
+# <<< wazewski
+
+# >>> sweeps (workflow/schemas/sweeps.schema.yaml)
+# <<< sweeps
+
+# >>> equilibria (workflow/schemas/equilibria.schema.yaml)
+# <<< equilibria
+
+# >>> paper (workflow/schemas/paper.schema.yaml)
+# <<< paper

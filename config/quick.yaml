@@ -28,3 +28,21 @@ validation:
   apriori:
     n_samples: 20000
     n_plot: 500
+
+# >>> uniqueness (workflow/schemas/uniqueness.schema.yaml)
+# <<< uniqueness
+
+# >>> continuity (workflow/schemas/continuity.schema.yaml)
+# <<< continuity
+
+# >>> wazewski (workflow/schemas/wazewski.schema.yaml)
+# <<< wazewski
+
+# >>> sweeps (workflow/schemas/sweeps.schema.yaml)
+# <<< sweeps
+
+# >>> equilibria (workflow/schemas/equilibria.schema.yaml)
+# <<< equilibria
+
+# >>> paper (workflow/schemas/paper.schema.yaml)
+# <<< paper

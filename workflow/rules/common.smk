@@ -59,6 +59,18 @@ def validation_targets():
     return figures + tables + [validation_path("numbers.json")]
 
 
+# -- registries filled by the family .smk files (read by paper.smk, notebooks.smk, archive.smk) -----
+#: family -> function returning every output of that family (the default target is their union).
+TARGETS = {"validation": validation_targets}
+#: family -> path of its headline numbers, {"numbers": {key: value}, "metadata": {...}}; keys match
+#: [a-z][a-z0-9_]*; the paper turns family/key into a TeX macro (see workflow/rules/paper.smk).
+NUMBERS = {"validation": validation_path("numbers.json")}
+#: family -> the figure PDFs its paper section includes (the end-to-end test checks each is referenced).
+PAPER_FIGURES = {"validation": [figure_path(f, "pdf") for f in VALIDATION_FIGURES]}
+#: family -> {papermill parameter name: input path} of notebooks/<family>.ipynb.
+NOTEBOOK_INPUTS = {}
+
+
 def all_targets():
-    """The default target: every result family included by the Snakefile."""
-    return validation_targets()
+    """The default target: every output of every family registered in TARGETS."""
+    return [path for family in TARGETS for path in TARGETS[family]()]

@@ -250,3 +250,37 @@ properties:
                 forcing: {$ref: "#/$defs/forcing"}
             default:
               - {name: harmonic, mu: 0.5, forcing: {family: harmonic, amplitude: 3.0, omega: 2.0}}
+
+  # Each result family validates its own section against workflow/schemas/<family>.schema.yaml (in
+  # its .smk file, before any job); here the section only has to be a mapping. The shared $defs above
+  # are reachable from those files as "config.schema.yaml#/$defs/...".
+
+  uniqueness:
+    description: "right-uniqueness checks -> results/uniqueness/ (schema: workflow/schemas/uniqueness.schema.yaml)"
+    type: object
+    default: {}
+
+  continuity:
+    description: "continuous dependence on initial data -> results/continuity/ (schema: workflow/schemas/continuity.schema.yaml)"
+    type: object
+    default: {}
+
+  wazewski:
+    description: "Ważewski shooting, single cases and survivor families -> results/wazewski/ (schema: workflow/schemas/wazewski.schema.yaml)"
+    type: object
+    default: {}
+
+  sweeps:
+    description: "parameter sweeps of the shooting over (mu, A/g) -> results/sweeps/ (schema: workflow/schemas/sweeps.schema.yaml)"
+    type: object
+    default: {}
+
+  equilibria:
+    description: "equilibria near pi/2 -> results/equilibria/ (schema: workflow/schemas/equilibria.schema.yaml)"
+    type: object
+    default: {}
+
+  paper:
+    description: "the paper, notebooks and archive -> results/paper/, results/notebooks/, results/archive/ (schema: workflow/schemas/paper.schema.yaml)"
+    type: object
+    default: {}

@@ -1,0 +1,1 @@
+# "archive": placeholder until issue 6 lands.

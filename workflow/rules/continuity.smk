@@ -1,0 +1,1 @@
+# Result family "continuity": placeholder until its issue lands (registers nothing yet).

@@ -1,0 +1,1 @@
+# Result family "equilibria": placeholder until its issue lands (registers nothing yet).

@@ -1,0 +1,1 @@
+# "notebooks": placeholder until issue 6 lands.

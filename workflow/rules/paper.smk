@@ -1,0 +1,1 @@
+# "paper": placeholder until issue 6 lands.

@@ -1,0 +1,1 @@
+# Result family "sweeps": placeholder until its issue lands (registers nothing yet).

@@ -1,0 +1,1 @@
+# Result family "uniqueness": placeholder until its issue lands (registers nothing yet).

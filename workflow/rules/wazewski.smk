@@ -1,0 +1,1 @@
+# Result family "wazewski": placeholder until its issue lands (registers nothing yet).
