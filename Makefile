@@ -1,5 +1,5 @@
 # The two commands of this project (see README.md):
-#   make        set up (idempotent), then regenerate every result with `snakemake -j2`
+#   make        set up (idempotent), then regenerate every result with `snakemake -j2`, and the report
 #   make test   the same set-up, then the test suite
 PYTHON ?= python3
 VENV   := .venv
@@ -13,8 +13,15 @@ DEB_PACKAGES := texlive-latex-base texlive-latex-recommended texlive-fonts-recom
 .PHONY: all setup debs test test-fast lint bench clean
 all: setup
 	$(BIN)/snakemake -j$(CORES) --configfile $(CONFIG)
+	$(BIN)/snakemake --configfile $(CONFIG) --report results/report.html
 
-setup: $(STAMP) debs
+# The Jupyter kernel the notebooks run on (papermill -k nofall), registered inside the venv.
+KERNEL := $(VENV)/share/jupyter/kernels/nofall/kernel.json
+
+setup: $(STAMP) $(KERNEL) debs
+
+$(KERNEL): $(STAMP)
+	$(BIN)/python -m ipykernel install --sys-prefix --name nofall --display-name "nofall (venv)"
 
 $(STAMP): pyproject.toml
 	@$(PYTHON) -c 'import sys; assert sys.version_info[:2] == (3, 11), "nofall needs Python 3.11, found " + sys.version' \

@@ -70,19 +70,169 @@ validation:
       - {name: constant, mu: 0.3, forcing: {family: constant, a: -20.0}}
 
 # >>> uniqueness (workflow/schemas/uniqueness.schema.yaml)
+uniqueness:
+  seed: 20240611
+  # Inequality (4) sampled on G: pairs on one side of p = 0 and straddling it, max rho per |x - y| bin.
+  rho:
+    domain: {q: [0.0, 3.141592653589793], p: [-4.0, 4.0], t: [0.0, 10.0]}
+    mus: [0.0, 0.1, 0.5, 1.5]
+    forcings:
+      - {name: constant, forcing: {family: constant, a: 2.0}}
+      - {name: harmonic, forcing: {family: harmonic, amplitude: 5.0, omega: 3.0}}
+    control_mu: -0.5     # anti-friction: must violate (4)
+    r_min: 1.0e-9
+    r_max: 1.0
+    n_bins: 18
+    n_pairs: 20000       # per bin, kind and parameter set
+    r_fit_max: 1.0e-3
+  transversality: {n_q: 400, n_t: 400}
+  # One solution, many solvers: sup-norm distance to the tightest event run on [0, t1].
+  solvers:
+    ladders:
+      event: [1.0e-4, 1.0e-6, 1.0e-8, 1.0e-10, 1.0e-12]
+      timestep: [1.0e-3, 3.0e-4, 1.0e-4, 3.0e-5, 1.0e-5]
+      regularized: [1.0e-3, 1.0e-4, 1.0e-5]
+    regularized_tol: 1.0e-9
+    dense_step: 5.0e-4
+    fit_floor: 1.0e-10
+    states:
+      - {name: stop_and_stick, mu: 0.5, forcing: {family: constant, a: 0.0}, q0: 1.2, p0: 1.0, t1: 2.0}
+      - {name: reversal, mu: 0.2, forcing: {family: constant, a: 0.0}, q0: 1.0, p0: 1.5, t1: 1.5}
+      - {name: normal_flip, mu: 0.3, forcing: {family: constant, a: 1.0}, q0: 0.4, p0: 4.0, t1: 1.5}
+      - {name: stick_slip, mu: 1.0, forcing: {family: harmonic, amplitude: 9.0, omega: 8.0}, q0: 1.686, p0: 0.0, t1: 3.0}
+      - {name: release_exit, mu: 0.5, forcing: {family: harmonic, amplitude: 6.0, omega: 3.0}, q0: 1.3, p0: 0.0, t1: 3.0}
+      - {name: forced_exit, mu: 0.1, forcing: {family: harmonic, amplitude: 3.0, omega: 2.0}, q0: 1.5, p0: 0.5, t1: 3.0}
+      - {name: falls_left, mu: 0.3, forcing: {family: constant, a: 0.0}, q0: 1.0, p0: -1.0, t1: 2.0}
+      - {name: near_flat, mu: 0.6, forcing: {family: constant, a: -20.0}, q0: 0.05, p0: -0.3, t1: 1.0}
+      - {name: random_stick_slip, mu: 0.8, forcing: {family: random_smooth, amplitude: 12.0, max_omega: 10.0, n_modes: 8, seed: 3}, q0: 1.5, p0: 0.0, t1: 3.0}
+  # Backward non-uniqueness: A = (q_a, p_a) and B = (q_b, p_b), p_b solved for, stick at the same q*.
+  backward: {mu: 0.5, a: 0.0, q_a: 1.2, p_a: 1.0, q_b: 1.9, t1: 2.0}
 # <<< uniqueness
 
 # >>> continuity (workflow/schemas/continuity.schema.yaml)
+continuity:
+  seed: 20240612
+  # eps(delta) = sup |x_delta - x| on the common interval; q0, p0 and t0 moved by delta.
+  eps_delta:
+    deltas: [1.0e-1, 1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6, 1.0e-7, 1.0e-8, 1.0e-9, 1.0e-10]
+    directions: [q0, p0, t0]
+    rtol: 1.0e-12
+    dense_step: 5.0e-4
+    fit_floor: 1.0e-11
+    fit_max_delta: 1.0e-3
+    states:
+      - {name: smooth_slip, mu: 0.1, forcing: {family: constant, a: 0.0}, q0: 0.8, p0: 2.5, t0: 0.0, t1: 0.6}
+      - {name: stick_slip, mu: 1.0, forcing: {family: harmonic, amplitude: 9.0, omega: 8.0}, q0: 1.686, p0: 0.0, t0: 0.0, t1: 4.0}
+      - {name: exit, mu: 0.2, forcing: {family: constant, a: 0.0}, q0: 1.0, p0: 1.5, t0: 0.0, t1: 1.5}
+  # Exit time and side along p = slope (q - pi/2) at t0, with the jumps located by bisection.
+  exit_map:
+    n_grid: 2001
+    jump_tol: 0.05
+    refine_steps: 30
+    rtol: 1.0e-10
+    cases:
+      - {name: survivors, mu: 0.3, forcing: {family: harmonic, amplitude: 3.0, omega: 2.0}, slope: 1.0, t0: 0.0, horizon: 10.0}
+      - {name: strong_forcing, mu: 0.5, forcing: {family: harmonic, amplitude: 12.0, omega: 4.0}, slope: 1.0, t0: 0.0, horizon: 10.0}
+      - {name: steep_curve, mu: 0.2, forcing: {family: harmonic, amplitude: 8.0, omega: 5.0}, slope: 2.0, t0: 0.0, horizon: 10.0}
 # <<< continuity
 
 # >>> wazewski (workflow/schemas/wazewski.schema.yaml)
+# Ważewski shooting along p = slope (q - pi/2) + offset: survivors of named cases and of a family of
+# disjoint parallel lines, bisection to a 1e-12 bracket, refreshed up to the 20 s horizon.
+wazewski:
+  seed: 20240612
+  t0: 0.0
+  horizon: 20.0          # [s]
+  tol: 1.0e-12           # bracket width in s [rad]
+  rtol: 1.0e-12
+  atol: 1.0e-14
+  n_grid: 513            # first scan of s (also the survival-fraction grid)
+  k: 15                  # points per multisection round
+  max_refresh: 20
+  refresh_separation: 1.0e-6
+  map_points: 801
+  cases:
+    # A = 2 < mu g: a whole interval of starts is held by friction (permanent equilibria exist)
+    - {name: held, label: "held: $\\mu=0.5$, $A=2$", mu: 0.5, forcing: {family: harmonic, amplitude: 2.0, omega: 3.0}}
+    # A = 8 > mu g: no equilibrium for all t; one unstable moving survivor
+    - {name: moving, label: "moving: $\\mu=0.5$, $A=8$", mu: 0.5, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}}
+    # no friction: Proposition 1 alone
+    - {name: frictionless, label: "$\\mu=0$, $A=3$", mu: 0.0, forcing: {family: harmonic, amplitude: 3.0, omega: 3.0}}
+  families:
+    - {name: moving_family, mu: 0.5, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}, slope: 1.0, offsets: [-0.6, -0.3, 0.0, 0.3, 0.6]}
+    - {name: held_family, mu: 0.5, forcing: {family: harmonic, amplitude: 2.0, omega: 3.0}, slope: 1.0, offsets: [-0.2, -0.1, 0.0, 0.1, 0.2]}
 # <<< wazewski
 
 # >>> sweeps (workflow/schemas/sweeps.schema.yaml)
+# Ważewski shooting over (mu, A/g): one table per grid (results/sweeps/<name>.csv), one job per mu row.
+# A is the bound of sup|a(t)| (harmonic: the amplitude; others: sum of |A_k|).
+sweeps:
+  seed: 20240607
+  t0: 0.0
+  horizon: 20.0     # [s]: 3 periods at omega = 1, 25 at omega = 8
+  tol: 1.0e-12      # bracket width on the curve [rad]
+  slope: 1.0        # curve p = slope (q - pi/2) [1/s]
+  n_grid: 65        # starts of the exit map per point
+  rtol: 1.0e-10
+  atol: 1.0e-12
+  confirm: true     # reference solver re-runs the bracket ends (or the survivor)
+  grids:
+    - {name: harmonic_w1, forcing: {family: harmonic, omega: 1.0},
+       mu: {min: 0.0, max: 2.0, n: 11}, amp_over_g: {min: 0.0, max: 3.0, n: 16}}
+    - {name: harmonic_w3, forcing: {family: harmonic, omega: 3.0},
+       mu: {min: 0.0, max: 2.0, n: 11}, amp_over_g: {min: 0.0, max: 3.0, n: 16}}
+    - {name: harmonic_w8, forcing: {family: harmonic, omega: 8.0},
+       mu: {min: 0.0, max: 2.0, n: 11}, amp_over_g: {min: 0.0, max: 3.0, n: 16}}
+    - {name: multiharmonic, forcing: {family: multiharmonic, weights: [1.0, 0.5, 0.25], omegas: [1.0, 3.0, 7.0]},
+       mu: {min: 0.0, max: 2.0, n: 11}, amp_over_g: {min: 0.0, max: 3.0, n: 16}}
+    - {name: random_smooth, forcing: {family: random_smooth, max_omega: 10.0, n_modes: 8, seed: 1},
+       mu: {min: 0.0, max: 2.0, n: 11}, amp_over_g: {min: 0.0, max: 3.0, n: 16}}
+  scaling:
+    grid: harmonic_w3
+    tol_points: 8     # points of the tol series (seeded random sample of the grid)
+    tols: [1.0e-3, 1.0e-5, 1.0e-7, 1.0e-9, 1.0e-11, 1.0e-13]
+    n_points: [2, 4, 8, 16, 32]
+    repeats: 2
 # <<< sweeps
 
 # >>> equilibria (workflow/schemas/equilibria.schema.yaml)
+equilibria:
+  seed: 20240611
+  rtol: 1.0e-10
+  atol: 1.0e-12
+  # paper-style case: mu = 0.5, a(t) = 3 sin(4 t) m/s^2, so |a| <= 3 < mu g = 4.905: a band of equilibria
+  default:
+    mu: 0.5
+    forcing: {family: harmonic, amplitude: 3.0, omega: 4.0}
+    t0: 0.0
+    t1: 10.0
+    n_grid: 2001        # odd: pi/2 is a grid point; spacing pi/2000 = 1.6e-3 rad
+  stick_sets:
+    mus: [0.2, 0.5, 1.0, 2.0]
+    a_max: 30.0         # a in [-30, 30] m/s^2: the flat branches appear at |a| >= g/mu
+    n_a: 601
+  # a(t) = A sin(omega t), A = (A/g) g; 41 x 61 points, each one simulate_batch over 2001 starts
+  sweep:
+    mu: {min: 0.0, max: 2.0, n: 41}
+    amplitude_over_g: {min: 0.0, max: 3.0, n: 61}
+    omega: 4.0
+    phase: 0.0
+    t0: 0.0
+    t1: 10.0
+    n_grid: 2001
+  fan:
+    dq: 0.01
+    n_q: 40
+    p0s: [-1.0, -0.3, 0.0, 0.3, 1.0]
+  trajectories:
+    inside: [0.1, 0.5, 0.9]
+    outside: [-0.4, -0.05, 0.1]
+    survivors: 4
 # <<< equilibria
 
 # >>> paper (workflow/schemas/paper.schema.yaml)
+paper:
+  repository_url: https://github.com/nofall-project/nofall   # \figsource links: <url>/blob/<commit>/<script>
+  kernel: nofall          # Jupyter kernel spec of the notebooks (installed into the venv by `make`)
+  notebook_timeout: 600   # longest notebook cell [s]
 # <<< paper

@@ -30,19 +30,67 @@ validation:
     n_plot: 500
 
 # >>> uniqueness (workflow/schemas/uniqueness.schema.yaml)
+uniqueness:
+  rho:
+    n_bins: 9
+    n_pairs: 2000
+  transversality: {n_q: 100, n_t: 100}
+  solvers:
+    ladders:
+      event: [1.0e-4, 1.0e-8, 1.0e-12]
+      timestep: [1.0e-3, 1.0e-4]
+      regularized: [1.0e-3, 1.0e-4]
 # <<< uniqueness
 
 # >>> continuity (workflow/schemas/continuity.schema.yaml)
+continuity:
+  eps_delta:
+    deltas: [1.0e-1, 1.0e-3, 1.0e-5, 1.0e-7, 1.0e-9]
+  exit_map:
+    n_grid: 201
+    refine_steps: 20
 # <<< continuity
 
 # >>> wazewski (workflow/schemas/wazewski.schema.yaml)
+# CI size: 10 s horizon, coarser scans, three-curve families (lists replace config.yaml's lists).
+wazewski:
+  horizon: 10.0
+  n_grid: 129
+  map_points: 201
+  families:
+    - {name: moving_family, mu: 0.5, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}, slope: 1.0, offsets: [-0.3, 0.0, 0.3]}
+    - {name: held_family, mu: 0.5, forcing: {family: harmonic, amplitude: 2.0, omega: 3.0}, slope: 1.0, offsets: [-0.1, 0.0, 0.1]}
 # <<< wazewski
 
 # >>> sweeps (workflow/schemas/sweeps.schema.yaml)
+# CI size: two sweeps of 3 x 4 points over 10 s (a list replaces config.yaml's list).
+sweeps:
+  horizon: 10.0
+  grids:
+    - {name: harmonic_w1, forcing: {family: harmonic, omega: 1.0},
+       mu: {min: 0.0, max: 2.0, n: 3}, amp_over_g: {min: 0.0, max: 3.0, n: 4}}
+    - {name: random_smooth, forcing: {family: random_smooth, max_omega: 10.0, n_modes: 8, seed: 1},
+       mu: {min: 0.0, max: 2.0, n: 3}, amp_over_g: {min: 0.0, max: 3.0, n: 4}}
+  scaling:
+    grid: harmonic_w1
+    tol_points: 2
+    tols: [1.0e-4, 1.0e-12]
+    n_points: [1, 2]
+    repeats: 1
 # <<< sweeps
 
 # >>> equilibria (workflow/schemas/equilibria.schema.yaml)
+equilibria:
+  default: {n_grid: 401}
+  stick_sets: {n_a: 201}
+  sweep:
+    mu: {min: 0.0, max: 2.0, n: 11}
+    amplitude_over_g: {min: 0.0, max: 3.0, n: 13}
+    t1: 4.0
+    n_grid: 401
+  fan: {n_q: 12}
 # <<< equilibria
 
 # >>> paper (workflow/schemas/paper.schema.yaml)
+# (the paper, notebooks and archive are the same for the quick run: nothing to shrink)
 # <<< paper

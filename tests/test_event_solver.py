@@ -301,3 +301,31 @@ def test_release_in_a_dip_shorter_than_the_stick_scan():
     assert abs(tr.events[0].t - (math.asin(mu * G / A) - ph) / w) < 1e-10
     off = simulate(pend, f, math.pi / 2, 0.0, 0.0, 1.0, _guards=K.G_ALL & ~K.G_DIP)
     assert off.events == [] and off.mode_end == "stick"
+
+
+def test_two_normal_flips_inside_one_step_around_a_stop():
+    # PITFALL (found by test_splitting_the_interval_changes_nothing): from q = 0 with p0 = 0.125 and
+    # a = 0, N = g sin q - l p^2 turns > 0 on the way up (t ~ 2.69e-3 s) and < 0 again on the way down
+    # (t ~ 1.005e-2 s). The near-parabolic motion lets one DOPRI5 step span both roots and the stop
+    # between them, so sigma N has the same sign at both step ends; the flip after the stop also starts
+    # the next step at N = 0 with sigma N < 0 at its end. Either way the friction branch used to be
+    # wrong up to the stop: the exit time was 5.9e-7 s and the exit p 2.1e-6 rad/s off.
+    # Tolerance: at rtol = 1e-10 DOPRI5's global error over these ~0.013 s is ~1e-11 (measured
+    # 1.5e-11 in p, 9e-12 s in the exit time), so 1e-9 is a 100x margin and 1e-3 of the bug's error.
+    pend, a, q0, p0 = Pendulum(0.5, G, 0.25), 0.0, 0.0, 0.125
+    kw = dict(rtol=1e-10, atol=1e-12)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # quad's round-off notice near stops is harmless here
+        ex = constant_a_solution(pend, a, q0, p0, 0.0, 4.0)
+    assert [e.kind for e in ex.events] == ["normal_flip", "cross", "normal_flip", "exit_left"]
+    whole = simulate(pend, Forcing.constant(a), q0, p0, 0.0, 4.0, **kw)
+    assert [e.kind for e in whole.events] == [e.kind for e in ex.events]
+    for e_num, e_ex in zip(whole.events, ex.events):
+        assert abs(e_num.t - e_ex.t) <= 1e-9 and abs(e_num.q - e_ex.q) <= 1e-9 and abs(e_num.p - e_ex.p) <= 1e-9
+    assert whole.status == ex.status == "exit_left"
+    assert abs(whole.t_end - ex.t_end) <= 1e-9 and abs(whole.p_end - ex.p_end) <= 1e-9
+    # ... and the split run of the property test (restart just after the stop, at small p < 0) agrees.
+    tm = 0.5 * whole.t_end
+    first = simulate(pend, Forcing.constant(a), q0, p0, 0.0, tm, **kw)
+    second = simulate(pend, Forcing.constant(a), first.q_end, first.p_end, tm, 4.0, **kw)
+    assert abs(second.t_end - ex.t_end) <= 1e-9 and abs(second.p_end - ex.p_end) <= 1e-9

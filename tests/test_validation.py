@@ -181,3 +181,8 @@ def test_headline_numbers_from_tables(tmp_path):
     assert out["order_constant_timestep"] == 1.0
     assert out["apriori_fraction"] == 1.0
     assert out["energy_conservation_reference"] == 1e-5
+    assert out["failed_runs"] == 0
+    # a failed run stays in the table, with its reason, and is counted
+    assert orbit[0]["reason"] == ""
+    capped = [dict(orbit[0], status="failed", reason="step cap max_steps=3 reached")]
+    assert v.headline_numbers(capped, [], [], [])["failed_runs"] == 1

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-import filecmp
 import json
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+
+from conftest import copy_run, needs_outputs, snakemake_cmd
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -64,7 +65,9 @@ def test_quick_config_is_valid_and_plans_every_validation_output(tmp_path):
 
 
 def _summary(workdir: Path) -> list[dict[str, str]]:
-    r = snakemake("--summary", "--directory", str(workdir), "--configfile", str(QUICK))
+    # the same targets as the shared run (NOFALL_TEST_TARGETS), so a restricted run lists only its outputs
+    r = subprocess.run(snakemake_cmd(workdir, "--summary"), cwd=workdir, capture_output=True, text=True,
+                       timeout=600)
     assert r.returncode == 0, r.stderr
     lines = [ln.split("\t") for ln in r.stdout.splitlines() if ln.strip()]
     header = lines[0]
@@ -72,13 +75,13 @@ def _summary(workdir: Path) -> list[dict[str, str]]:
 
 
 @pytest.mark.slow
-def test_quick_dag_end_to_end_and_deterministic(tmp_path):
-    a, b = tmp_path / "a", tmp_path / "b"
-    a.mkdir()
-    b.mkdir()
-    r = snakemake("-j2", "--directory", str(a), "--configfile", str(QUICK), timeout=900)
-    assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
-    rows = _summary(a)
+def test_quick_dag_end_to_end(quick_run, tmp_path):
+    # The shared -j2 run (conftest.quick_run); that a -j1 run gives byte-identical tables is
+    # test_determinism's job, for every file under results/.
+    a = quick_run
+    needs_outputs(a, "results/validation/numbers.json", "results/validation/figures/apriori.pdf")
+    # --summary writes Snakemake's own log and lock directories: ask a copy, not the shared run
+    rows = _summary(copy_run(a, tmp_path / "run"))
     assert rows, "the summary lists no outputs"
     for row in rows:
         assert (a / row["output_file"]).is_file(), row["output_file"]
@@ -97,15 +100,6 @@ def test_quick_dag_end_to_end_and_deterministic(tmp_path):
     assert 4.0 <= numbers["order_constant_event"] <= 7.0
     meta = json.loads((a / "results" / "validation" / "orbit_errors.json").read_text())
     assert {"config_hash", "nofall_version", "seed"} <= set(meta)
-
-    # The result tables are byte-identical in a fresh run with one core; only *_timing.csv (wall
-    # clock) may differ. Tables only: the figures are not needed for that.
-    # (the target goes first: --configfile takes every following word as a file)
-    r = snakemake("results/validation/numbers.json", "-j1", "--directory", str(b), "--configfile", str(QUICK),
-                  timeout=900)
-    assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
-    va, vb = a / "results" / "validation", b / "results" / "validation"
-    tables = sorted(p.name for p in vb.glob("*.csv") if not p.name.endswith("_timing.csv"))
+    va = a / "results" / "validation"
+    tables = sorted(p.name for p in va.glob("*.csv") if not p.name.endswith("_timing.csv"))
     assert "orbit_errors.csv" in tables and "orders.csv" in tables
-    for name in tables + ["numbers.json"]:
-        assert filecmp.cmp(va / name, vb / name, shallow=False), f"{name} differs between -j2 and -j1 runs"

@@ -1,9 +1,12 @@
-"""The ``nofall`` command line: ``nofall simulate ...`` (later: ``shoot``, ``equilibria``, ``verify``).
+"""The ``nofall`` command line: ``nofall simulate ...``, ``nofall verify ...`` (later: ``shoot``, ``equilibria``).
 
 Conventions as in the library: SI units, q [rad] from the horizontal (q = 0 and q = pi horizontal,
 pi/2 upright), p = dq/dt [rad/s], t [s], pivot acceleration a(t) [m/s^2].
 
-Exit codes: 0 on success (whatever the pendulum did: surviving and falling are both results), 1 if the
+``verify`` exits 0 when a fresh run matches an archive, 1 on any mismatch, 2 on bad input (a missing or
+malformed archive, a missing results directory, a bad --rtol).
+
+``simulate`` exit codes: 0 on success (whatever the pendulum did: surviving and falling are both results), 1 if the
 solver reported status "failed" (outputs are still written, for inspection), 2 on bad input. Bad input
 prints ``nofall: error: <message naming the parameter>`` to stderr and writes no file: every argument
 is checked before anything is computed or written.
@@ -218,6 +221,57 @@ def _simulate(args: argparse.Namespace, argv: Sequence[str]) -> int:
     return 1 if traj.status == "failed" else 0
 
 
+# -- verify --------------------------------------------------------------------------------------
+
+_VERIFY_EPILOG = """\
+checks:
+  tables (.csv)      cell by cell: numbers within --rtol (relative), text exactly
+  .json files        value by value, the same way
+  other files        SHA-256 identical to MANIFEST.sha256 (figures, TeX, ...)
+  non-deterministic  presence only (timing tables, benchmarks, logs, notebooks, the PDF:
+                     nofall.archive.NONDETERMINISTIC)
+exit status: 0 all match, 1 any difference (a table of every one is printed), 2 bad input
+
+example:
+  nofall verify results/archive/nofall-results-0.1.0.tar.gz --results results --rtol 1e-9
+"""
+
+
+def _add_verify(sub: argparse._SubParsersAction) -> None:
+    pv = sub.add_parser(
+        "verify",
+        help="check a fresh run's results/ against a results archive (checksums, tables within rtol)",
+        description="Compare the files of a results archive (nofall-results-<version>.tar.gz) with a fresh run.",
+        epilog=_VERIFY_EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    pv.add_argument("archive", metavar="ARCHIVE", help="the archive (.tar.gz) written by the workflow's archive rule")
+    pv.add_argument("--results", default="results", metavar="DIR",
+                    help="the fresh run's results directory (default: %(default)s)")
+    pv.add_argument("--rtol", type=float, default=1e-9, metavar="R",
+                    help="relative tolerance for numbers in tables and JSON, >= 0 (default: %(default)s)")
+    pv.add_argument("--max-rows", type=int, default=50, metavar="N",
+                    help="print at most N differences (default: %(default)s)")
+    pv.set_defaults(func=_verify)
+
+
+def _verify(args: argparse.Namespace, argv: Sequence[str]) -> int:
+    from nofall import archive
+
+    if not math.isfinite(args.rtol) or args.rtol < 0:
+        raise UsageError(f"--rtol must be a finite number >= 0, got {args.rtol!r}")
+    if args.max_rows < 1:
+        raise UsageError(f"--max-rows must be >= 1, got {args.max_rows!r}")
+    if not Path(args.results).is_dir():
+        raise UsageError(f"--results: directory not found: {args.results!r}")
+    try:
+        rep = archive.verify(args.archive, args.results, rtol=args.rtol)
+    except (archive.ArchiveError, ValueError) as exc:
+        raise UsageError(str(exc)) from None
+    print(archive.format_report(rep, max_rows=args.max_rows))
+    return 0 if rep.ok else 1
+
+
 # -- entry point ---------------------------------------------------------------------------------
 
 
@@ -234,6 +288,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"%(prog)s {nofall.__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True, parser_class=_Parser)
     _add_simulate(sub)
+    _add_verify(sub)
     return parser
 
 

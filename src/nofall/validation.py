@@ -189,7 +189,7 @@ def orbit_errors(
                 "solver": s.solver,
                 "param_name": s.param_name,
                 "param": s.value,
-                "status": traj.status,
+                "status": traj.status, "reason": traj.message if traj.status == "failed" else "",
                 "n_samples": int(len(traj.t)),
                 "n_rhs": int(traj.stats.get("n_rhs", 0)),
                 "error_q": err_q,
@@ -239,7 +239,7 @@ def work_precision(
             "solver": s.solver,
             "param_name": s.param_name,
             "param": s.value,
-            "status": traj.status,
+            "status": traj.status, "reason": traj.message if traj.status == "failed" else "",
             "n_rhs": int(traj.stats.get("n_rhs", 0)),
             "n_steps": int(traj.stats.get("n_steps", 0)),
             "n_events": len(traj.events),
@@ -339,7 +339,7 @@ def energy_drift(
         drift = float(np.max(np.abs(e - e0)))
         rows.append({
             "check": "conservation", "mu": 0.0, "solver": s.solver, "param_name": s.param_name,
-            "param": s.value, "status": traj.status, "n_samples": int(len(traj.t)),
+            "param": s.value, "status": traj.status, "reason": traj.message if traj.status == "failed" else "", "n_samples": int(len(traj.t)),
             "value": drift, "value_over_param": drift / s.value,
         })
     return rows
@@ -363,7 +363,7 @@ def dissipation(
         rise = float(max(0.0, np.max(np.diff(e)))) if len(e) > 1 else 0.0
         rows.append({
             "check": "dissipation", "mu": mu, "solver": s.solver, "param_name": s.param_name,
-            "param": s.value, "status": traj.status, "n_samples": int(len(traj.t)),
+            "param": s.value, "status": traj.status, "reason": traj.message if traj.status == "failed" else "", "n_samples": int(len(traj.t)),
             "value": rise, "value_over_param": rise / s.value,
         })
     return rows
@@ -437,6 +437,8 @@ def headline_numbers(
                 tight = min(rs, key=lambda r: float(r["param"]))
                 out[f"energy_{check}_{solver}"] = float(tight["value"])
                 out[f"energy_{check}_{solver}_param"] = float(tight["param"])
+    # failed runs stay in the tables with their reason; the paper counts them
+    out["failed_runs"] = sum(1 for r in list(orbit_rows) + list(energy_rows) if r.get("status") == "failed")
     if apriori_rows:
         out["apriori_fraction"] = min(float(r["fraction"]) for r in apriori_rows)
         out["apriori_min_margin"] = min(float(r["min_margin"]) for r in apriori_rows)

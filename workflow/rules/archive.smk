@@ -1,1 +1,40 @@
-# "archive": placeholder until issue 6 lands.
+# The citable archive results/archive/nofall-results-<version>.tar.gz: every declared result, the
+# tables' JSON sidecars, the paper, the executed notebooks, logs and benchmarks, with MANIFEST.sha256
+# and metadata.json (nofall.archive). `nofall verify` checks a later run against it.
+
+ARCHIVE = f"{RESULTS}/archive/{_archive.archive_name(_nofall.__version__)}.tar.gz"
+
+
+#: Everything the archive holds that the DAG declares (sidecars, logs, benchmarks: added by the script).
+ARCHIVE_INPUTS = sorted(set(
+    FAMILY_TARGETS + PAPER_TARGETS + NOTEBOOK_TARGETS
+    + [f"{PAPER}/{n}" for n in ("numbers_table.tex", "families.tex", "buildinfo.tex", "reproducibility.tex",
+                                "toolchain.json", "nofall.log", "nofall_warnings.txt")]
+))
+
+
+rule archive:
+    input:
+        lib=LIBRARY_SOURCES,
+        files=ARCHIVE_INPUTS,
+    output:
+        archive=ARCHIVE,
+    log:
+        log_path("archive"),
+    benchmark:
+        benchmark_path("archive")
+    params:
+        version=_nofall.__version__,
+        config=config,
+        basedir=lambda wc: workflow.basedir,
+        results=lambda wc: RESULTS,
+        logs=lambda wc: LOGS,
+        benchmarks=lambda wc: BENCHMARKS,
+        families=[f for f in TARGETS if f not in ARTIFACT_KEYS],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/archive_build.py"
+
+
+TARGETS["archive"] = lambda: [ARCHIVE]

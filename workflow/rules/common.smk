@@ -9,6 +9,32 @@ from snakemake.utils import validate
 validate(config, "../schemas/config.schema.yaml")
 
 
+def _reject_non_finite(node, key=""):
+    """Raise ValueError naming the dotted key path of the first NaN or infinity in ``node``.
+
+    JSON schema's ``minimum``/``exclusiveMinimum`` compare with NaN as false, so a YAML ``.nan`` passes
+    them; strings such as "nan" or "inf" are caught here too, for sections whose schema is loose.
+    """
+    import math
+
+    if isinstance(node, dict):
+        for k, v in node.items():
+            _reject_non_finite(v, f"{key}.{k}" if key else str(k))
+    elif isinstance(node, (list, tuple)):
+        for i, v in enumerate(node):
+            _reject_non_finite(v, f"{key}[{i}]")
+    elif isinstance(node, float) and not math.isfinite(node):
+        raise ValueError(f"config {key} must be a finite number, got {node!r}")
+    elif isinstance(node, str):
+        text = node.strip().lower().lstrip("+-")
+        if text in ("nan", "inf", "infinity", ".nan", ".inf"):
+            raise ValueError(f"config {key} must be a finite number, got {node!r}")
+
+
+# Before any family validates its section and before the DAG: NaN/inf anywhere is a config error.
+_reject_non_finite(config)
+
+
 RESULTS = "results"
 VALIDATION = f"{RESULTS}/validation"
 LOGS = f"{RESULTS}/logs"

@@ -1,1 +1,165 @@
-# Result family "continuity": placeholder until its issue lands (registers nothing yet).
+# Continuous dependence on initial data (paper §2, Filippov's theorem): eps(delta) curves for states
+# in each regime (smooth slip, stick-slip, exit) and the exit map along p = c (q - pi/2) with its
+# jumps located and classified. Tables, figures and numbers.json under results/continuity/.
+
+import sys
+
+config.setdefault("continuity", {})
+validate(config["continuity"], "../schemas/continuity.schema.yaml")
+
+try:
+    from nofall.checks import continuity as continuity_lib
+except ImportError:  # snakemake run outside the project venv: use the source tree
+    sys.path.insert(0, str(Path(workflow.basedir, "src")))
+    from nofall.checks import continuity as continuity_lib
+
+# Cross-key checks the schema cannot express (min < max, unique names, ...), before any job.
+continuity_lib.check_section(config["continuity"])
+
+CONTINUITY = f"{RESULTS}/continuity"
+CONTINUITY_FIGURES = ('eps_delta', 'exit_map')
+#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
+CONTINUITY_OUTPUTS = [f"{CONTINUITY}/figures/{f}.{ext}" for f in CONTINUITY_FIGURES for ext in ("pdf", "png")] + [
+    f"{CONTINUITY}/{n}" for n in ('eps_delta.csv', 'slopes.csv', 'exit_map.csv', 'exit_jumps.csv', 'exit_summary.csv', 'numbers.json')
+]
+
+rule continuity_eps_delta:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        table=report(
+            f"{CONTINUITY}/eps_delta.csv",
+            caption="../report/continuity_eps_delta_table.rst",
+            category="Continuity",
+            subcategory="Tables",
+        ),
+        meta=f"{CONTINUITY}/eps_delta.json",
+        slopes=f"{CONTINUITY}/slopes.csv",
+        slopes_meta=f"{CONTINUITY}/slopes.json",
+    log:
+        log_path("continuity_eps_delta"),
+    benchmark:
+        benchmark_path("continuity_eps_delta")
+    params:
+        pendulum=config["pendulum"],
+        section=config["continuity"]["eps_delta"],
+        seed=config["continuity"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/continuity_eps_delta.py"
+
+
+rule continuity_exit_map:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        table=report(
+            f"{CONTINUITY}/exit_map.csv",
+            caption="../report/continuity_exit_map_table.rst",
+            category="Continuity",
+            subcategory="Tables",
+        ),
+        meta=f"{CONTINUITY}/exit_map.json",
+        jumps=f"{CONTINUITY}/exit_jumps.csv",
+        jumps_meta=f"{CONTINUITY}/exit_jumps.json",
+        summary=f"{CONTINUITY}/exit_summary.csv",
+        summary_meta=f"{CONTINUITY}/exit_summary.json",
+    log:
+        log_path("continuity_exit_map"),
+    benchmark:
+        benchmark_path("continuity_exit_map")
+    params:
+        pendulum=config["pendulum"],
+        section=config["continuity"]["exit_map"],
+        seed=config["continuity"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/continuity_exit_map.py"
+
+
+rule continuity_figure_eps_delta:
+    input:
+        lib=LIBRARY_SOURCES,
+        table=rules.continuity_eps_delta.output.table,
+    output:
+        pdf=report(
+            f"{CONTINUITY}/figures/eps_delta.pdf",
+            caption="../report/continuity_eps_delta.rst",
+            category="Continuity",
+            subcategory="Figures",
+        ),
+        png=f"{CONTINUITY}/figures/eps_delta.png",
+    log:
+        log_path("continuity_figure_eps_delta"),
+    benchmark:
+        benchmark_path("continuity_figure_eps_delta")
+    params:
+        fit_floor=config["continuity"]["eps_delta"]["fit_floor"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/continuity_figure_eps_delta.py"
+
+
+rule continuity_figure_exit_map:
+    input:
+        lib=LIBRARY_SOURCES,
+        table=rules.continuity_exit_map.output.table,
+        jumps=rules.continuity_exit_map.output.jumps,
+    output:
+        pdf=report(
+            f"{CONTINUITY}/figures/exit_map.pdf",
+            caption="../report/continuity_exit_map.rst",
+            category="Continuity",
+            subcategory="Figures",
+        ),
+        png=f"{CONTINUITY}/figures/exit_map.png",
+    log:
+        log_path("continuity_figure_exit_map"),
+    benchmark:
+        benchmark_path("continuity_figure_exit_map")
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/continuity_figure_exit_map.py"
+
+
+rule continuity_numbers:
+    input:
+        lib=LIBRARY_SOURCES,
+        table=rules.continuity_eps_delta.output.table,
+        slopes=rules.continuity_eps_delta.output.slopes,
+        summary=rules.continuity_exit_map.output.summary,
+        jumps=rules.continuity_exit_map.output.jumps,
+    output:
+        numbers=report(
+            f"{CONTINUITY}/numbers.json",
+            caption="../report/continuity_numbers.rst",
+            category="Continuity",
+            subcategory="Tables",
+        ),
+    log:
+        log_path("continuity_numbers"),
+    benchmark:
+        benchmark_path("continuity_numbers")
+    params:
+        pendulum=config["pendulum"],
+        section=config["continuity"],
+        seed=config["continuity"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/continuity_numbers.py"
+
+
+TARGETS["continuity"] = lambda: list(CONTINUITY_OUTPUTS)
+NUMBERS["continuity"] = f"{CONTINUITY}/numbers.json"
+PAPER_FIGURES["continuity"] = [f"{CONTINUITY}/figures/{f}.pdf" for f in CONTINUITY_FIGURES]
+NOTEBOOK_INPUTS["continuity"] = {
+    "numbers": f"{CONTINUITY}/numbers.json",
+    "eps_table": f"{CONTINUITY}/eps_delta.csv",
+    "exit_table": f"{CONTINUITY}/exit_map.csv",
+    "jumps_table": f"{CONTINUITY}/exit_jumps.csv",
+}

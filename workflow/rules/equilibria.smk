@@ -1,1 +1,265 @@
-# Result family "equilibria": placeholder until its issue lands (registers nothing yet).
+# Equilibria near q = pi/2 (issue 5): the stick set's closed form in the (q, a) plane, the permanent
+# equilibria of the default case against a numerical enumeration, the sweep over (mu, A/g), and a fan
+# of starts just outside the equilibrium set (non-constant survivors) -> results/equilibria/.
+# Wall times only go to sweep_timing.csv and results/benchmarks/; every other table is byte-identical
+# for any -j (simulate_batch computes each start independently of the thread count).
+
+import sys
+
+config.setdefault("equilibria", {})
+validate(config["equilibria"], "../schemas/equilibria.schema.yaml")
+
+try:
+    from nofall import equilibria as equilibria_lib
+except ImportError:  # snakemake run outside the project venv: use the source tree
+    sys.path.insert(0, str(Path(workflow.basedir, "src")))
+    from nofall import equilibria as equilibria_lib
+
+# Cross-key checks the schema cannot express (t1 > t0, min <= max), before any job: ValueError naming the key.
+equilibria_lib.check_section(config["equilibria"])
+
+EQUILIBRIA = f"{RESULTS}/equilibria"
+EQUILIBRIA_FIGURES = ("stick_sets", "sweep", "trajectories")
+#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
+EQUILIBRIA_OUTPUTS = (
+    [f"{EQUILIBRIA}/figures/{f}.{ext}" for f in EQUILIBRIA_FIGURES for ext in ("pdf", "png")]
+    + [
+        f"{EQUILIBRIA}/{n}"
+        for n in (
+            "stick_sets.csv",
+            "sweep.csv",
+            "sweep_timing.csv",
+            "default_intervals.csv",
+            "fan.csv",
+            "trajectories.csv",
+            "trajectory_summary.csv",
+            "numbers.json",
+        )
+    ]
+)
+
+
+rule equilibria_stick_sets:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        table=report(
+            f"{EQUILIBRIA}/stick_sets.csv",
+            caption="../report/equilibria_stick_sets_table.rst",
+            category="Equilibria",
+            subcategory="Tables",
+        ),
+        meta=f"{EQUILIBRIA}/stick_sets.json",
+    log:
+        log_path("equilibria_stick_sets"),
+    benchmark:
+        benchmark_path("equilibria_stick_sets")
+    params:
+        pendulum=config["pendulum"],
+        section=config["equilibria"]["stick_sets"],
+        seed=config["equilibria"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/equilibria_stick_sets.py"
+
+
+rule equilibria_sweep:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        table=report(
+            f"{EQUILIBRIA}/sweep.csv",
+            caption="../report/equilibria_sweep_table.rst",
+            category="Equilibria",
+            subcategory="Tables",
+        ),
+        meta=f"{EQUILIBRIA}/sweep.json",
+        timing=f"{EQUILIBRIA}/sweep_timing.csv",
+        timing_meta=f"{EQUILIBRIA}/sweep_timing.json",
+    log:
+        log_path("equilibria_sweep"),
+    benchmark:
+        benchmark_path("equilibria_sweep")
+    threads: 2
+    params:
+        pendulum=config["pendulum"],
+        section=config["equilibria"]["sweep"],
+        rtol=config["equilibria"]["rtol"],
+        atol=config["equilibria"]["atol"],
+        seed=config["equilibria"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/equilibria_sweep.py"
+
+
+rule equilibria_default:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        table=report(
+            f"{EQUILIBRIA}/default_intervals.csv",
+            caption="../report/equilibria_default_table.rst",
+            category="Equilibria",
+            subcategory="Tables",
+        ),
+        meta=f"{EQUILIBRIA}/default_intervals.json",
+    log:
+        log_path("equilibria_default"),
+    benchmark:
+        benchmark_path("equilibria_default")
+    params:
+        pendulum=config["pendulum"],
+        section=config["equilibria"]["default"],
+        rtol=config["equilibria"]["rtol"],
+        atol=config["equilibria"]["atol"],
+        seed=config["equilibria"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/equilibria_default.py"
+
+
+rule equilibria_survivors:
+    input:
+        lib=LIBRARY_SOURCES,
+        intervals=rules.equilibria_default.output.table,
+    output:
+        fan=report(
+            f"{EQUILIBRIA}/fan.csv",
+            caption="../report/equilibria_fan_table.rst",
+            category="Equilibria",
+            subcategory="Tables",
+        ),
+        fan_meta=f"{EQUILIBRIA}/fan.json",
+        samples=f"{EQUILIBRIA}/trajectories.csv",
+        samples_meta=f"{EQUILIBRIA}/trajectories.json",
+        summary=f"{EQUILIBRIA}/trajectory_summary.csv",
+        summary_meta=f"{EQUILIBRIA}/trajectory_summary.json",
+    log:
+        log_path("equilibria_survivors"),
+    benchmark:
+        benchmark_path("equilibria_survivors")
+    params:
+        pendulum=config["pendulum"],
+        default=config["equilibria"]["default"],
+        fan=config["equilibria"]["fan"],
+        trajectories=config["equilibria"]["trajectories"],
+        rtol=config["equilibria"]["rtol"],
+        atol=config["equilibria"]["atol"],
+        seed=config["equilibria"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/equilibria_survivors.py"
+
+
+rule equilibria_figure_stick_sets:
+    input:
+        lib=LIBRARY_SOURCES,
+        table=rules.equilibria_stick_sets.output.table,
+    output:
+        pdf=report(
+            f"{EQUILIBRIA}/figures/stick_sets.pdf",
+            caption="../report/equilibria_stick_sets.rst",
+            category="Equilibria",
+            subcategory="Figures",
+        ),
+        png=f"{EQUILIBRIA}/figures/stick_sets.png",
+    log:
+        log_path("equilibria_figure_stick_sets"),
+    benchmark:
+        benchmark_path("equilibria_figure_stick_sets")
+    params:
+        pendulum=config["pendulum"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/equilibria_figure_stick_sets.py"
+
+
+rule equilibria_figure_sweep:
+    input:
+        lib=LIBRARY_SOURCES,
+        table=rules.equilibria_sweep.output.table,
+    output:
+        pdf=report(
+            f"{EQUILIBRIA}/figures/sweep.pdf",
+            caption="../report/equilibria_sweep.rst",
+            category="Equilibria",
+            subcategory="Figures",
+        ),
+        png=f"{EQUILIBRIA}/figures/sweep.png",
+    log:
+        log_path("equilibria_figure_sweep"),
+    benchmark:
+        benchmark_path("equilibria_figure_sweep")
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/equilibria_figure_sweep.py"
+
+
+rule equilibria_figure_trajectories:
+    input:
+        lib=LIBRARY_SOURCES,
+        intervals=rules.equilibria_default.output.table,
+        samples=rules.equilibria_survivors.output.samples,
+        summary=rules.equilibria_survivors.output.summary,
+    output:
+        pdf=report(
+            f"{EQUILIBRIA}/figures/trajectories.pdf",
+            caption="../report/equilibria_trajectories.rst",
+            category="Equilibria",
+            subcategory="Figures",
+        ),
+        png=f"{EQUILIBRIA}/figures/trajectories.png",
+    log:
+        log_path("equilibria_figure_trajectories"),
+    benchmark:
+        benchmark_path("equilibria_figure_trajectories")
+    params:
+        default=config["equilibria"]["default"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/equilibria_figure_trajectories.py"
+
+
+rule equilibria_numbers:
+    input:
+        lib=LIBRARY_SOURCES,
+        sweep=rules.equilibria_sweep.output.table,
+        intervals=rules.equilibria_default.output.table,
+        fan=rules.equilibria_survivors.output.fan,
+        summary=rules.equilibria_survivors.output.summary,
+    output:
+        numbers=report(
+            f"{EQUILIBRIA}/numbers.json",
+            caption="../report/equilibria_numbers.rst",
+            category="Equilibria",
+            subcategory="Tables",
+        ),
+    log:
+        log_path("equilibria_numbers"),
+    benchmark:
+        benchmark_path("equilibria_numbers")
+    params:
+        pendulum=config["pendulum"],
+        section=config["equilibria"],
+        seed=config["equilibria"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/equilibria_numbers.py"
+
+
+TARGETS["equilibria"] = lambda: list(EQUILIBRIA_OUTPUTS)
+NUMBERS["equilibria"] = f"{EQUILIBRIA}/numbers.json"
+PAPER_FIGURES["equilibria"] = [f"{EQUILIBRIA}/figures/{f}.pdf" for f in EQUILIBRIA_FIGURES]
+NOTEBOOK_INPUTS["equilibria"] = {
+    "numbers": f"{EQUILIBRIA}/numbers.json",
+    "sweep": f"{EQUILIBRIA}/sweep.csv",
+    "intervals": f"{EQUILIBRIA}/default_intervals.csv",
+}

@@ -1,1 +1,95 @@
-# "notebooks": placeholder until issue 6 lands.
+# Notebooks: papermill runs notebooks/<name>.ipynb for every name in NOTEBOOK_INPUTS, with the working
+# directory of the run as cwd and each registered input as `-p key path`, into
+# results/notebooks/<name>.ipynb, then nbconvert renders it to HTML. A failing cell fails the job (and
+# the DAG); an input the notebook's `parameters` cell does not declare is an error at parse time.
+
+
+NOTEBOOKS = f"{RESULTS}/notebooks"
+#: The run's merged, default-filled config as JSON: a notebook that re-runs a case reads its parameters
+#: here (any notebook may take it as an input).
+NOTEBOOK_CONFIG = f"{NOTEBOOKS}/config.json"
+
+# The validation family's notebook (validation.smk stays as the foundation left it).
+NOTEBOOK_INPUTS["validation"] = {
+    "numbers": NUMBERS["validation"],
+    "orbit_errors": validation_path("orbit_errors.csv"),
+    "config": NOTEBOOK_CONFIG,
+}
+
+
+NOTEBOOK_SOURCE = os.path.join(workflow.basedir, "notebooks")
+
+for _name, _inputs in NOTEBOOK_INPUTS.items():
+    # before any job: a parameter the notebook does not declare would be silently ignored by papermill
+    if os.path.isfile(os.path.join(NOTEBOOK_SOURCE, f"{_name}.ipynb")):
+        _archive.check_notebook_inputs(os.path.join(NOTEBOOK_SOURCE, f"{_name}.ipynb"), _inputs)
+
+NOTEBOOK_TARGETS = [NOTEBOOK_CONFIG] + [
+    f"{NOTEBOOKS}/{n}.{ext}" for n in sorted(NOTEBOOK_INPUTS) for ext in ("ipynb", "html")
+]
+
+
+wildcard_constraints:
+    notebook="|".join(sorted(NOTEBOOK_INPUTS)) or "(?!)",
+
+
+rule notebook_config:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        config=NOTEBOOK_CONFIG,
+    log:
+        log_path("notebook_config"),
+    benchmark:
+        benchmark_path("notebook_config")
+    params:
+        config=config,
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/notebook_config.py"
+
+
+rule notebook_run:
+    input:
+        lib=LIBRARY_SOURCES,
+        notebook=os.path.join(NOTEBOOK_SOURCE, "{notebook}.ipynb"),
+        data=lambda wc: list(NOTEBOOK_INPUTS[wc.notebook].values()),
+    output:
+        notebook=f"{NOTEBOOKS}/{{notebook}}.ipynb",
+    log:
+        log_path("notebook_run_{notebook}"),
+    benchmark:
+        benchmark_path("notebook_run_{notebook}")
+    params:
+        parameters=lambda wc: dict(NOTEBOOK_INPUTS[wc.notebook]),
+        kernel=config["paper"]["kernel"],
+        timeout=config["paper"]["notebook_timeout"],
+        failed=lambda wc: f"{LOGS}/notebook_run_{wc.notebook}.failed.ipynb",
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/notebook_run.py"
+
+
+rule notebook_html:
+    input:
+        lib=LIBRARY_SOURCES,
+        notebook=rules.notebook_run.output.notebook,
+    output:
+        html=report(
+            f"{NOTEBOOKS}/{{notebook}}.html",
+            caption="../report/notebook_html.rst",
+            category="Notebooks",
+        ),
+    log:
+        log_path("notebook_html_{notebook}"),
+    benchmark:
+        benchmark_path("notebook_html_{notebook}")
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/notebook_html.py"
+
+
+TARGETS["notebooks"] = lambda: list(NOTEBOOK_TARGETS)

@@ -1,1 +1,179 @@
-# Result family "sweeps": placeholder until its issue lands (registers nothing yet).
+# Parameter sweeps of the Ważewski shooting over (mu, A/g) (issue 4): every named grid of the config is
+# cut into one job per mu row (sweeps_chunk), merged into results/sweeps/<sweep>.csv (sweeps_merge),
+# drawn as phase diagrams and summarised in results/sweeps/numbers.json. Wall times only go to
+# *_timing.csv tables and results/benchmarks/; every other table is byte-identical for any -j and
+# for any chunking.
+import sys
+
+config.setdefault("sweeps", {})
+validate(config["sweeps"], "../schemas/sweeps.schema.yaml")
+
+try:
+    from nofall import sweeps as sweeps_lib
+except ImportError:  # snakemake run outside the project venv: use the source tree
+    sys.path.insert(0, str(Path(workflow.basedir, "src")))
+    from nofall import sweeps as sweeps_lib
+
+# Cross-key checks the schema cannot express (empty ranges, unique names, list lengths, scaling
+# indices), before any job: ValueError naming the key.
+SWEEPS = {s.name: s for s in sweeps_lib.parse_section(config["sweeps"], config["pendulum"])}
+SWEEPS_SCALING = sweeps_lib.parse_scaling(config["sweeps"], list(SWEEPS.values()))
+SWEEPS_DIR = f"{RESULTS}/sweeps"
+
+
+wildcard_constraints:
+    sweep="|".join(SWEEPS),
+    i_mu="[0-9]+",
+
+
+rule sweeps_chunk:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        table=f"{SWEEPS_DIR}/chunks/{{sweep}}/mu{{i_mu}}.csv",
+        meta=f"{SWEEPS_DIR}/chunks/{{sweep}}/mu{{i_mu}}.json",
+        timing=f"{SWEEPS_DIR}/chunks/{{sweep}}/mu{{i_mu}}_timing.csv",
+        timing_meta=f"{SWEEPS_DIR}/chunks/{{sweep}}/mu{{i_mu}}_timing.json",
+    log:
+        log_path("sweeps_chunk_{sweep}_mu{i_mu}"),
+    benchmark:
+        benchmark_path("sweeps_chunk_{sweep}_mu{i_mu}")
+    params:
+        section=lambda wildcards: sweeps_lib.section_for(config["sweeps"], wildcards.sweep),
+        pendulum=config["pendulum"],
+    # the shooting is sequential (bisection); parallelism comes from running chunks side by side
+    threads: 1
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/sweeps_chunk.py"
+
+
+rule sweeps_merge:
+    input:
+        lib=LIBRARY_SOURCES,
+        chunks=lambda wildcards: sweeps_lib.chunk_paths(SWEEPS[wildcards.sweep], SWEEPS_DIR),
+        timings=lambda wildcards: sweeps_lib.chunk_paths(SWEEPS[wildcards.sweep], SWEEPS_DIR, timing=True),
+    output:
+        table=report(
+            f"{SWEEPS_DIR}/{{sweep}}.csv",
+            caption="../report/sweeps_table.rst",
+            category="Sweeps",
+            subcategory="Tables",
+        ),
+        meta=f"{SWEEPS_DIR}/{{sweep}}.json",
+        timing=f"{SWEEPS_DIR}/{{sweep}}_timing.csv",
+        timing_meta=f"{SWEEPS_DIR}/{{sweep}}_timing.json",
+    log:
+        log_path("sweeps_merge_{sweep}"),
+    benchmark:
+        benchmark_path("sweeps_merge_{sweep}")
+    params:
+        section=lambda wildcards: sweeps_lib.section_for(config["sweeps"], wildcards.sweep),
+        pendulum=config["pendulum"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/sweeps_merge.py"
+
+
+rule sweeps_scaling:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        table=report(
+            f"{SWEEPS_DIR}/scaling_timing.csv",
+            caption="../report/sweeps_scaling_table.rst",
+            category="Sweeps",
+            subcategory="Tables",
+        ),
+        meta=f"{SWEEPS_DIR}/scaling_timing.json",
+    log:
+        log_path("sweeps_scaling"),
+    benchmark:
+        benchmark_path("sweeps_scaling")
+    params:
+        section=config["sweeps"],
+        pendulum=config["pendulum"],
+    threads: 1
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/sweeps_scaling.py"
+
+
+# One job draws every figure of the family (matplotlib's start-up dominates a small figure's cost).
+rule sweeps_figures:
+    input:
+        lib=LIBRARY_SOURCES,
+        tables=expand(f"{SWEEPS_DIR}/{{sweep}}.csv", sweep=list(SWEEPS)),
+        scaling=rules.sweeps_scaling.output.table,
+    output:
+        phase_pdf=[
+            report(
+                f"{SWEEPS_DIR}/figures/phase_{name}.pdf",
+                caption="../report/sweeps_phase.rst",
+                category="Sweeps",
+                subcategory="Figures",
+            )
+            for name in SWEEPS
+        ],
+        phase_png=[f"{SWEEPS_DIR}/figures/phase_{name}.png" for name in SWEEPS],
+        overview_pdf=report(
+            f"{SWEEPS_DIR}/figures/overview.pdf",
+            caption="../report/sweeps_overview.rst",
+            category="Sweeps",
+            subcategory="Figures",
+        ),
+        overview_png=f"{SWEEPS_DIR}/figures/overview.png",
+        scaling_pdf=report(
+            f"{SWEEPS_DIR}/figures/scaling.pdf",
+            caption="../report/sweeps_scaling.rst",
+            category="Sweeps",
+            subcategory="Figures",
+        ),
+        scaling_png=f"{SWEEPS_DIR}/figures/scaling.png",
+    log:
+        log_path("sweeps_figures"),
+    benchmark:
+        benchmark_path("sweeps_figures")
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/sweeps_figures.py"
+
+
+rule sweeps_numbers:
+    input:
+        lib=LIBRARY_SOURCES,
+        tables=expand(f"{SWEEPS_DIR}/{{sweep}}.csv", sweep=list(SWEEPS)),
+    output:
+        numbers=report(
+            f"{SWEEPS_DIR}/numbers.json",
+            caption="../report/sweeps_numbers.rst",
+            category="Sweeps",
+            subcategory="Tables",
+        ),
+    log:
+        log_path("sweeps_numbers"),
+    benchmark:
+        benchmark_path("sweeps_numbers")
+    params:
+        section=config["sweeps"],
+        pendulum=config["pendulum"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/sweeps_numbers.py"
+
+
+TARGETS["sweeps"] = lambda: sweeps_lib.target_paths(SWEEPS.values(), SWEEPS_DIR)
+NUMBERS["sweeps"] = f"{SWEEPS_DIR}/numbers.json"
+# paper/sections/sweeps.tex shows the phase diagram of sweeps_lib.PAPER_SWEEP (in both configs)
+PAPER_FIGURES["sweeps"] = [f"{SWEEPS_DIR}/figures/overview.pdf", f"{SWEEPS_DIR}/figures/scaling.pdf"] + [
+    f"{SWEEPS_DIR}/figures/phase_{name}.pdf" for name in SWEEPS if name == sweeps_lib.PAPER_SWEEP
+]
+NOTEBOOK_INPUTS["sweeps"] = {
+    "numbers": f"{SWEEPS_DIR}/numbers.json",
+    "table": f"{SWEEPS_DIR}/{next(iter(SWEEPS))}.csv",
+}

@@ -1,1 +1,237 @@
-# Result family "uniqueness": placeholder until its issue lands (registers nothing yet).
+# Right-uniqueness (paper §2, DESIGN.md §3): inequality (4) sampled with its explicit bound L and an
+# anti-friction control that must violate it, the transversality condition, one solution computed by
+# three solvers at decreasing tolerance, and a pair of starts that merge in a stick (backward
+# non-uniqueness). Tables, figures and numbers.json under results/uniqueness/.
+
+import sys
+
+config.setdefault("uniqueness", {})
+validate(config["uniqueness"], "../schemas/uniqueness.schema.yaml")
+
+try:
+    from nofall.checks import uniqueness as uniqueness_lib
+except ImportError:  # snakemake run outside the project venv: use the source tree
+    sys.path.insert(0, str(Path(workflow.basedir, "src")))
+    from nofall.checks import uniqueness as uniqueness_lib
+
+# Cross-key checks the schema cannot express (min < max, unique names, ...), before any job.
+uniqueness_lib.check_section(config["uniqueness"])
+
+UNIQUENESS = f"{RESULTS}/uniqueness"
+UNIQUENESS_FIGURES = ('rho', 'convergence', 'backward')
+#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
+UNIQUENESS_OUTPUTS = [f"{UNIQUENESS}/figures/{f}.{ext}" for f in UNIQUENESS_FIGURES for ext in ("pdf", "png")] + [
+    f"{UNIQUENESS}/{n}" for n in ('rho.csv', 'rho_summary.csv', 'transversality.csv', 'solvers.csv', 'rates.csv', 'backward.csv', 'backward_trajectories.csv', 'numbers.json')
+]
+
+rule uniqueness_rho:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        table=report(
+            f"{UNIQUENESS}/rho.csv",
+            caption="../report/uniqueness_rho_table.rst",
+            category="Uniqueness",
+            subcategory="Tables",
+        ),
+        meta=f"{UNIQUENESS}/rho.json",
+        summary=f"{UNIQUENESS}/rho_summary.csv",
+        summary_meta=f"{UNIQUENESS}/rho_summary.json",
+    log:
+        log_path("uniqueness_rho"),
+    benchmark:
+        benchmark_path("uniqueness_rho")
+    params:
+        pendulum=config["pendulum"],
+        section=config["uniqueness"]["rho"],
+        seed=config["uniqueness"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/uniqueness_rho.py"
+
+
+rule uniqueness_transversality:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        table=report(
+            f"{UNIQUENESS}/transversality.csv",
+            caption="../report/uniqueness_transversality_table.rst",
+            category="Uniqueness",
+            subcategory="Tables",
+        ),
+        meta=f"{UNIQUENESS}/transversality.json",
+    log:
+        log_path("uniqueness_transversality"),
+    benchmark:
+        benchmark_path("uniqueness_transversality")
+    params:
+        pendulum=config["pendulum"],
+        rho=config["uniqueness"]["rho"],
+        section=config["uniqueness"]["transversality"],
+        seed=config["uniqueness"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/uniqueness_transversality.py"
+
+
+rule uniqueness_solvers:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        table=report(
+            f"{UNIQUENESS}/solvers.csv",
+            caption="../report/uniqueness_solvers_table.rst",
+            category="Uniqueness",
+            subcategory="Tables",
+        ),
+        meta=f"{UNIQUENESS}/solvers.json",
+        rates=f"{UNIQUENESS}/rates.csv",
+        rates_meta=f"{UNIQUENESS}/rates.json",
+    log:
+        log_path("uniqueness_solvers"),
+    benchmark:
+        benchmark_path("uniqueness_solvers")
+    params:
+        pendulum=config["pendulum"],
+        section=config["uniqueness"]["solvers"],
+        seed=config["uniqueness"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/uniqueness_solvers.py"
+
+
+rule uniqueness_backward:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        table=f"{UNIQUENESS}/backward.csv",
+        meta=f"{UNIQUENESS}/backward.json",
+        samples=f"{UNIQUENESS}/backward_trajectories.csv",
+        samples_meta=f"{UNIQUENESS}/backward_trajectories.json",
+    log:
+        log_path("uniqueness_backward"),
+    benchmark:
+        benchmark_path("uniqueness_backward")
+    params:
+        pendulum=config["pendulum"],
+        section=config["uniqueness"]["backward"],
+        seed=config["uniqueness"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/uniqueness_backward.py"
+
+
+rule uniqueness_figure_rho:
+    input:
+        lib=LIBRARY_SOURCES,
+        table=rules.uniqueness_rho.output.table,
+    output:
+        pdf=report(
+            f"{UNIQUENESS}/figures/rho.pdf",
+            caption="../report/uniqueness_rho.rst",
+            category="Uniqueness",
+            subcategory="Figures",
+        ),
+        png=f"{UNIQUENESS}/figures/rho.png",
+    log:
+        log_path("uniqueness_figure_rho"),
+    benchmark:
+        benchmark_path("uniqueness_figure_rho")
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/uniqueness_figure_rho.py"
+
+
+rule uniqueness_figure_convergence:
+    input:
+        lib=LIBRARY_SOURCES,
+        table=rules.uniqueness_solvers.output.table,
+    output:
+        pdf=report(
+            f"{UNIQUENESS}/figures/convergence.pdf",
+            caption="../report/uniqueness_convergence.rst",
+            category="Uniqueness",
+            subcategory="Figures",
+        ),
+        png=f"{UNIQUENESS}/figures/convergence.png",
+    log:
+        log_path("uniqueness_figure_convergence"),
+    benchmark:
+        benchmark_path("uniqueness_figure_convergence")
+    params:
+        fit_floor=config["uniqueness"]["solvers"]["fit_floor"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/uniqueness_figure_convergence.py"
+
+
+rule uniqueness_figure_backward:
+    input:
+        lib=LIBRARY_SOURCES,
+        table=rules.uniqueness_backward.output.table,
+        samples=rules.uniqueness_backward.output.samples,
+    output:
+        pdf=report(
+            f"{UNIQUENESS}/figures/backward.pdf",
+            caption="../report/uniqueness_backward.rst",
+            category="Uniqueness",
+            subcategory="Figures",
+        ),
+        png=f"{UNIQUENESS}/figures/backward.png",
+    log:
+        log_path("uniqueness_figure_backward"),
+    benchmark:
+        benchmark_path("uniqueness_figure_backward")
+    params:
+        pendulum=config["pendulum"],
+        section=config["uniqueness"]["backward"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/uniqueness_figure_backward.py"
+
+
+rule uniqueness_numbers:
+    input:
+        lib=LIBRARY_SOURCES,
+        summary=rules.uniqueness_rho.output.summary,
+        transversality=rules.uniqueness_transversality.output.table,
+        rates=rules.uniqueness_solvers.output.rates,
+        solvers=rules.uniqueness_solvers.output.table,
+        backward=rules.uniqueness_backward.output.table,
+    output:
+        numbers=report(
+            f"{UNIQUENESS}/numbers.json",
+            caption="../report/uniqueness_numbers.rst",
+            category="Uniqueness",
+            subcategory="Tables",
+        ),
+    log:
+        log_path("uniqueness_numbers"),
+    benchmark:
+        benchmark_path("uniqueness_numbers")
+    params:
+        pendulum=config["pendulum"],
+        section=config["uniqueness"],
+        seed=config["uniqueness"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/uniqueness_numbers.py"
+
+
+TARGETS["uniqueness"] = lambda: list(UNIQUENESS_OUTPUTS)
+NUMBERS["uniqueness"] = f"{UNIQUENESS}/numbers.json"
+PAPER_FIGURES["uniqueness"] = [f"{UNIQUENESS}/figures/{f}.pdf" for f in UNIQUENESS_FIGURES]
+NOTEBOOK_INPUTS["uniqueness"] = {
+    "numbers": f"{UNIQUENESS}/numbers.json",
+    "rho_table": f"{UNIQUENESS}/rho.csv",
+    "solvers_table": f"{UNIQUENESS}/solvers.csv",
+}

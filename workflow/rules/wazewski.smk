@@ -1,1 +1,114 @@
-# Result family "wazewski": placeholder until its issue lands (registers nothing yet).
+# Ważewski shooting (issue 4, DESIGN.md §3): exit maps along lines p = slope (q - pi/2) + offset, the
+# survivor each bisection brackets (refreshed at intermediate times), confirmed with the reference
+# solver; named single cases and families of disjoint lines -> results/wazewski/.
+# Wall times only go to *_timing.csv; every other table is byte-identical for any -j.
+
+import sys
+
+config.setdefault("wazewski", {})
+validate(config["wazewski"], "../schemas/wazewski.schema.yaml")
+
+try:
+    from nofall import wazewski as wazewski_lib
+except ImportError:  # snakemake run outside the project venv: use the source tree
+    sys.path.insert(0, str(Path(workflow.basedir, "src")))
+    from nofall import wazewski as wazewski_lib
+
+# Cross-key checks (curve sigma(0) < 0 < sigma(pi), unique names, distinct offsets), before any job.
+wazewski_lib.check_section(config["wazewski"])
+
+WAZEWSKI = f"{RESULTS}/wazewski"
+WAZEWSKI_FIGURES = ("exit_maps", "survivors", "family")
+
+
+#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
+WAZEWSKI_OUTPUTS = (
+    [f"{WAZEWSKI}/figures/{f}.{ext}" for f in WAZEWSKI_FIGURES for ext in ("pdf", "png")]
+    + [f"{WAZEWSKI}/{n}.csv" for n in ("survivors", "exit_maps", "trajectories", "family", "family_trajectories", "shoot_timing")]
+    + [f"{WAZEWSKI}/numbers.json"]
+)
+
+
+# One job for every case and family: each shoot takes ~0.1-1 s, less than a job's start-up (Python,
+# numba's cached kernels), so chunking would cost more than it gains on 2 cores.
+rule wazewski_shoot:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        survivors=report(f"{WAZEWSKI}/survivors.csv", caption="../report/wazewski_survivors_table.rst", category="Wazewski shooting", subcategory="Tables"),
+        exit_maps=report(f"{WAZEWSKI}/exit_maps.csv", caption="../report/wazewski_exit_maps_table.rst", category="Wazewski shooting", subcategory="Tables"),
+        trajectories=f"{WAZEWSKI}/trajectories.csv",
+        family=report(f"{WAZEWSKI}/family.csv", caption="../report/wazewski_family_table.rst", category="Wazewski shooting", subcategory="Tables"),
+        family_trajectories=f"{WAZEWSKI}/family_trajectories.csv",
+        timing=f"{WAZEWSKI}/shoot_timing.csv",
+        metas=[f"{WAZEWSKI}/{n}.json" for n in ("survivors", "exit_maps", "trajectories", "family", "family_trajectories", "shoot_timing")],
+    log:
+        log_path("wazewski_shoot"),
+    benchmark:
+        benchmark_path("wazewski_shoot")
+    params:
+        pendulum=config["pendulum"],
+        section=config["wazewski"],
+        seed=config["wazewski"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/wazewski_shoot.py"
+
+
+rule wazewski_figures:
+    input:
+        lib=LIBRARY_SOURCES,
+        survivors=f"{WAZEWSKI}/survivors.csv",
+        exit_maps=f"{WAZEWSKI}/exit_maps.csv",
+        trajectories=f"{WAZEWSKI}/trajectories.csv",
+        family=f"{WAZEWSKI}/family.csv",
+        family_trajectories=f"{WAZEWSKI}/family_trajectories.csv",
+    output:
+        exit_maps=report(f"{WAZEWSKI}/figures/exit_maps.pdf", caption="../report/wazewski_exit_maps.rst", category="Wazewski shooting", subcategory="Figures"),
+        exit_maps_png=f"{WAZEWSKI}/figures/exit_maps.png",
+        survivors=report(f"{WAZEWSKI}/figures/survivors.pdf", caption="../report/wazewski_survivors.rst", category="Wazewski shooting", subcategory="Figures"),
+        survivors_png=f"{WAZEWSKI}/figures/survivors.png",
+        family=report(f"{WAZEWSKI}/figures/family.pdf", caption="../report/wazewski_family.rst", category="Wazewski shooting", subcategory="Figures"),
+        family_png=f"{WAZEWSKI}/figures/family.png",
+    log:
+        log_path("wazewski_figures"),
+    benchmark:
+        benchmark_path("wazewski_figures")
+    params:
+        labels={c["name"]: c.get("label") or c["name"] for c in config["wazewski"]["cases"]},
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/wazewski_figures.py"
+
+
+rule wazewski_numbers:
+    input:
+        lib=LIBRARY_SOURCES,
+        survivors=f"{WAZEWSKI}/survivors.csv",
+        family=f"{WAZEWSKI}/family.csv",
+    output:
+        numbers=report(f"{WAZEWSKI}/numbers.json", caption="../report/wazewski_numbers.rst", category="Wazewski shooting", subcategory="Tables"),
+    log:
+        log_path("wazewski_numbers"),
+    benchmark:
+        benchmark_path("wazewski_numbers")
+    params:
+        pendulum=config["pendulum"],
+        section=config["wazewski"],
+        seed=config["wazewski"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/wazewski_numbers.py"
+
+
+TARGETS["wazewski"] = lambda: list(WAZEWSKI_OUTPUTS)
+NUMBERS["wazewski"] = f"{WAZEWSKI}/numbers.json"
+PAPER_FIGURES["wazewski"] = [f"{WAZEWSKI}/figures/{f}.pdf" for f in WAZEWSKI_FIGURES]
+NOTEBOOK_INPUTS["wazewski"] = {
+    "numbers": f"{WAZEWSKI}/numbers.json",
+    "survivors": f"{WAZEWSKI}/survivors.csv",
+    "exit_maps": f"{WAZEWSKI}/exit_maps.csv",
+}

@@ -198,13 +198,12 @@ def sig_normal_on_dense(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, si
 
 
 @njit(cache=True)
-def normal_root(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, sig, l, g, off, amp, om, ph, fa, fb):
-    """theta in [0, 1] where sigma N on the dense output reaches 0 (fa = value at 0 > 0 >= fb at 1).
+def normal_root(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, sig, l, g, off, amp, om, ph, a, fa, b, fb):
+    """theta in [a, b] where sigma N on the dense output reaches 0 (fa = value at a > 0 >= fb at b).
 
     Illinois regula falsi (a bracketing method, superlinear): each evaluation costs trigonometric
     functions, so ~10 evaluations instead of bisection's ~50. Returns a theta with sigma N <= 0.
     """
-    a, b = 0.0, 1.0
     side = 0
     for _ in range(4 * BISECT_ITERS):
         if b - a <= 4.0 * 2.220446049250313e-16:
@@ -226,6 +225,20 @@ def normal_root(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, sig, l, g,
                 fa *= 0.5
             side = -1
     return b
+
+
+@njit(cache=True)
+def normal_rate(t, q, p, dq, dp, l, g, off, amp, om, ph):
+    """dN/dt [m/s^3] along the slip field (dq, dp) = (q', p'), N = a cos q + g sin q - l p^2."""
+    a = off
+    ad = 0.0
+    for k in range(amp.shape[0]):
+        arg = om[k] * t + ph[k]
+        a += amp[k] * math.sin(arg)
+        ad += amp[k] * om[k] * math.cos(arg)
+    sq = math.sin(q)
+    cq = math.cos(q)
+    return ad * cq + (g * cq - a * sq) * dq - 2.0 * l * p * dp
 
 
 @njit(cache=True, inline="always")
@@ -445,21 +458,6 @@ def integrate(
             cp2 = P12 * k1p + P32 * k3p + P42 * k4p + P52 * k5p + P62 * k6p + P72 * k7p
             cp3 = P13 * k1p + P33 * k3p + P43 * k4p + P53 * k5p + P63 * k6p + P73 * k7p
 
-            # -- normal force sign: sigma N must stay > 0 on the arc (|N| = sigma N there)
-            th_n = 2.0
-            if (guards & G_NORMAL) and sig * nn7 < 0.0:
-                if sig * nn > 0.0:
-                    th_n = normal_root(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
-                                       sig, l, g, off, amp, om, ph, sig * nn, sig * nn7)
-                elif redo < 3:
-                    # N ~ 0 at the step start (after a flip, or started at N = 0): the branch was
-                    # guessed wrong or N only touched 0; retake the step on the other branch.
-                    sig = -sig
-                    redo += 1
-                    dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
-                    n_rhs += 1
-                    continue
-
             # -- s p = 0: sign changes and interior minima on the dense output
             th_p = 2.0
             k_start = 0
@@ -505,6 +503,55 @@ def integrate(
                 elif s > 0.0 and qn > pi:
                     th_x = 0.0 if q >= pi else bisect_poly_root(q - pi, h, cq0, cq1, cq2, cq3, -1.0, 0.0, 1.0)
                     x_kind = EV_EXIT_RIGHT
+
+            # -- normal force sign: sigma N must stay > 0 on the arc (|N| = sigma N there), up to
+            # th_o, the first other event (the step is used only that far).
+            th_n = 2.0
+            th_o = min(th_p, th_x, 1.0)
+            if (guards & G_NORMAL) and th_o > 0.0:
+                # PITFALL: sigma N can cross 0 twice in one step and have the same sign at both ends,
+                # e.g. N = g sin q - l p^2 near q = 0 turns > 0 before a stop and < 0 after it: test
+                # sigma N at th_o, not only at the step's end (one extra evaluation per event).
+                if th_o == 1.0:
+                    fo = sig * nn7
+                else:
+                    fo = sig_normal_on_dense(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
+                                             sig, l, g, off, amp, om, ph, th_o)
+                    n_rhs += 1
+                if fo < 0.0:
+                    lo_n = -1.0
+                    f_lo = 0.0
+                    if sig * nn > 0.0:
+                        lo_n = 0.0
+                        f_lo = sig * nn
+                    else:
+                        # N ~ 0 at the step start (after a flip, or started at N = 0). PITFALL: the
+                        # root near th_o may be a second one; look for sigma N > 0 in between first.
+                        for k in range(1, N_SAMPLES):
+                            thk = th_o * k / N_SAMPLES
+                            fk = sig_normal_on_dense(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
+                                                     sig, l, g, off, amp, om, ph, thk)
+                            n_rhs += 1
+                            if fk > 0.0:
+                                lo_n = thk
+                                f_lo = fk
+                                break
+                        if lo_n < 0.0:
+                            if sig * normal_rate(t, q, p, dq, dp, l, g, off, amp, om, ph) > 0.0 and h > 64.0 * hmin:
+                                # right branch, but sigma N > 0 too briefly to see: shrink the step
+                                n_rej += 1
+                                h *= 0.125
+                                continue
+                            if redo < 3:
+                                # the branch was guessed wrong or N only touched 0: take the other one
+                                sig = -sig
+                                redo += 1
+                                dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
+                                n_rhs += 1
+                                continue
+                    if lo_n >= 0.0:
+                        th_n = normal_root(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
+                                           sig, l, g, off, amp, om, ph, lo_n, f_lo, th_o, fo)
 
             n_steps += 1
             redo = 0

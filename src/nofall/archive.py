@@ -1,0 +1,502 @@
+"""The citable results archive: a deterministic tar.gz with a checksum manifest and metadata, and its check.
+
+Layout of ``nofall-results-<version>.tar.gz``: one top directory ``nofall-results-<version>/`` holding
+``results/...`` (the run's files, paths as in the run), ``MANIFEST.sha256`` (``<sha256>  <path>`` per
+file, sha256sum format, sorted; every file but the manifest itself) and ``metadata.json`` (git commit
+and dirty flag, package versions, the config and its hash, the platform, wall time per rule from
+Snakemake's ``benchmark:`` files).
+
+The tar is deterministic where it can be: members sorted, mtime fixed (``FIXED_MTIME``), owner 0/0 with
+empty names, modes 0644, gzip header without name or time. Some files legitimately differ between two
+runs on the same inputs; ``NONDETERMINISTIC`` lists them (one place, also used by the determinism
+tests). ``verify`` checks a fresh run against an archive: byte-identical for ordinary files (figures,
+anything not a table), within a relative tolerance cell by cell for CSV tables and value by value for
+JSON, presence only for the non-deterministic files.
+"""
+
+from __future__ import annotations
+
+import csv
+import fnmatch
+import gzip
+import hashlib
+import io as _io
+import json
+import math
+import os
+import platform
+import re
+import subprocess
+import tarfile
+from dataclasses import dataclass, field
+from importlib import metadata as _im
+from pathlib import Path, PurePosixPath
+from typing import Any, Iterable, Mapping, Sequence
+
+#: Files (archive-relative posix paths, ``fnmatch`` patterns: ``*`` also matches ``/``) whose content
+#: legitimately differs between runs on identical inputs. Why, per pattern:
+NONDETERMINISTIC: tuple[str, ...] = (
+    "results/*_timing.csv",          # wall-clock tables
+    "results/sweeps/scaling_timing.json",  # its sidecar holds slopes fitted to those wall times
+    "results/validation/figures/work_precision.*",  # right-hand panels plot wall time
+    "results/sweeps/figures/scaling.*",             # wall time against grid size and tolerance
+    "results/benchmarks/*",          # Snakemake benchmark files: wall time, memory
+    "results/logs/*",                # job logs: timings, warnings, paths
+    "results/notebooks/*.ipynb",     # papermill execution metadata (start/end times, durations)
+    "results/notebooks/*.html",      # rendered from those
+    "results/paper/nofall.pdf",      # holds the run's total wall time (reproducibility section)
+    "results/paper/reproducibility.tex",  # the same wall times, machine and versions
+    "results/paper/nofall.log",      # the TeX log carries the build time
+    "results/paper/nofall_warnings.txt",  # extracted from that log
+    "results/paper/toolchain.json",  # TeX versions of the building machine
+    "results/paper/build/*",         # latexmk's working files (aux, fls with the absolute cwd, log)
+    "results/archive/*",             # the archive holds the files above
+    "results/report.html",           # snakemake --report: dates and run times
+    "metadata.json",                 # wall times, platform, git state of the run
+)
+
+#: mtime of every member (1980-01-01, the ZIP epoch: old enough to be obviously synthetic).
+FIXED_MTIME = 315532800
+MANIFEST = "MANIFEST.sha256"
+METADATA = "metadata.json"
+#: The pinned packages whose versions the metadata records (pyproject.toml).
+PACKAGES = ("nofall", "numpy", "scipy", "numba", "llvmlite", "matplotlib", "snakemake", "papermill",
+            "ipykernel", "nbconvert", "pyyaml", "jsonschema")
+
+
+class ArchiveError(ValueError):
+    """A malformed or corrupt archive (the message says what is wrong)."""
+
+
+def is_nondeterministic(path: str, patterns: Sequence[str] = NONDETERMINISTIC) -> bool:
+    """Whether archive-relative ``path`` matches one of ``patterns``."""
+    return any(fnmatch.fnmatchcase(path, p) for p in patterns)
+
+
+def sha256_file(path: str | os.PathLike) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def archive_name(version: str) -> str:
+    """``nofall-results-<version>``: the top directory and the file stem of the archive."""
+    if not re.fullmatch(r"[0-9A-Za-z.+_-]+", str(version)):
+        raise ValueError(f"version must be a plain version string, got {version!r}")
+    return f"nofall-results-{version}"
+
+
+# -- metadata -------------------------------------------------------------------------------------
+def git_info(repo: str | os.PathLike) -> dict[str, Any]:
+    """{commit, dirty, commit_time} of the git checkout at ``repo`` ("unknown" outside a checkout)."""
+    def git(*args: str) -> str:
+        return subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True,
+                              timeout=30, check=True).stdout.strip()
+
+    try:
+        commit = git("rev-parse", "HEAD")
+        dirty = bool(git("status", "--porcelain", "--untracked-files=no"))
+        commit_time = int(git("log", "-1", "--format=%ct"))
+    except (OSError, subprocess.SubprocessError, ValueError):
+        return {"commit": "unknown", "dirty": True, "commit_time": None}
+    return {"commit": commit, "dirty": dirty, "commit_time": commit_time}
+
+
+def package_versions(names: Iterable[str] = PACKAGES) -> dict[str, str]:
+    """Installed version of each package ("not installed" if absent), plus "python"."""
+    out = {"python": platform.python_version()}
+    for n in names:
+        try:
+            out[n] = _im.version(n)
+        except _im.PackageNotFoundError:
+            out[n] = "not installed"
+    return out
+
+
+def platform_info() -> dict[str, Any]:
+    """The machine: OS, architecture, processor, Python build, logical CPU count."""
+    return {
+        "system": platform.platform(),
+        "machine": platform.machine(),
+        "processor": platform.processor() or platform.machine(),
+        "python": f"{platform.python_implementation()} {platform.python_version()}",
+        "cpu_count": os.cpu_count(),
+    }
+
+
+def benchmark_times(directory: str | os.PathLike, exclude: Iterable[str] = ()) -> dict[str, float]:
+    """``{job: wall time [s]}`` from Snakemake benchmark files ``<job>.tsv`` (column ``s``).
+
+    The job name is the file stem (the rule name, with wildcards for wildcard rules). Files whose
+    stem matches one of the ``exclude`` patterns are left out; a file without an ``s`` column is an error.
+    """
+    out: dict[str, float] = {}
+    excl = tuple(exclude)
+    for p in sorted(Path(directory).glob("*.tsv")):
+        if any(fnmatch.fnmatchcase(p.stem, e) for e in excl):
+            continue
+        with open(p, newline="") as fh:
+            rows = list(csv.DictReader(fh, delimiter="\t"))
+        if not rows or "s" not in rows[0]:
+            raise ValueError(f"benchmark file {str(p)!r} has no 's' (seconds) column")
+        out[p.stem] = sum(float(r["s"]) for r in rows) / len(rows)  # repeats: the mean per run
+    return out
+
+
+def collect_metadata(config: Mapping[str, Any], repo: str | os.PathLike, benchmarks: str | os.PathLike,
+                     exclude: Iterable[str] = (), **extra: Any) -> dict[str, Any]:
+    """Everything ``metadata.json`` records about a run (see the module docstring)."""
+    from nofall.io import config_hash
+
+    times = benchmark_times(benchmarks, exclude) if Path(benchmarks).is_dir() else {}
+    return {
+        "git": git_info(repo),
+        "packages": package_versions(),
+        "config": dict(config),
+        "config_hash": config_hash(config),
+        "platform": platform_info(),
+        "wall_times": times,
+        "total_wall_time_s": sum(times.values()),
+        **extra,
+    }
+
+
+# -- writing -------------------------------------------------------------------------------------
+def manifest_text(entries: Mapping[str, str]) -> str:
+    """sha256sum-format manifest of ``{archive path: sha256}``, sorted by path."""
+    return "".join(f"{entries[p]}  {p}\n" for p in sorted(entries))
+
+
+def parse_manifest(text: str) -> dict[str, str]:
+    """``{path: sha256}`` from a manifest; ``ArchiveError`` on a malformed line."""
+    out: dict[str, str] = {}
+    for i, line in enumerate(text.splitlines(), 1):
+        m = re.fullmatch(r"([0-9a-f]{64})  (\S.*)", line)
+        if not m:
+            raise ArchiveError(f"{MANIFEST} line {i} is not '<sha256>  <path>': {line[:80]!r}")
+        out[m.group(2)] = m.group(1)
+    return out
+
+
+def _safe(path: str) -> str:
+    p = PurePosixPath(path)
+    if p.is_absolute() or ".." in p.parts or not p.parts:
+        raise ArchiveError(f"unsafe path in archive: {path!r}")
+    return p.as_posix()
+
+
+def _tarinfo(name: str, size: int) -> tarfile.TarInfo:
+    info = tarfile.TarInfo(name)
+    info.size, info.mtime, info.mode = size, FIXED_MTIME, 0o644
+    info.uid = info.gid = 0
+    info.uname = info.gname = ""
+    return info
+
+
+def write_archive(out: str | os.PathLike, files: Mapping[str, str | os.PathLike], metadata: Mapping[str, Any],
+                  version: str) -> dict[str, str]:
+    """Write the archive ``out`` from ``{archive path: source file}`` plus metadata and manifest.
+
+    Archive paths are relative (e.g. ``results/validation/orders.csv``); the tar holds them below
+    ``nofall-results-<version>/``. Written through a temporary file and renamed, so an interrupted
+    run leaves no archive that looks complete. Returns the manifest ``{path: sha256}``.
+    """
+    from nofall.io import atomic_write
+
+    top = archive_name(version)
+    for reserved in (MANIFEST, METADATA):
+        if reserved in files:
+            raise ValueError(f"files must not contain the reserved name {reserved!r}")
+    missing = [str(src) for src in files.values() if not Path(src).is_file()]
+    if missing:
+        raise FileNotFoundError(f"files to archive not found: {', '.join(sorted(missing)[:5])}"
+                                + (f" and {len(missing) - 5} more" if len(missing) > 5 else ""))
+    meta_bytes = (json.dumps(metadata, indent=2, sort_keys=True, default=str) + "\n").encode()
+    entries = {_safe(p): sha256_file(src) for p, src in files.items()}
+    entries[METADATA] = hashlib.sha256(meta_bytes).hexdigest()
+    man_bytes = manifest_text(entries).encode()
+    with atomic_write(out, "wb") as fh:
+        with gzip.GzipFile(filename="", mode="wb", fileobj=fh, mtime=0, compresslevel=6) as gz:
+            with tarfile.open(fileobj=gz, mode="w", format=tarfile.GNU_FORMAT) as tar:
+                members = sorted([*entries, MANIFEST])
+                for name in members:
+                    if name == MANIFEST:
+                        data = man_bytes
+                    elif name == METADATA:
+                        data = meta_bytes
+                    else:
+                        data = Path(files[name]).read_bytes()
+                    tar.addfile(_tarinfo(f"{top}/{name}", len(data)), _io.BytesIO(data))
+    return entries
+
+
+# -- reading and verifying ------------------------------------------------------------------------
+@dataclass
+class Archive:
+    """An archive read into memory: top directory, manifest, metadata and member bytes by path."""
+
+    top: str
+    manifest: dict[str, str]
+    metadata: dict[str, Any]
+    members: dict[str, bytes]
+
+
+def read_archive(path: str | os.PathLike) -> Archive:
+    """Read and check an archive: one top directory, a manifest that matches every member's checksum."""
+    path = Path(path)
+    if not path.is_file():
+        raise ArchiveError(f"archive not found: {str(path)!r}")
+    members: dict[str, bytes] = {}
+    tops = set()
+    try:
+        with tarfile.open(path, mode="r:gz") as tar:
+            for m in tar.getmembers():
+                name = _safe(m.name)
+                if m.isdir():
+                    continue
+                if not m.isfile():
+                    raise ArchiveError(f"archive member {m.name!r} is not a regular file")
+                top, _, rel = name.partition("/")
+                if not rel:
+                    raise ArchiveError(f"archive member {m.name!r} is not inside a top directory")
+                tops.add(top)
+                members[rel] = tar.extractfile(m).read()
+    except (tarfile.TarError, OSError, EOFError, gzip.BadGzipFile) as exc:
+        raise ArchiveError(f"{str(path)!r} is not a readable .tar.gz archive: {exc}") from None
+    if len(tops) != 1:
+        raise ArchiveError(f"archive must hold exactly one top directory, found {sorted(tops)}")
+    for required in (MANIFEST, METADATA):
+        if required not in members:
+            raise ArchiveError(f"archive {str(path)!r} has no {required}")
+    manifest = parse_manifest(members.pop(MANIFEST).decode("utf-8", "replace"))
+    try:
+        meta = json.loads(members[METADATA])
+    except json.JSONDecodeError as exc:
+        raise ArchiveError(f"{METADATA} in the archive is not JSON: {exc}") from None
+    unlisted = sorted(set(members) - set(manifest))
+    if unlisted:
+        raise ArchiveError(f"archive members missing from {MANIFEST}: {', '.join(unlisted[:5])}")
+    absent = sorted(set(manifest) - set(members))
+    if absent:
+        raise ArchiveError(f"{MANIFEST} lists files the archive does not hold: {', '.join(absent[:5])}")
+    corrupt = sorted(p for p, h in manifest.items() if hashlib.sha256(members[p]).hexdigest() != h)
+    if corrupt:
+        raise ArchiveError(f"archive corrupt: checksum mismatch for {', '.join(corrupt[:5])}")
+    return Archive(tops.pop(), manifest, meta, members)
+
+
+@dataclass(frozen=True)
+class Difference:
+    """One mismatch between the archive and a fresh run (``where``: row/column or JSON key path)."""
+
+    path: str
+    kind: str  # "missing", "checksum", "value", "shape", "text"
+    where: str = ""
+    archived: str = ""
+    fresh: str = ""
+    rel_diff: float = math.nan
+
+
+@dataclass
+class VerifyReport:
+    """What ``verify`` found: mismatches, and the files by how they were checked."""
+
+    differences: list[Difference] = field(default_factory=list)
+    identical: list[str] = field(default_factory=list)
+    within_rtol: list[str] = field(default_factory=list)
+    nondeterministic: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not self.differences
+
+
+def _rel(a: float, b: float) -> float:
+    scale = max(abs(a), abs(b))
+    return 0.0 if a == b else (abs(a - b) / scale if scale > 0 else math.inf)
+
+
+def _num(s: str) -> float | None:
+    try:
+        return float(s)
+    except (TypeError, ValueError):
+        return None
+
+
+def _same_number(a: float, b: float, rtol: float) -> bool:
+    if math.isnan(a) or math.isnan(b):
+        return math.isnan(a) and math.isnan(b)
+    if math.isinf(a) or math.isinf(b):
+        return a == b
+    return abs(a - b) <= rtol * max(abs(a), abs(b))
+
+
+def compare_csv(path: str, old: bytes, new: bytes, rtol: float) -> list[Difference]:
+    """Cell-by-cell comparison of two CSV tables: numbers within ``rtol``, text exactly."""
+    ra = list(csv.reader(_io.StringIO(old.decode("utf-8", "replace"))))
+    rb = list(csv.reader(_io.StringIO(new.decode("utf-8", "replace"))))
+    if not ra or not rb or ra[0] != rb[0]:
+        return [Difference(path, "shape", "header", ",".join(ra[0] if ra else [])[:60],
+                           ",".join(rb[0] if rb else [])[:60])]
+    if len(ra) != len(rb):
+        return [Difference(path, "shape", "rows", str(len(ra) - 1), str(len(rb) - 1))]
+    header, out = ra[0], []
+    for i, (x, y) in enumerate(zip(ra[1:], rb[1:]), 1):
+        if len(x) != len(y):
+            out.append(Difference(path, "shape", f"row {i}", f"{len(x)} cells", f"{len(y)} cells"))
+            continue
+        for col, u, v in zip(header, x, y):
+            if u == v:
+                continue
+            fu, fv = _num(u), _num(v)
+            if fu is not None and fv is not None:
+                if not _same_number(fu, fv, rtol):
+                    out.append(Difference(path, "value", f"row {i}, {col}", u, v, _rel(fu, fv)))
+            else:
+                out.append(Difference(path, "text", f"row {i}, {col}", u, v))
+    return out
+
+
+def _walk_json(path: str, a: Any, b: Any, where: str, rtol: float, out: list[Difference]) -> None:
+    if isinstance(a, bool) or isinstance(b, bool) or a is None or b is None:
+        if a != b or type(a) is not type(b):
+            out.append(Difference(path, "value", where or "/", json.dumps(a)[:60], json.dumps(b)[:60]))
+    elif isinstance(a, (int, float)) and isinstance(b, (int, float)):
+        if not _same_number(float(a), float(b), rtol):
+            out.append(Difference(path, "value", where or "/", repr(a), repr(b), _rel(float(a), float(b))))
+    elif isinstance(a, dict) and isinstance(b, dict):
+        for k in sorted(set(a) | set(b)):
+            if k not in a or k not in b:
+                out.append(Difference(path, "shape", f"{where}/{k}", "present" if k in a else "absent",
+                                      "present" if k in b else "absent"))
+            else:
+                _walk_json(path, a[k], b[k], f"{where}/{k}", rtol, out)
+    elif isinstance(a, list) and isinstance(b, list):
+        if len(a) != len(b):
+            out.append(Difference(path, "shape", where or "/", f"{len(a)} items", f"{len(b)} items"))
+        else:
+            for i, (x, y) in enumerate(zip(a, b)):
+                _walk_json(path, x, y, f"{where}[{i}]", rtol, out)
+    elif a != b:
+        # NaN and inf are stored as strings by nofall.io.write_json: compare them as numbers
+        fa, fb = (_num(a), _num(b)) if isinstance(a, str) and isinstance(b, str) else (None, None)
+        if fa is None or fb is None or not _same_number(fa, fb, rtol):
+            out.append(Difference(path, "value", where or "/", json.dumps(a)[:60], json.dumps(b)[:60]))
+
+
+def compare_json(path: str, old: bytes, new: bytes, rtol: float) -> list[Difference]:
+    """Value-by-value comparison of two JSON documents: numbers within ``rtol``, the rest exactly."""
+    try:
+        a, b = json.loads(old), json.loads(new)
+    except json.JSONDecodeError as exc:
+        return [Difference(path, "text", "JSON", "", f"not JSON: {exc}")]
+    out: list[Difference] = []
+    _walk_json(path, a, b, "", rtol, out)
+    return out
+
+
+def verify(archive: str | os.PathLike, results: str | os.PathLike = "results", rtol: float = 1e-9) -> VerifyReport:
+    """Check the run in ``results`` (the fresh ``results/`` directory) against ``archive``.
+
+    Every ``results/...`` file of the manifest must exist under ``results``; deterministic files must be
+    byte-identical, except CSV tables and JSON files, which may differ within ``rtol`` (relative, per
+    number). Non-deterministic files (``NONDETERMINISTIC``) are only required to exist; a missing one
+    is a note, not a failure. Raises ``ArchiveError`` for a malformed archive, ``ValueError`` for bad
+    arguments.
+    """
+    if not isinstance(rtol, (int, float)) or not math.isfinite(rtol) or rtol < 0:
+        raise ValueError(f"rtol must be a finite number >= 0, got {rtol!r}")
+    results = Path(results)
+    if not results.is_dir():
+        raise ValueError(f"results directory not found: {str(results)!r}")
+    arc = read_archive(archive)
+    rep = VerifyReport()
+    for path in sorted(arc.manifest):
+        if not path.startswith("results/"):
+            continue  # metadata.json describes the archived run itself
+        fresh = results / path[len("results/"):]
+        nondet = is_nondeterministic(path)
+        if not fresh.is_file():
+            if nondet:
+                rep.notes.append(f"non-deterministic file absent from the fresh run: {path}")
+            else:
+                rep.differences.append(Difference(path, "missing", "", "present", "absent"))
+            continue
+        if nondet:
+            rep.nondeterministic.append(path)
+            continue
+        new = fresh.read_bytes()
+        if hashlib.sha256(new).hexdigest() == arc.manifest[path]:
+            rep.identical.append(path)
+            continue
+        old = arc.members[path]
+        suffix = PurePosixPath(path).suffix.lower()
+        if suffix == ".csv":
+            diffs = compare_csv(path, old, new, rtol)
+        elif suffix == ".json":
+            diffs = compare_json(path, old, new, rtol)
+        else:
+            diffs = [Difference(path, "checksum", "", arc.manifest[path][:12],
+                                hashlib.sha256(new).hexdigest()[:12])]
+        if diffs:
+            rep.differences.extend(diffs)
+        else:
+            rep.within_rtol.append(path)
+    return rep
+
+
+def format_report(rep: VerifyReport, max_rows: int = 50) -> str:
+    """A plain-text summary and a table of the differences (at most ``max_rows`` rows)."""
+    n = len(rep.identical) + len(rep.within_rtol) + len(rep.nondeterministic)
+    lines = [f"checked {n + len({d.path for d in rep.differences})} files: {len(rep.identical)} identical, "
+             f"{len(rep.within_rtol)} equal within rtol, {len(rep.nondeterministic)} non-deterministic "
+             f"(presence only), {len({d.path for d in rep.differences})} with differences"]
+    lines += [f"note: {s}" for s in rep.notes]
+    if rep.differences:
+        head = ("file", "kind", "where", "archived", "fresh", "rel. diff")
+        rows = [(d.path, d.kind, d.where, d.archived, d.fresh,
+                 "" if math.isnan(d.rel_diff) else f"{d.rel_diff:.3g}") for d in rep.differences[:max_rows]]
+        widths = [min(60, max(len(h), *(len(r[i]) for r in rows))) for i, h in enumerate(head)]
+        fmt = "  ".join(f"{{:<{w}}}" for w in widths)
+        lines += ["", fmt.format(*head), fmt.format(*("-" * w for w in widths))]
+        lines += [fmt.format(*(c[:60] for c in r)) for r in rows]
+        if len(rep.differences) > max_rows:
+            lines.append(f"... and {len(rep.differences) - max_rows} more differences")
+        lines.append("")
+        lines.append(f"MISMATCH: {len(rep.differences)} differences")
+    else:
+        lines.append("OK: the fresh run matches the archive")
+    return "\n".join(lines)
+
+
+# -- notebooks ------------------------------------------------------------------------------------
+def notebook_parameters(path: str | os.PathLike) -> list[str]:
+    """Names assigned in the cell tagged ``parameters`` of notebook ``path`` (papermill's convention)."""
+    import ast
+
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"notebook not found: {str(path)!r}")
+    nb = json.loads(path.read_text())
+    cells = [c for c in nb.get("cells", []) if "parameters" in c.get("metadata", {}).get("tags", [])]
+    if not cells:
+        raise ValueError(f"notebook {str(path)!r} has no cell tagged 'parameters'")
+    src = cells[0]["source"]
+    tree = ast.parse(src if isinstance(src, str) else "".join(src))
+    names = []
+    for node in tree.body:
+        targets = node.targets if isinstance(node, ast.Assign) else [node.target] if isinstance(node, ast.AnnAssign) else []
+        names += [t.id for t in targets if isinstance(t, ast.Name)]
+    return names
+
+
+def check_notebook_inputs(path: str | os.PathLike, parameters: Mapping[str, Any]) -> None:
+    """Raise ``ValueError`` if a parameter passed to notebook ``path`` is not declared in it."""
+    declared = notebook_parameters(path)
+    unknown = sorted(set(parameters) - set(declared))
+    if unknown:
+        raise ValueError(f"unknown notebook parameter(s) {', '.join(map(repr, unknown))} for "
+                         f"{str(path)!r}: its parameters cell declares {', '.join(declared) or 'nothing'}")

@@ -1,0 +1,653 @@
+"""Equilibria near q = pi/2: closed forms, numerical enumeration, the sweep over (mu, A/g), survivors.
+
+Conventions as in :mod:`nofall.model`: SI units, q [rad] from the horizontal (pi/2 upright), p = dq/dt
+[rad/s], pivot acceleration a(t) [m/s^2], t [s]. An interval is a pair (lo, hi) of angles [rad].
+
+The closed forms are those of :mod:`nofall.analytic` (DESIGN.md §2), re-exported here unchanged:
+``stick_set(pend, a)`` (constant a, all branches) and ``permanent_stick_set(pend, a_min, a_max)`` (the q
+that stick for every a in the range). A state (q, 0) stays at rest on [t0, t1] iff q sticks for every
+value a(t) takes there, and a continuous a(t) takes exactly the values of [min a, max a] on [t0, t1];
+so the permanent equilibria of a forcing law are ``permanent_stick_set`` of its range on [t0, t1]
+(:func:`forcing_range`): exact for constant and single-harmonic laws, an enclosure otherwise.
+
+The numerical side (:func:`enumerate_equilibria`) simulates every start (q_i, 0) of a grid over
+[t0, t1] in one ``simulate_batch`` call and keeps the starts that never moved; maximal runs of such
+grid points are its intervals. Their end-points lie within one grid spacing of the closed form's
+(a grid point inside the set sticks; the first point outside it does not), which is what
+:func:`interval_discrepancy` measures.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Iterable, Mapping, Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from nofall import _validate
+from nofall.analytic import permanent_stick_interval, permanent_stick_set, stick_set
+from nofall.forcing import Forcing
+from nofall.model import Pendulum
+from nofall.simulation import simulate, simulate_batch
+from nofall.solvers import SOLVERS
+
+__all__ = [
+    "stick_set",
+    "permanent_stick_set",
+    "permanent_stick_interval",
+    "ForcingRange",
+    "forcing_range",
+    "permanent_equilibria",
+    "central_interval",
+    "Enumeration",
+    "enumerate_equilibria",
+    "equilibrium_grid",
+    "runs_to_intervals",
+    "interval_discrepancy",
+    "set_discrepancy",
+    "sweep_harmonic",
+    "sweep_numbers",
+    "fan_survivors",
+]
+
+Interval = tuple[float, float]
+_EPS = float(np.finfo(float).eps)
+#: Default sampling density of :func:`forcing_range` for non-harmonic laws: samples per shortest period.
+SAMPLES_PER_PERIOD = 256
+_MAX_SAMPLES = 20_000_000
+
+
+def _check_pend(pend: Any) -> Pendulum:
+    if not isinstance(pend, Pendulum):
+        raise ValueError(f"pend must be a nofall.Pendulum, got {type(pend).__name__}")
+    return pend
+
+
+def _check_forcing(f: Any) -> Forcing:
+    if not isinstance(f, Forcing):
+        raise ValueError(f"f must be a nofall.Forcing, got {type(f).__name__}")
+    return f
+
+
+def _check_span(t0: Any, t1: Any) -> tuple[float, float]:
+    t0 = _validate.finite("t0", t0)
+    t1 = _validate.finite("t1", t1)
+    if not t1 > t0:
+        raise ValueError(f"t1 must be > t0, got t1={t1!r} <= t0={t0!r}")
+    return t0, t1
+
+
+# ---------------------------------------------------------------------------------------------
+# The range of a(t) on [t0, t1]
+# ---------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class ForcingRange:
+    """The range of a(t) on [t0, t1] [m/s^2].
+
+    [a_min, a_max] encloses the true range; [inner_min, inner_max] (values a takes at sampled times)
+    lies inside it, so the true min lies in [a_min, inner_min] and the true max in [inner_max, a_max].
+    ``error`` = max(inner_min - a_min, a_max - inner_max) bounds the overestimate of each end [m/s^2];
+    it is 0 for ``method`` "constant" and "harmonic" (exact up to rounding), > 0 for "sampled".
+    """
+
+    a_min: float
+    a_max: float
+    inner_min: float
+    inner_max: float
+    method: str
+    n_samples: int
+
+    @property
+    def exact(self) -> bool:
+        return self.method != "sampled"
+
+    @property
+    def error(self) -> float:
+        return max(self.inner_min - self.a_min, self.a_max - self.inner_max)
+
+
+def _modes(f: Forcing) -> tuple[float, list[tuple[float, float, float]]]:
+    """(effective offset, non-constant modes (A, omega, phi)): a mode with omega = 0 is a constant A sin(phi)."""
+    off = f.offset
+    modes = []
+    for A, w, ph in zip(f.amplitudes, f.omegas, f.phases):
+        if A == 0.0:
+            continue
+        if w == 0.0:
+            off += A * math.sin(ph)
+        else:
+            modes.append((A, w, ph))
+    return off, modes
+
+
+def forcing_range(f: Forcing, t0: float, t1: float, n_samples: int | None = None) -> ForcingRange:
+    """Enclosure of {a(t) : t in [t0, t1]} [m/s^2] (see :class:`ForcingRange`).
+
+    Constant law: exact. One non-constant mode offset + A sin(omega t + phi) (families harmonic,
+    and multiharmonic / random_smooth with a single mode): the end-point values and offset -+ |A| at
+    every critical point omega t + phi = pi/2 + k pi inside [t0, t1]; exact up to rounding.
+    Otherwise ("sampled"): a on n uniform samples, spacing h, padded by
+    min(L h / 2, M2 h^2 / 8) + 16 eps bound(), L = sum |A_k omega_k| >= sup|a'| (any t is within h/2 of a
+    sample), M2 = sum |A_k omega_k^2| >= sup|a''| (a deviates from its linear interpolant by at most
+    M2 h^2/8); the last term covers the rounding of the sampled values. Rigorous up to that rounding
+    model. Default n: ``SAMPLES_PER_PERIOD`` per shortest period, at least 1025.
+    """
+    f = _check_forcing(f)
+    t0, t1 = _check_span(t0, t1)
+    off, modes = _modes(f)
+    if not modes:
+        return ForcingRange(off, off, off, off, "constant", 0)
+    if len(modes) == 1:
+        A, w, ph = modes[0]
+        vals = [float(f(t0)), float(f(t1))]
+        # critical points: w t + ph = pi/2 + k pi, k from the first at or after t0 to the last at or before t1
+        k_lo = math.ceil((w * t0 + ph - 0.5 * math.pi) / math.pi)
+        k_hi = math.floor((w * t1 + ph - 0.5 * math.pi) / math.pi)
+        if k_hi >= k_lo:
+            # sin = +1 at even k, -1 at odd k; only the first two parities matter
+            for k in range(k_lo, min(k_hi, k_lo + 1) + 1):
+                vals.append(off + A * (1.0 if k % 2 == 0 else -1.0))
+        lo, hi = min(vals), max(vals)
+        return ForcingRange(lo, hi, lo, hi, "harmonic", 2)
+    if n_samples is None:
+        w_max = max(w for _, w, _ in modes)
+        n = int(math.ceil(SAMPLES_PER_PERIOD * (t1 - t0) * w_max / (2.0 * math.pi))) + 1
+        n = min(max(n, 1025), _MAX_SAMPLES)
+    else:
+        n = _validate.integer("n_samples", n_samples, minimum=2)
+    t = np.linspace(t0, t1, n)
+    a = np.asarray(f(t), dtype=float)
+    h = (t1 - t0) / (n - 1)
+    L = f.lipschitz()
+    M2 = float(sum(abs(A * w * w) for A, w, _ in modes))
+    pad = min(0.5 * L * h, 0.125 * M2 * h * h) + 16.0 * _EPS * f.bound()
+    lo, hi = float(a.min()), float(a.max())
+    return ForcingRange(lo - pad, hi + pad, lo, hi, "sampled", n)
+
+
+# ---------------------------------------------------------------------------------------------
+# Closed forms for a forcing law
+# ---------------------------------------------------------------------------------------------
+def permanent_equilibria(
+    pend: Pendulum, f: Forcing, t0: float, t1: float, n_samples: int | None = None
+) -> list[Interval]:
+    """Closed q-intervals in [0, pi] whose points at rest stick for every t in [t0, t1] (all branches).
+
+    ``permanent_stick_set`` of :func:`forcing_range`. Exact for constant and harmonic laws; for sampled
+    laws the enclosure makes it a subset of the true set, each end-point inward by at most
+    ``forcing_range(...).error / g`` [rad] (d/da atan(a/g) <= 1/g).
+    """
+    pend = _check_pend(pend)
+    r = forcing_range(f, t0, t1, n_samples)
+    return permanent_stick_set(pend, r.a_min, r.a_max)
+
+
+def central_interval(pend: Pendulum, a_min: float, a_max: float) -> Interval:
+    """(lo, hi) [rad] of the permanent-equilibrium branch near pi/2 *without* the emptiness test.
+
+    lo is the lower end of the branch of ``stick_set(pend, a_min)`` that holds the frictionless
+    equilibrium atan2(g, a_min); hi the upper end of that branch for a_max. Where lo <= hi this is
+    ``permanent_stick_interval``; lo > hi means no equilibrium, and lo - hi says by how much (at the
+    tangency A = mu g both ends are pi/2 up to rounding, so a comparison need not guess which side of
+    empty the rounding fell on).
+    """
+    pend = _check_pend(pend)
+    a_min = _validate.finite("a_min", a_min)
+    a_max = _validate.finite("a_max", a_max)
+    if a_min > a_max:
+        raise ValueError(f"a_min must be <= a_max, got a_min={a_min!r} > a_max={a_max!r}")
+
+    def branch(a: float) -> Interval:
+        qf = math.atan2(pend.g, a)  # F = 0 there: the rod along the pivot frame's effective gravity
+        ivs = stick_set(pend, a)
+        return min(ivs, key=lambda iv: 0.0 if iv[0] <= qf <= iv[1] else min(abs(iv[0] - qf), abs(iv[1] - qf)))
+
+    return branch(a_min)[0], branch(a_max)[1]
+
+
+# ---------------------------------------------------------------------------------------------
+# Numerical enumeration
+# ---------------------------------------------------------------------------------------------
+def equilibrium_grid(n_grid: int) -> np.ndarray:
+    """n_grid uniform angles on [0, pi]; for odd n_grid the middle one is exactly pi/2 (the tangency point)."""
+    n = _validate.integer("n_grid", n_grid, minimum=2)
+    q = np.linspace(0.0, math.pi, n)
+    if n % 2 == 1:
+        q[n // 2] = 0.5 * math.pi
+    return q
+
+
+def runs_to_intervals(q: ArrayLike, mask: ArrayLike) -> list[Interval]:
+    """Maximal runs of consecutive True entries of ``mask`` as (q[first], q[last]) intervals."""
+    q = np.asarray(q, dtype=float)
+    m = np.asarray(mask, dtype=bool)
+    if q.shape != m.shape or q.ndim != 1:
+        raise ValueError(f"q and mask must be 1-d of equal shape, got {q.shape} and {m.shape}")
+    d = np.diff(np.concatenate(([0], m.astype(np.int8), [0])))
+    starts, stops = np.flatnonzero(d == 1), np.flatnonzero(d == -1) - 1
+    return [(float(q[i]), float(q[j])) for i, j in zip(starts, stops)]
+
+
+@dataclass(frozen=True)
+class Enumeration:
+    """Result of :func:`enumerate_equilibria`: grid q [rad], per point stuck / failed, the intervals."""
+
+    q: np.ndarray
+    stuck: np.ndarray  # bool: at rest on all of [t0, t1]
+    failed: np.ndarray  # bool: the solver failed before the first event (genuine failure, not "moved")
+    status: np.ndarray  # str: the solver's status per start ("failed" also marks "stopped at 1st event")
+    intervals: list[Interval]
+    spacing: float  # grid spacing h [rad]
+    t0: float
+    t1: float
+
+    @property
+    def n_failed(self) -> int:
+        return int(np.count_nonzero(self.failed))
+
+
+def enumerate_equilibria(
+    pend: Pendulum,
+    f: Forcing,
+    t0: float,
+    t1: float,
+    n_grid: int = 1001,
+    solver: str = "event",
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    first_event_only: bool = True,
+) -> Enumeration:
+    """Simulate (q_i, 0), q_i on :func:`equilibrium_grid`, over [t0, t1]; keep those that never moved.
+
+    "Never moved": status "survived", no event logged (a start at rest that sticks logs none; a
+    release would), final mode stick and q_end == q_i. One ``simulate_batch`` call. With
+    ``first_event_only`` (event solver only) each run is capped at its first event (``max_events=1``):
+    it then ends with status "failed" and n_events = 1, which here means "moved"; a run that fails with
+    no event logged is a genuine failure (``failed``). The classification is the same as without the
+    cap (tested); the cap only skips simulating motions that no longer matter.
+    """
+    pend = _check_pend(pend)
+    f = _check_forcing(f)
+    t0, t1 = _check_span(t0, t1)
+    q = equilibrium_grid(n_grid)
+    if solver not in SOLVERS:
+        raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")
+    opts = {"max_events": 1} if (first_event_only and solver == "event") else {}
+    r = simulate_batch(pend, f, q, 0.0, t0, t1, rtol=rtol, atol=atol, solver=solver, stop_on_exit=True, **opts)
+    status = np.asarray(r.status).astype(str)
+    n_events = np.asarray(r.n_events)
+    stuck = (status == "survived") & (n_events == 0) & (np.asarray(r.mode_end) == "stick") & (np.asarray(r.q_end) == q)
+    failed = (status == "failed") & (n_events == 0)
+    return Enumeration(q, stuck, failed, status, runs_to_intervals(q, stuck), float(q[1] - q[0]), t0, t1)
+
+
+# ---------------------------------------------------------------------------------------------
+# Comparison in grid spacings
+# ---------------------------------------------------------------------------------------------
+def interval_discrepancy(numerical: Interval | None, closed: Interval, h: float) -> float:
+    """Disagreement of a numerical interval (grid end-points, or None) with a closed form, in units of h.
+
+    ``closed`` = (lo, hi) may be empty (lo > hi, as :func:`central_interval` gives it).
+    - both non-empty, or closed empty but the enumeration found points: max(|lo_n - lo|, |hi_n - hi|)/h
+      (for an empty closed form the end-points still say how far from the tangency it is);
+    - numerical empty, closed non-empty: (hi - lo)/h: a set narrower than h can miss every grid point;
+    - both empty: 0.
+    Agreement within one grid spacing means a value <= 1.
+    """
+    h = _validate.positive("h", h)
+    lo, hi = _validate.finite("closed[0]", closed[0]), _validate.finite("closed[1]", closed[1])
+    if numerical is None:
+        return max(hi - lo, 0.0) / h
+    return max(abs(numerical[0] - lo), abs(numerical[1] - hi)) / h
+
+
+def set_discrepancy(numerical: Sequence[Interval], closed: Sequence[Interval], h: float) -> float:
+    """Discrepancy [grid spacings] of two lists of disjoint intervals (all branches), inf if unmatched.
+
+    Each closed interval is paired with the numerical interval that overlaps it or lies within h of it
+    (:func:`interval_discrepancy`); a closed interval narrower than h may have no partner. A numerical
+    interval left without a closed partner gives inf.
+    """
+    h = _validate.positive("h", h)
+    used: set[int] = set()
+    worst = 0.0
+    for lo, hi in closed:
+        cand = [i for i, (a, b) in enumerate(numerical) if a <= hi + h and b >= lo - h and i not in used]
+        if not cand:
+            worst = max(worst, interval_discrepancy(None, (lo, hi), h))
+            continue
+        i = min(cand, key=lambda j: interval_discrepancy(numerical[j], (lo, hi), h))
+        used.add(i)
+        worst = max(worst, interval_discrepancy(numerical[i], (lo, hi), h))
+    if len(used) < len(numerical):
+        return math.inf
+    return worst
+
+
+def _nearest(intervals: Sequence[Interval], centre: float) -> Interval | None:
+    if not intervals:
+        return None
+    return min(intervals, key=lambda iv: 0.0 if iv[0] <= centre <= iv[1] else min(abs(iv[0] - centre), abs(iv[1] - centre)))
+
+
+# ---------------------------------------------------------------------------------------------
+# The sweep over (mu, A/g)
+# ---------------------------------------------------------------------------------------------
+def _grid_values(name: str, values: Iterable[Any], minimum: float) -> list[float]:
+    out = [_validate.finite(f"{name}[{i}]", v) for i, v in enumerate(values)]
+    if not out:
+        raise ValueError(f"{name} must not be empty, got []")
+    for i, v in enumerate(out):
+        if v < minimum:
+            raise ValueError(f"{name}[{i}] must be >= {minimum}, got {v!r}")
+    return out
+
+
+def sweep_harmonic(
+    l: float,
+    g: float,
+    mus: Iterable[float],
+    amplitudes_over_g: Iterable[float],
+    omega: float,
+    t0: float,
+    t1: float,
+    n_grid: int,
+    phase: float = 0.0,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+) -> list[dict[str, Any]]:
+    """For every (mu, A/g): the central permanent-equilibrium interval, closed form against enumeration.
+
+    Forcing a(t) = A sin(omega t + phase), A = (A/g) g. Rows (one per point, mu-major): mu, A/g,
+    amplitude [m/s^2], omega [rad/s], the closed form (closed_lo, closed_hi, NaN when empty;
+    closed_width = hi - lo, negative when empty), the enumeration's interval nearest the closed form's
+    centre (numerical_lo/hi, NaN when none), its number of intervals and grid points, the widths'
+    difference and the end-point discrepancy in grid spacings, agreement (discrepancy <= 1) and the
+    number of failed starts.
+    """
+    mus_ = _grid_values("mus", mus, 0.0)
+    amps_ = _grid_values("amplitudes_over_g", amplitudes_over_g, 0.0)
+    omega = _validate.positive("omega", omega)
+    rows = []
+    for mu in mus_:
+        pend = Pendulum(l=l, g=g, mu=mu)
+        for r in amps_:
+            A = r * pend.g
+            f = Forcing.harmonic(A, omega, phase)
+            rng = forcing_range(f, t0, t1)
+            lo, hi = central_interval(pend, rng.a_min, rng.a_max)
+            en = enumerate_equilibria(pend, f, t0, t1, n_grid=n_grid, rtol=rtol, atol=atol)
+            num = _nearest(en.intervals, 0.5 * (lo + hi))
+            d = interval_discrepancy(num, (lo, hi), en.spacing)
+            w_c = max(hi - lo, 0.0)
+            w_n = (num[1] - num[0]) if num is not None else 0.0
+            nan = math.nan
+            rows.append({
+                "mu": mu, "amplitude_over_g": r, "amplitude": A, "omega": omega,
+                "closed_lo": lo if lo <= hi else nan, "closed_hi": hi if lo <= hi else nan,
+                "closed_width": hi - lo,
+                "numerical_lo": num[0] if num else nan, "numerical_hi": num[1] if num else nan,
+                "numerical_width": w_n if num else nan,
+                "n_intervals": len(en.intervals), "n_stuck": int(np.count_nonzero(en.stuck)),
+                "width_difference_grid": (w_n - w_c) / en.spacing,
+                "discrepancy_grid": d, "agree": bool(d <= 1.0),
+                "grid_spacing": en.spacing, "n_failed": en.n_failed,
+            })
+    return rows
+
+
+def sweep_numbers(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+    """Headline numbers of a sweep: max discrepancy [grid spacings], share agreeing, counts."""
+    if not rows:
+        raise ValueError("rows must not be empty, got []")
+    d = np.array([float(r["discrepancy_grid"]) for r in rows])
+    agree = np.array([str(r["agree"]).strip().lower() == "true" if isinstance(r["agree"], str) else bool(r["agree"]) for r in rows])
+    nonempty = np.array([float(r["closed_width"]) >= 0.0 for r in rows])
+    return {
+        "sweep_points": int(len(rows)),
+        "sweep_max_discrepancy_grid": float(np.max(d)),
+        "sweep_share_agree": float(np.mean(agree)),
+        "sweep_share_nonempty": float(np.mean(nonempty)),
+        "sweep_grid_spacing": float(rows[0]["grid_spacing"]),
+        "sweep_failed": int(sum(int(r["n_failed"]) for r in rows)),
+    }
+
+
+# ---------------------------------------------------------------------------------------------
+# Non-constant survivors near the equilibrium set
+# ---------------------------------------------------------------------------------------------
+def fan_survivors(
+    pend: Pendulum,
+    f: Forcing,
+    t0: float,
+    t1: float,
+    interval: Interval,
+    dq: float,
+    n_q: int,
+    p0s: Iterable[float],
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+) -> list[dict[str, Any]]:
+    """A fan of starts just outside the equilibrium interval (lo, hi), run over [t0, t1] in one batch.
+
+    Starts: q0 = lo - k dq and hi + k dq, k = 1..n_q (those inside [0, pi]), each with every p0 in
+    ``p0s`` [rad/s]. A row per start: q0, p0, side (-1 below lo, +1 above hi), offset k dq [rad], the
+    solver's status, moved (not at rest on all of [t0, t1]), survivor (moved and never left [0, pi]),
+    q_end, p_end, mode_end, ends_in_set (q_end in [lo, hi] at rest: eventually an equilibrium) and
+    n_events. A failed run keeps status "failed" (moved and survivor are then False).
+    """
+    pend = _check_pend(pend)
+    f = _check_forcing(f)
+    t0, t1 = _check_span(t0, t1)
+    lo, hi = _validate.finite("interval[0]", interval[0]), _validate.finite("interval[1]", interval[1])
+    if lo > hi:
+        raise ValueError(f"interval must have lo <= hi, got {interval!r}")
+    dq = _validate.positive("dq", dq)
+    n_q = _validate.integer("n_q", n_q, minimum=1)
+    ps = [_validate.finite(f"p0s[{i}]", p) for i, p in enumerate(p0s)]
+    if not ps:
+        raise ValueError("p0s must not be empty, got []")
+    starts = []
+    for side, base in ((-1, lo), (1, hi)):
+        for k in range(1, n_q + 1):
+            q0 = base + side * k * dq
+            if 0.0 <= q0 <= math.pi:
+                starts.extend((q0, p0, side, k * dq) for p0 in ps)
+    if not starts:
+        raise ValueError(f"no fan start lies in [0, pi] for interval={interval!r}, dq={dq!r}")
+    q0s = np.array([s[0] for s in starts])
+    p0a = np.array([s[1] for s in starts])
+    r = simulate_batch(pend, f, q0s, p0a, t0, t1, rtol=rtol, atol=atol, stop_on_exit=True)
+    rows = []
+    for i, (q0, p0, side, off) in enumerate(starts):
+        st = str(r.status[i])
+        at_rest = p0 == 0.0 and int(r.n_events[i]) == 0 and str(r.mode_end[i]) == "stick" and float(r.q_end[i]) == q0
+        moved = st != "failed" and not at_rest
+        q_end, p_end = float(r.q_end[i]), float(r.p_end[i])
+        rows.append({
+            "q0": q0, "p0": p0, "side": side, "offset": off, "status": st,
+            "moved": bool(moved), "survivor": bool(moved and st == "survived"),
+            "q_end": q_end, "p_end": p_end, "mode_end": str(r.mode_end[i]),
+            "ends_in_set": bool(st == "survived" and str(r.mode_end[i]) == "stick" and lo <= q_end <= hi),
+            "n_events": int(r.n_events[i]),
+        })
+    return rows
+
+
+def pick_survivors(fan_rows: Sequence[Mapping[str, Any]], n: int) -> list[dict[str, Any]]:
+    """Up to n non-constant survivors of a fan, for the trajectory figure: alternately one that comes to
+    rest inside the equilibrium interval and one that does not (each group by increasing offset, then q0)."""
+    n = _validate.integer("n", n, minimum=0)
+    surv = [r for r in fan_rows if _truth(r["survivor"])]
+    key = lambda r: (float(r["offset"]), float(r["q0"]), float(r["p0"]))  # noqa: E731
+    groups = [sorted((r for r in surv if _truth(r["ends_in_set"]) == flag), key=key) for flag in (True, False)]
+    out: list[dict[str, Any]] = []
+    while len(out) < n and any(groups):
+        for gr in groups:
+            if gr and len(out) < n:
+                r = gr.pop(0)
+                out.append({"kind": "survivor", "q0": float(r["q0"]), "p0": float(r["p0"])})
+    return out
+
+
+def trajectory_starts(interval: Interval, inside: Iterable[float], outside: Iterable[float]) -> list[dict[str, Any]]:
+    """Starts at rest for the trajectory figure: inside at lo + x (hi - lo), outside at lo + x (x < 0) or hi + x (x > 0)."""
+    lo, hi = float(interval[0]), float(interval[1])
+    out = []
+    for i, x in enumerate(inside):
+        x = _validate.finite(f"inside[{i}]", x)
+        if not 0.0 <= x <= 1.0:
+            raise ValueError(f"inside[{i}] must lie in [0, 1], got {x!r}")
+        out.append({"kind": "inside", "q0": lo + x * (hi - lo), "p0": 0.0})
+    for i, x in enumerate(outside):
+        x = _validate.finite(f"outside[{i}]", x)
+        if x == 0.0:
+            raise ValueError(f"outside[{i}] must be != 0, got {x!r}")
+        q0 = lo + x if x < 0.0 else hi + x
+        out.append({"kind": "outside", "q0": min(max(q0, 0.0), math.pi), "p0": 0.0})
+    return out
+
+
+def trajectory_rows(pend: Pendulum, f: Forcing, t0: float, t1: float, starts: Sequence[Mapping[str, Any]],
+                    rtol: float = 1e-10, atol: float = 1e-12) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
+    """Simulate each start with the event solver; (samples rows: id, t, q, p, mode; summary rows per start)."""
+    t0, t1 = _check_span(t0, t1)
+    samples, summary = [], []
+    for i, s in enumerate(starts):
+        tr = simulate(pend, f, float(s["q0"]), float(s["p0"]), t0, t1, rtol=rtol, atol=atol)
+        for t, q, p, m in zip(tr.t, tr.q, tr.p, tr.mode):
+            samples.append({"id": i, "t": float(t), "q": float(q), "p": float(p), "mode": int(m)})
+        moved = not (float(s["p0"]) == 0.0 and len(tr.events) == 0 and tr.mode_end == "stick")
+        summary.append({
+            "id": i, "kind": s["kind"], "q0": float(s["q0"]), "p0": float(s["p0"]), "status": tr.status,
+            "moved": bool(moved), "t_end": tr.t_end, "q_end": tr.q_end, "n_events": len(tr.events),
+            "message": tr.message,
+        })
+    return samples, summary
+
+
+def stick_set_rows(l: float, g: float, mus: Iterable[float], a_values: Iterable[float]) -> list[dict[str, Any]]:
+    """The stick set in the (q, a) plane: a row per (mu, a, branch) with its q-interval [rad].
+
+    branch: "central" (holds the frictionless equilibrium atan2(g, a)), "left" (reaches q = 0) or
+    "right" (reaches q = pi); the flat branches exist exactly where mu |a| >= g.
+    """
+    mus_ = _grid_values("mus", mus, 0.0)
+    avals = [_validate.finite(f"a_values[{i}]", a) for i, a in enumerate(a_values)]
+    if not avals:
+        raise ValueError("a_values must not be empty, got []")
+    rows = []
+    for mu in mus_:
+        pend = Pendulum(l=l, g=g, mu=mu)
+        for a in avals:
+            qf = math.atan2(pend.g, a)
+            for lo, hi in stick_set(pend, a):
+                branch = "central" if lo <= qf <= hi else ("left" if lo == 0.0 else "right")
+                rows.append({"mu": mu, "a": a, "branch": branch, "lo": lo, "hi": hi})
+    return rows
+
+
+def default_interval_rows(
+    pend: Pendulum, f: Forcing, t0: float, t1: float, n_grid: int, rtol: float = 1e-10, atol: float = 1e-12
+) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """Closed-form and enumerated equilibrium intervals of one case, and a summary of the comparison.
+
+    Rows: source ("closed" | "numerical"), lo, hi, width [rad], central (the branch nearest the
+    frictionless equilibrium at the range's mid-value). Summary: the forcing range (a_min, a_max
+    [m/s^2], method, error), grid spacing [rad], set discrepancy over all branches and the central
+    branch's discrepancy [grid spacings], and the number of failed starts.
+    """
+    pend = _check_pend(pend)
+    rng = forcing_range(f, t0, t1)
+    closed = permanent_stick_set(pend, rng.a_min, rng.a_max)
+    en = enumerate_equilibria(pend, f, t0, t1, n_grid=n_grid, rtol=rtol, atol=atol)
+    c_lo, c_hi = central_interval(pend, rng.a_min, rng.a_max)
+    centre = 0.5 * (c_lo + c_hi)
+    c_closed = _nearest(closed, centre)
+    c_num = _nearest(en.intervals, centre)
+    rows = []
+    for source, ivs, cen in (("closed", closed, c_closed), ("numerical", en.intervals, c_num)):
+        for lo, hi in ivs:
+            rows.append({"source": source, "lo": lo, "hi": hi, "width": hi - lo, "central": (lo, hi) == cen})
+    summary = {
+        "a_min": rng.a_min, "a_max": rng.a_max, "range_method": rng.method, "range_error": rng.error,
+        "grid_spacing": en.spacing, "n_grid": int(en.q.size),
+        "set_discrepancy_grid": set_discrepancy(en.intervals, closed, en.spacing),
+        "central_discrepancy_grid": interval_discrepancy(c_num, (c_lo, c_hi), en.spacing),
+        "n_failed": en.n_failed,
+    }
+    return rows, summary
+
+
+def _truth(v: Any) -> bool:
+    return v.strip().lower() == "true" if isinstance(v, str) else bool(v)
+
+
+def headline_numbers(
+    sweep_rows: Sequence[Mapping[str, Any]],
+    interval_rows: Sequence[Mapping[str, Any]],
+    interval_summary: Mapping[str, Any],
+    fan_rows: Sequence[Mapping[str, Any]],
+    trajectory_summary: Sequence[Mapping[str, Any]],
+    extra: Mapping[str, Any] | None = None,
+) -> dict[str, Any]:
+    """numbers.json of the family: sweep agreement, the default case's interval, survivor counts.
+
+    ``extra`` (e.g. the parameters the paper quotes) is merged in first; keys must match [a-z][a-z_]*.
+    """
+    out: dict[str, Any] = {}
+    for k, v in (extra or {}).items():
+        if not isinstance(k, str) or not all(c.islower() or c == "_" for c in k) or not k[:1].isalpha():
+            raise ValueError(f"extra key must match [a-z][a-z_]*, got {k!r}")
+        out[k] = v
+    out.update(sweep_numbers(sweep_rows))
+    nan = math.nan
+    cen = {r["source"]: r for r in interval_rows if _truth(r["central"])}
+    c, n = cen.get("closed"), cen.get("numerical")
+    out.update({
+        "default_a_min": float(interval_summary["a_min"]),
+        "default_a_max": float(interval_summary["a_max"]),
+        "default_closed_lo": float(c["lo"]) if c else nan,
+        "default_closed_hi": float(c["hi"]) if c else nan,
+        "default_closed_width": float(c["width"]) if c else 0.0,
+        "default_numerical_lo": float(n["lo"]) if n else nan,
+        "default_numerical_hi": float(n["hi"]) if n else nan,
+        "default_grid_spacing": float(interval_summary["grid_spacing"]),
+        "default_discrepancy_grid": float(interval_summary["central_discrepancy_grid"]),
+        "default_set_discrepancy_grid": float(interval_summary["set_discrepancy_grid"]),
+        "default_intervals": int(sum(1 for r in interval_rows if r["source"] == "closed")),
+        "default_failed": int(interval_summary["n_failed"]),
+    })
+    surv = [r for r in fan_rows if _truth(r["survivor"])]
+    out.update({
+        "fan_starts": int(len(fan_rows)),
+        "fan_failed": int(sum(1 for r in fan_rows if r["status"] == "failed")),
+        "survivors_moving": int(len(surv)),
+        "survivors_end_in_set": int(sum(1 for r in surv if _truth(r["ends_in_set"]))),
+        "survivors_slipping_at_end": int(sum(1 for r in surv if r["mode_end"] != "stick")),
+        "fan_rest_starts": int(sum(1 for r in fan_rows if float(r["p0"]) == 0.0)),
+        "fan_rest_fallen": int(sum(1 for r in fan_rows if float(r["p0"]) == 0.0 and r["status"] in ("exit_left", "exit_right"))),
+        "trajectories_failed": int(sum(1 for r in trajectory_summary if r["status"] == "failed")),
+    })
+    out["failed_total"] = out["sweep_failed"] + out["default_failed"] + out["fan_failed"] + out["trajectories_failed"]
+    return out
+
+
+def check_section(sec: Mapping[str, Any]) -> None:
+    """Cross-key checks of the config section ``equilibria`` that its schema cannot express.
+
+    Raises ValueError naming the key (``config equilibria.<key> must ...``): t1 > t0 for the default
+    case and the sweep; min <= max on each sweep axis, and n >= 2 unless min == max.
+    """
+    for name in ("default", "sweep"):
+        t0, t1 = sec[name]["t0"], sec[name]["t1"]
+        if not t1 > t0:
+            raise ValueError(f"config equilibria.{name}.t1 must be > t0 = {t0!r}, got {t1!r}")
+    for axis in ("mu", "amplitude_over_g"):
+        ax = sec["sweep"][axis]
+        if ax["min"] > ax["max"]:
+            raise ValueError(f"config equilibria.sweep.{axis}.min must be <= max = {ax['max']!r}, got {ax['min']!r}")
+        if ax["n"] == 1 and ax["min"] != ax["max"]:
+            raise ValueError(f"config equilibria.sweep.{axis}.n must be >= 2 when min != max, got {ax['n']!r}")

@@ -1,0 +1,367 @@
+"""The paper's generated inputs: result numbers as TeX macros, the family sections, build information.
+
+Every number the paper quotes comes from a family's ``results/<family>/numbers.json``
+(``{"numbers": {key: value}, "metadata": {...}}``). ``render_numbers`` turns family ``F`` and key ``k``
+into the macro ``\\nf`` + CamelCase(F) + CamelCase(k) (``uniqueness`` / ``max_rho_over_l`` ->
+``\\nfUniquenessMaxRhoOverL``; a digit d is spelled out, 2 -> ``Two``), with the value formatted by
+``format_value``:
+
+- floats: 3 significant digits; scientific, ``\\ensuremath{1.23\\times10^{-11}}``, when the rounded
+  |x| < 1e-3 or >= 1e4; 0 as ``0``; NaN as ``n/a``; +-inf as ``\\ensuremath{\\infty}``;
+- ints (not bool) as they are; booleans as ``yes`` / ``no``;
+- strings TeX-escaped, in ``\\textnormal`` so that every macro also works in math mode
+  (``write_json`` stores NaN/inf as the strings "nan"/"inf": those read as floats).
+
+Numbers are wrapped in ``\\ensuremath`` so a macro works in text and in math. Two keys that map to
+one macro (``x_one`` and ``x_1``) are an error, as is a key outside ``[a-z][a-z0-9_]*``.
+
+The module also writes the other generated TeX files (the list of family sections, the build
+information behind ``\\figsource``, the reproducibility section) and runs/checks the LaTeX build
+(``check_tex``, ``latex_problems``, ``included_files``); the Snakemake scripts only glue.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import shutil
+import subprocess
+from pathlib import Path
+from typing import Any, Iterable, Mapping, Sequence
+
+#: The fixed order of the result-family sections in the paper; registered families not listed here
+#: follow in alphabetical order.
+FAMILY_ORDER = ("validation", "uniqueness", "continuity", "wazewski", "sweeps", "equilibria")
+
+#: Debian packages of the LaTeX build (kept equal to the Makefile's list by a test).
+TEX_DEBS = ("texlive-latex-base", "texlive-latex-recommended", "texlive-fonts-recommended", "latexmk")
+#: The programs the paper build runs.
+TEX_PROGRAMS = ("latexmk", "pdflatex", "bibtex")
+
+_DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")
+_NAME = re.compile(r"[a-z][a-z0-9_]*\Z")
+
+
+# -- macro names and values --------------------------------------------------------------------------
+def camel(name: str, what: str = "name") -> str:
+    """CamelCase of a ``[a-z][a-z0-9_]*`` name with digits spelled out: ``order_2nd`` -> ``OrderTwoNd``."""
+    if not isinstance(name, str) or not _NAME.match(name):
+        raise ValueError(f"{what} must match [a-z][a-z0-9_]*, got {name!r}")
+    out = []
+    for part in name.split("_"):
+        for run in re.findall(r"[0-9]|[a-z]+", part):
+            out.append(_DIGITS[int(run)] if run.isdigit() else run[0].upper() + run[1:])
+    return "".join(out)
+
+
+def macro_name(family: str, key: str) -> str:
+    """The macro (without the backslash) of number ``key`` of ``family``."""
+    return "nf" + camel(family, "family") + camel(key, f"key of family {family!r}")
+
+
+_TEX_ESCAPES = {
+    "\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
+    "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}",
+    "<": r"\textless{}", ">": r"\textgreater{}",
+}
+
+
+def tex_escape(text: str) -> str:
+    """``text`` with the TeX special characters escaped (for text mode)."""
+    return "".join(_TEX_ESCAPES.get(c, c) for c in str(text))
+
+
+_FLOAT_STRINGS = {"nan": math.nan, "inf": math.inf, "-inf": -math.inf, "infinity": math.inf,
+                  "-infinity": -math.inf}
+
+
+def format_float(x: float) -> str:
+    """3 significant digits; scientific (``m\\times10^{e}``) if the rounded |x| < 1e-3 or >= 1e4."""
+    x = float(x)
+    if math.isnan(x):
+        return r"\textnormal{n/a}"
+    if math.isinf(x):
+        return r"\ensuremath{\infty}" if x > 0 else r"\ensuremath{-\infty}"
+    if x == 0.0:
+        return r"\ensuremath{0}"
+    mantissa, exp = f"{x:.2e}".split("e")  # rounds to 3 significant digits first
+    e = int(exp)
+    if e < -3 or e >= 4:
+        return rf"\ensuremath{{{mantissa}\times10^{{{e}}}}}"
+    return rf"\ensuremath{{{float(mantissa + 'e' + exp):.{max(0, 2 - e)}f}}}"
+
+
+def format_value(value: Any) -> str:
+    """The TeX text of one number: see the module docstring for the rules."""
+    if isinstance(value, bool):
+        return r"\textnormal{yes}" if value else r"\textnormal{no}"
+    if isinstance(value, int):
+        return rf"\ensuremath{{{value}}}"
+    if isinstance(value, float):
+        return format_float(value)
+    if isinstance(value, str):
+        if value.strip().lower() in _FLOAT_STRINGS:
+            return format_float(_FLOAT_STRINGS[value.strip().lower()])
+        return rf"\textnormal{{{tex_escape(value)}}}"
+    raise ValueError(f"a number must be a float, int, bool or str, got {type(value).__name__} {value!r}")
+
+
+def plain_text(value: Any) -> str:
+    """What ``format_value(value)`` reads as in the PDF's text, without spaces (for tests and checks).
+
+    ``\\ensuremath{1.23\\times10^{-11}}`` -> ``1.23×10-11`` (pdftotext's minus sign, U+2212, maps to -);
+    compare with the PDF's text with all whitespace removed.
+    """
+    tex = format_value(value)
+    t = re.fullmatch(r"\\textnormal\{(.*)\}", tex)
+    if t:
+        tex = t.group(1)
+    m = re.fullmatch(r"\\ensuremath\{(.*)\}", tex)
+    if m:
+        tex = m.group(1).replace(r"\times", "×").replace(r"\infty", "∞")
+        tex = re.sub(r"\^\{(-?\d+)\}", r"\1", tex)
+        return tex
+    tex = tex.replace(r"\_", " ")  # \_ is a rule in the OT1 fonts: pdftotext reads a space
+    for k, v in _TEX_ESCAPES.items():
+        tex = tex.replace(v, k)
+    return re.sub(r"\s+", "", tex)
+
+
+def load_numbers(paths: Mapping[str, str | Path]) -> dict[str, dict[str, Any]]:
+    """``{family: {key: value}}`` from ``{family: path of numbers.json}``; clear errors for bad files."""
+    import json
+
+    out: dict[str, dict[str, Any]] = {}
+    for family, path in paths.items():
+        path = Path(path)
+        if not path.is_file():
+            raise FileNotFoundError(f"numbers file of family {family!r} not found: {str(path)!r}")
+        try:
+            data = json.loads(path.read_text())
+        except json.JSONDecodeError as exc:
+            raise ValueError(f"numbers file of family {family!r} ({str(path)!r}) is not JSON: {exc}") from None
+        if not isinstance(data, dict) or not isinstance(data.get("numbers"), dict):
+            raise ValueError(f"numbers file of family {family!r} ({str(path)!r}) must hold "
+                             f'{{"numbers": {{key: value}}, "metadata": ...}}')
+        out[family] = data["numbers"]
+    return out
+
+
+def macro_table(numbers: Mapping[str, Mapping[str, Any]]) -> list[tuple[str, str, str, Any]]:
+    """Rows (macro, family, key, value) in family order, keys sorted; raises on a macro collision."""
+    rows: list[tuple[str, str, str, Any]] = []
+    seen: dict[str, tuple[str, str]] = {}
+    for family in family_order(numbers):
+        for key in sorted(numbers[family]):
+            name = macro_name(family, key)
+            if name in seen:
+                f0, k0 = seen[name]
+                raise ValueError(f"numbers {f0}.{k0} and {family}.{key} both map to the macro \\{name}: "
+                                 "rename one of the keys")
+            seen[name] = (family, key)
+            value = numbers[family][key]
+            format_value(value)  # reject unsupported types here, naming the key
+            rows.append((name, family, key, value))
+    return rows
+
+
+def render_numbers(numbers: Mapping[str, Mapping[str, Any]]) -> str:
+    """``numbers.tex``: one ``\\newcommand`` per number, the raw value in a trailing comment."""
+    lines = ["% Generated by nofall.papernumbers.render_numbers from the families' numbers.json: do not edit."]
+    for name, family, key, value in macro_table(numbers):
+        lines.append(rf"\newcommand{{\{name}}}{{{format_value(value)}}}% {family}.{key} = {value!r}")
+    return "\n".join(lines) + "\n"
+
+
+def render_numbers_table(numbers: Mapping[str, Mapping[str, Any]]) -> str:
+    """A longtable of every macro and its value (the paper's appendix): each number visible once."""
+    lines = [
+        "% Generated by nofall.papernumbers.render_numbers_table: do not edit.",
+        r"\begingroup\small",
+        r"\begin{longtable}{@{}lll@{}}",
+        r"\toprule family & macro & value\\ \midrule\endhead",
+        r"\bottomrule\endfoot",
+    ]
+    for name, family, _key, _value in macro_table(numbers):
+        lines.append(rf"{tex_escape(family)} & \texttt{{\char92 {name}}} & \{name}\\")
+    lines += [r"\end{longtable}", r"\endgroup"]
+    return "\n".join(lines) + "\n"
+
+
+# -- family sections --------------------------------------------------------------------------------
+def family_order(families: Iterable[str]) -> list[str]:
+    """``families`` in the paper's order: ``FAMILY_ORDER`` first, any other family alphabetically after."""
+    fams = set(families)
+    return [f for f in FAMILY_ORDER if f in fams] + sorted(fams - set(FAMILY_ORDER))
+
+
+def render_families(families: Iterable[str], section_dir: str = "paper/sections") -> str:
+    """``families.tex`` (read in the preamble): ``\\nfSections`` inputs each registered family's section.
+
+    Also defines ``\\nfHasF`` flags and ``\\famref{F}``: "Section N" for a family of this build, a plain
+    mention for one that is not registered yet (so the main text never makes an undefined reference).
+    """
+    fams = family_order(families)
+    lines = ["% Generated by nofall.papernumbers.render_families from the registry NUMBERS: do not edit."]
+    for f in fams:
+        camel(f, "family")
+        lines.append(rf"\expandafter\def\csname nfhas@{f}\endcsname{{}}")
+    lines.append(r"\makeatletter")
+    lines.append(r"\newcommand{\famref}[1]{\@ifundefined{nfhas@#1}{the #1 results (not part of this build)}"
+                 r"{Section~\ref{sec:#1}}}")
+    lines.append(r"\newcommand{\iffamily}[2]{\@ifundefined{nfhas@#1}{}{#2}}")
+    lines.append(r"\makeatother")
+    body = "".join(rf"\input{{{section_dir}/{f}.tex}}" + "\n" for f in fams)
+    lines.append(r"\newcommand{\nfSections}{%" + "\n" + body + "}")
+    return "\n".join(lines) + "\n"
+
+
+# -- build information ------------------------------------------------------------------------------
+def render_buildinfo(repository_url: str, commit: str, dirty: bool) -> str:
+    """``buildinfo.tex``: the commit of the build and ``\\figsource{rule}{script}``.
+
+    ``\\figsource`` prints the rule name and links the script at that commit
+    (``<repository_url>/blob/<commit>/<script>``), the way showyourwork links a figure to its code.
+    """
+    if not re.fullmatch(r"https?://\S+", repository_url or ""):
+        raise ValueError(f"repository_url must be an http(s) URL, got {repository_url!r}")
+    if not re.fullmatch(r"[0-9a-f]{7,40}|unknown", commit):
+        raise ValueError(f"commit must be a hex git hash or 'unknown', got {commit!r}")
+    url = repository_url.rstrip("/")
+    ref = commit if commit != "unknown" else "HEAD"
+    short = commit[:12]
+    return "\n".join([
+        "% Generated by nofall.papernumbers.render_buildinfo: do not edit.",
+        rf"\newcommand{{\nfBuildCommit}}{{{commit}}}",
+        rf"\newcommand{{\nfBuildCommitShort}}{{{short}}}",
+        rf"\newcommand{{\nfBuildDirty}}{{{'yes' if dirty else 'no'}}}",
+        rf"\newcommand{{\nfRepositoryUrl}}{{\url{{{url}}}}}",
+        rf"\newcommand{{\nfBlobBase}}{{{url}/blob/{ref}/}}",
+        # the rule name is printed verbatim (it has underscores); the script path goes into the URL
+        r"\newcommand{\figsource}[2]{{\footnotesize[\href{\nfBlobBase\detokenize{#2}}"
+        r"{\texttt{\detokenize{#1}}\,$\nearrow$}\,@\,\texttt{" + short[:7] + r"}]}}",
+    ]) + "\n"
+
+
+def _fmt_seconds(s: float) -> str:
+    s = float(s)
+    if s < 120:
+        return f"{s:.1f} s"
+    if s < 7200:
+        return f"{s / 60:.1f} min"
+    return f"{s / 3600:.2f} h"
+
+
+def render_reproducibility(meta: Mapping[str, Any]) -> str:
+    """The body of the reproducibility section from ``nofall.archive.collect_metadata``-style data.
+
+    ``meta`` holds ``git`` ({commit, dirty}), ``config_hash``, ``packages`` ({name: version}),
+    ``platform`` ({system, machine, python, cpu_count}), ``wall_times`` ({rule: s}) and optionally
+    ``toolchain`` ({program: version line}).
+    """
+    git, plat = meta["git"], meta["platform"]
+    times = dict(meta.get("wall_times", {}))
+    total = sum(float(v) for v in times.values())
+    # the platform string has no spaces: let it break after its hyphens
+    system = tex_escape(plat.get("system", "?")).replace("-", r"-{}\allowbreak{}")
+    lines = [
+        "% Generated by nofall.papernumbers.render_reproducibility: do not edit.",
+        "Everything in this paper was computed by the Snakemake workflow of the repository "
+        rf"\nfRepositoryUrl{{}} at commit \texttt{{{tex_escape(git['commit'])}}}"
+        + (r" (with uncommitted changes)" if git.get("dirty") else "") + ". "
+        "Table~\\ref{tab:repro} lists the software and the machine of this build.",
+        "",
+        r"\begin{table}[ht]\centering\small",
+        r"\caption{Software, configuration and machine of this build (generated).}\label{tab:repro}",
+        r"\begin{tabular}{@{}l>{\raggedright\arraybackslash}p{0.55\linewidth}@{}}\toprule",
+        rf"git commit & \texttt{{{tex_escape(git['commit'][:12])}}}, uncommitted changes: "
+        rf"{'yes' if git.get('dirty') else 'no'}\\",
+        rf"config hash (SHA-256, 16 hex digits) & \texttt{{{tex_escape(meta['config_hash'])}}}\\",
+        rf"machine & {system}, {tex_escape(plat.get('machine', '?'))}, "
+        rf"{plat.get('cpu_count', '?')} logical CPUs\\",
+        rf"Python & {tex_escape(plat.get('python', '?'))}\\",
+        rf"wall time of the result rules & {_fmt_seconds(total)} summed over {len(times)} jobs\\",
+        r"\midrule",
+    ]
+    for name, version in sorted(meta.get("packages", {}).items()):
+        lines.append(rf"\texttt{{{tex_escape(name)}}} & {tex_escape(version)}\\")
+    for prog, version in sorted(meta.get("toolchain", {}).items()):
+        lines.append(rf"\texttt{{{tex_escape(prog)}}} & {tex_escape(version)}\\")
+    lines += [r"\bottomrule\end{tabular}", r"\end{table}"]
+    return "\n".join(lines) + "\n"
+
+
+# -- the LaTeX build -------------------------------------------------------------------------------
+def tex_install_hint(missing: Sequence[str] = ()) -> str:
+    """The exact command that installs the TeX toolchain on Debian."""
+    what = f"missing {', '.join(missing)}; " if missing else ""
+    return (f"TeX is not installed ({what}the paper is built with latexmk and pdflatex). Install it with:\n"
+            f"  sudo apt-get update && sudo apt-get install -y {' '.join(TEX_DEBS)}")
+
+
+def check_tex(programs: Sequence[str] = TEX_PROGRAMS) -> dict[str, str]:
+    """``{program: first line of --version}``; raises ``RuntimeError`` with the apt-get line if one is missing."""
+    missing = [p for p in programs if shutil.which(p) is None]
+    if missing:
+        raise RuntimeError(tex_install_hint(missing))
+    out = {}
+    for p in programs:
+        r = subprocess.run([p, "--version"], capture_output=True, text=True, timeout=60)
+        lines = [ln.strip() for ln in (r.stdout or r.stderr).splitlines() if ln.strip()]
+        # latexmk prints an empty line first; keep the first informative one
+        out[p] = lines[0] if lines else "unknown"
+    return out
+
+
+_PROBLEMS = (
+    (re.compile(r"LaTeX Warning: (Citation|Reference) `([^']*)' on page \S+ undefined"), "undefined {0} {1!r}"),
+    (re.compile(r"LaTeX Warning: There were undefined references"), "undefined references"),
+    (re.compile(r"LaTeX Warning: Label `([^']*)' multiply defined"), "label {0!r} defined twice"),
+    (re.compile(r"Package natbib Warning: Citation `([^']*)'.*undefined"), "undefined citation {0!r}"),
+    (re.compile(r"Warning--I didn't find a database entry for \"([^\"]*)\""), "no bibliography entry {0!r}"),
+    (re.compile(r"I couldn't open database file (\S+)"), "bibliography database {0} not found"),
+)
+
+
+def latex_problems(log_text: str, blg_text: str = "") -> list[str]:
+    """Undefined references or citations (and a missing bibliography) found in the LaTeX/BibTeX logs."""
+    found: list[str] = []
+    for text in (log_text, blg_text):
+        for line in text.splitlines():
+            for rx, msg in _PROBLEMS:
+                m = rx.search(line)
+                if m:
+                    item = msg.format(*m.groups())
+                    if item not in found:
+                        found.append(item)
+    return found
+
+
+def latex_warnings(log_text: str) -> list[str]:
+    """Every warning line of a LaTeX log (with its continuation lines), for the kept warnings file."""
+    out, lines = [], log_text.splitlines()
+    for i, line in enumerate(lines):
+        if re.search(r"Warning|Overfull|Underfull", line):
+            block = [line]
+            j = i + 1
+            while j < len(lines) and lines[j].startswith("(") and lines[j].strip() and "Warning" not in lines[j]:
+                block.append(lines[j])
+                j += 1
+            out.append("\n".join(block))
+    return out
+
+
+def included_files(fls_text: str, cwd: str | Path) -> set[str]:
+    """Paths read by pdflatex (``INPUT`` lines of the recorder .fls), relative to ``cwd`` where possible."""
+    cwd = Path(cwd).resolve()
+    out = set()
+    for line in fls_text.splitlines():
+        if not line.startswith("INPUT "):
+            continue
+        p = Path(line[6:].strip())
+        p = (p if p.is_absolute() else cwd / p).resolve()
+        try:
+            out.add(p.relative_to(cwd).as_posix())
+        except ValueError:
+            out.add(p.as_posix())
+    return out

@@ -1,0 +1,649 @@
+"""Parameter sweeps of the Ważewski shooting over (mu, A/g): grids, chunks, merged tables, numbers.
+
+A *sweep* is one forcing family (harmonic at a fixed omega, multi-harmonic with fixed relative weights,
+or one seeded random-smooth law) scaled to amplitude A = (A/g) g, run over a grid of friction
+coefficients mu and amplitudes A/g. At every grid point ``nofall.wazewski.shoot`` looks for a start on
+the curve p = slope (q - pi/2) whose solution stays in [0, pi] up to t0 + horizon.
+
+"Amplitude" means the bound sup|a| <= A of ``Forcing.bound()``: for the harmonic family the exact
+maximum, for the others sum |A_k| (so mu A < g is sufficient for Proposition 2's hypothesis
+mu sup|a| < g, and A <= mu g for the equilibria of DESIGN.md §2).
+
+A sweep is cut into *chunks*, one mu row each (``run_chunk``), so that every chunk can be a separate
+Snakemake job; ``merge_chunks`` puts them back together. Rows depend only on (sweep, i_mu, i_amp),
+never on the chunking or the number of processes; wall times go to separate timing rows.
+Units: SI; q [rad] from the horizontal, p [rad/s], t [s], amplitudes [m/s^2].
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Iterable, Mapping, Sequence
+
+import numpy as np
+
+from nofall import _validate
+from nofall.forcing import Forcing
+from nofall.model import Pendulum
+
+#: Forcing families a sweep can scale by A/g (constant forcing has no amplitude to sweep).
+SWEEP_FAMILIES = ("harmonic", "multiharmonic", "random_smooth")
+KINDS = ("equilibrium", "moving", "boundary")
+
+#: Columns of a sweep table and the type each is read back as (``read_rows``).
+COLUMNS: dict[str, type] = {
+    "sweep": str,
+    "family": str,
+    "i_mu": int,
+    "i_amp": int,
+    "mu": float,
+    "amp_over_g": float,          # A/g (dimensionless)
+    "amplitude": float,           # A [m/s^2], the bound of sup|a|
+    "mu_amp_over_g": float,       # mu A / g: Proposition 2 needs < 1
+    "prop_two": bool,             # mu A < g
+    "equilibria_exist": bool,     # A <= mu g (DESIGN.md §2, symmetric amplitude)
+    "status": str,                # "ok" or "failed" (shoot raised; see reason)
+    "reason": str,
+    "found": bool,                # a survivor was returned (Proposition 1 predicts always)
+    "s": float,
+    "q0": float,
+    "p0": float,
+    "kind": str,                  # one of KINDS, "" when failed
+    "min_margin": float,          # [rad] min over t of min(q, pi - q) along the survivor
+    "survival_fraction": float,
+    "bracket_width": float,       # |s_right - s_left|, nan when an interval survives
+    "interval_lo": float,         # surviving s-interval, nan when a bracket was found
+    "interval_hi": float,
+    "t_survived": float,          # [s] time reached inside [0, pi]
+    "t_resolved": float,          # [s] time up to which the bracket pins the survivor down (nan if not reported)
+    "n_refresh": int,             # bracket refreshes at intermediate times
+    "n_trajectories": int,        # trajectories the shooting integrated (its cost; 0 if not reported)
+    "horizon": float,             # [s] requested horizon
+    "reached_horizon": bool,      # t_survived >= t0 + horizon
+    "confirmed": bool,
+    "confirmation": str,
+    "n_survived": int,            # statuses of the exit map on n_grid starts (t0 .. t0 + horizon)
+    "n_exit_left": int,
+    "n_exit_right": int,
+    "n_failed": int,              # failed trajectories (solver caps hit), counted in numbers.json
+}
+TIMING_COLUMNS = ("sweep", "i_mu", "i_amp", "wall_time")
+
+Shooter = Callable[..., Any]
+
+
+# -- grids ------------------------------------------------------------------------------------------
+def _axis(key: str, spec: Any, lower: float = 0.0) -> tuple[float, ...]:
+    """Values of a grid axis {min, max, n} (np.linspace); ValueError naming ``key`` if empty or bad."""
+    if not isinstance(spec, Mapping):
+        raise ValueError(f"config {key} must be a mapping {{min, max, n}}, got {spec!r}")
+    unknown = sorted(set(spec) - {"min", "max", "n"})
+    if unknown:
+        raise ValueError(f"config {key} has unknown key(s) {unknown}; allowed: min, max, n")
+    try:
+        lo = _validate.finite(f"{key}.min", spec.get("min"))
+        hi = _validate.finite(f"{key}.max", spec.get("max"))
+        n = _validate.integer(f"{key}.n", spec.get("n"), minimum=1)
+    except ValueError as exc:
+        raise ValueError(f"config {exc}") from None
+    if lo < lower:
+        raise ValueError(f"config {key}.min must be >= {lower}, got {lo!r}")
+    if hi < lo:
+        raise ValueError(f"config {key} is an empty range: max {hi!r} < min {lo!r}")
+    if n == 1 and hi != lo:
+        raise ValueError(f"config {key}.n = 1 needs min == max, got min {lo!r}, max {hi!r}")
+    if n > 1 and hi == lo:
+        raise ValueError(f"config {key} has n = {n} points on the empty interval min = max = {lo!r}")
+    return tuple(float(v) for v in np.linspace(lo, hi, n))
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """One named grid over (mu, A/g) for one forcing template; see the module docstring."""
+
+    name: str
+    forcing: Mapping[str, Any]     # template without the amplitude (family-specific keys)
+    mu: tuple[float, ...]
+    amp_over_g: tuple[float, ...]
+    horizon: float = 20.0          # [s]
+    t0: float = 0.0                # [s]
+    tol: float = 1e-12             # bracket width of the bisection (in s, i.e. in q on a LinearCurve)
+    slope: float = 1.0             # [1/s] the curve p = slope (q - pi/2)
+    n_grid: int = 65               # starts of the exit map (survival fraction, status counts)
+    rtol: float = 1e-10
+    atol: float = 1e-12
+    confirm: bool = True
+    l: float = 1.0                 # [m]
+    g: float = 9.81                # [m/s^2]
+    shoot_options: Mapping[str, Any] = field(default_factory=dict, compare=False)   # extra keywords of shoot
+    solver_options: Mapping[str, Any] = field(default_factory=dict, compare=False)  # event solver (max_steps, ...)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not self.name or not all(c.isalnum() or c == "_" for c in self.name):
+            raise ValueError(f"name must be a non-empty string of letters, digits and _, got {self.name!r}")
+        fam = dict(self.forcing).get("family")
+        if fam not in SWEEP_FAMILIES:
+            raise ValueError(f"forcing.family must be one of {SWEEP_FAMILIES}, got {fam!r}")
+        for key in ("mu", "amp_over_g"):
+            vals = tuple(_validate.nonnegative(f"{key}[{i}]", v) for i, v in enumerate(getattr(self, key)))
+            if not vals:
+                raise ValueError(f"{key} must not be empty, got ()")
+            object.__setattr__(self, key, vals)
+        object.__setattr__(self, "horizon", _validate.positive("horizon", self.horizon))
+        object.__setattr__(self, "t0", _validate.finite("t0", self.t0))
+        object.__setattr__(self, "tol", _validate.positive("tol", self.tol))
+        object.__setattr__(self, "slope", _validate.positive("slope", self.slope))
+        object.__setattr__(self, "n_grid", _validate.integer("n_grid", self.n_grid, minimum=3))
+        object.__setattr__(self, "rtol", _validate.positive("rtol", self.rtol))
+        object.__setattr__(self, "atol", _validate.positive("atol", self.atol))
+        object.__setattr__(self, "l", _validate.positive("l", self.l))
+        object.__setattr__(self, "g", _validate.positive("g", self.g))
+        self.forcing_at(1.0)  # the template must build a valid law (raises naming the parameter)
+
+    @property
+    def family(self) -> str:
+        return str(self.forcing["family"])
+
+    @property
+    def n_chunks(self) -> int:
+        """One chunk per mu row."""
+        return len(self.mu)
+
+    @property
+    def n_points(self) -> int:
+        return len(self.mu) * len(self.amp_over_g)
+
+    def pendulum(self, i_mu: int) -> Pendulum:
+        return Pendulum(l=self.l, g=self.g, mu=self.mu[i_mu])
+
+    def forcing_at(self, amp_over_g: float) -> Forcing:
+        """The template's law with bound sup|a| <= A = amp_over_g * g [m/s^2]."""
+        A = _validate.nonnegative("amp_over_g", amp_over_g) * self.g
+        t = dict(self.forcing)
+        fam = t.pop("family")
+        if fam == "harmonic":
+            return Forcing.harmonic(A, t.get("omega", 1.0), t.get("phase", 0.0))
+        if fam == "multiharmonic":
+            w = np.asarray([_validate.finite(f"forcing.weights[{i}]", v) for i, v in enumerate(t.get("weights", ()))])
+            if w.size == 0 or not np.any(w != 0.0):
+                raise ValueError(f"forcing.weights must contain a non-zero weight, got {t.get('weights')!r}")
+            oms = t.get("omegas", ())
+            if len(oms) != w.size:
+                raise ValueError(f"forcing.omegas must have as many entries as weights ({w.size}), got {oms!r}")
+            phases = t.get("phases")
+            return Forcing.multiharmonic(A * w / np.sum(np.abs(w)), oms, phases)
+        seed = t.get("seed")
+        return Forcing.random_smooth(A, t.get("max_omega", 1.0), t.get("n_modes", 8), 0 if seed is None else seed)
+
+
+def parse_section(section: Mapping[str, Any], pendulum: Mapping[str, Any] | None = None) -> list[Sweep]:
+    """The sweeps of a (schema-validated, default-filled) ``sweeps`` config section.
+
+    Cross-key checks the schema cannot express raise ValueError naming the config key: empty or
+    reversed ranges, negative mu or A/g, duplicate names, horizon <= 0, slope <= 0 (a LinearCurve
+    with slope <= 0 has sigma(0) >= 0 or sigma(pi) <= 0), multi-harmonic lists of unequal length.
+    """
+    pendulum = dict(pendulum or {})
+    sec = dict(section)
+    seed = sec.get("seed", 0)
+    common: dict[str, Any] = {}
+    for key, check in (("horizon", _validate.positive), ("t0", _validate.finite), ("tol", _validate.positive),
+                       ("slope", _validate.positive), ("rtol", _validate.positive), ("atol", _validate.positive)):
+        if key in sec:
+            try:
+                common[key] = check(f"sweeps.{key}", sec[key])
+            except ValueError as exc:
+                raise ValueError(f"config {exc}") from None
+    if "n_grid" in sec:
+        try:
+            common["n_grid"] = _validate.integer("sweeps.n_grid", sec["n_grid"], minimum=3)
+        except ValueError as exc:
+            raise ValueError(f"config {exc}") from None
+    if "confirm" in sec:
+        common["confirm"] = bool(sec["confirm"])
+    grids = sec.get("grids", [])
+    if not isinstance(grids, Sequence) or isinstance(grids, str) or len(grids) == 0:
+        raise ValueError(f"config sweeps.grids must be a non-empty list of sweeps, got {grids!r}")
+    out: list[Sweep] = []
+    names: set[str] = set()
+    for i, grid in enumerate(grids):
+        key = f"sweeps.grids[{i}]"
+        if not isinstance(grid, Mapping):
+            raise ValueError(f"config {key} must be a mapping, got {grid!r}")
+        name = grid.get("name")
+        if name in names:
+            raise ValueError(f"config {key}.name must be unique, got {name!r} twice")
+        names.add(name)
+        forcing = dict(grid.get("forcing") or {})
+        if forcing.get("family") == "random_smooth" and forcing.get("seed") is None:
+            forcing["seed"] = int(seed)  # the section's seed unless the grid names its own
+        if forcing.get("family") == "multiharmonic":
+            w, om = forcing.get("weights", []), forcing.get("omegas", [])
+            if len(w) != len(om) or ("phases" in forcing and len(forcing["phases"]) != len(w)):
+                raise ValueError(f"config {key}.forcing: weights, omegas (and phases) must have equal lengths, "
+                                 f"got {forcing!r}")
+        mu = _axis(f"{key}.mu", grid.get("mu"))
+        amp = _axis(f"{key}.amp_over_g", grid.get("amp_over_g"))
+        try:
+            out.append(Sweep(name=name, forcing=forcing, mu=mu, amp_over_g=amp, l=pendulum.get("l", 1.0),
+                             g=pendulum.get("g", 9.81), **common))
+        except ValueError as exc:
+            raise ValueError(f"config {key}: {exc}") from None
+    return out
+
+
+def section_for(section: Mapping[str, Any], name: str) -> dict:
+    """The config section restricted to grid ``name`` (what one sweep's jobs depend on)."""
+    sec = dict(section)
+    grids = [g for g in sec.get("grids", []) if g.get("name") == name]
+    if len(grids) != 1:
+        raise ValueError(f"name must be one grid of sweeps.grids, got {name!r}")
+    sec["grids"] = grids
+    sec.pop("scaling", None)
+    return sec
+
+
+def get_sweep(section: Mapping[str, Any], pendulum: Mapping[str, Any] | None, name: str) -> Sweep:
+    """The parsed sweep ``name`` of a config section."""
+    return parse_section(section_for(section, name), pendulum)[0]
+
+
+# -- output paths (the workflow's layout, pure functions of the parsed sweeps) -----------------------
+def chunk_paths(sweep: Sweep, directory: str, timing: bool = False) -> list[str]:
+    """Chunk tables of ``sweep`` under ``directory``, one per mu row, in row order."""
+    suffix = "_timing.csv" if timing else ".csv"
+    return [f"{directory}/chunks/{sweep.name}/mu{i}{suffix}" for i in range(sweep.n_chunks)]
+
+
+#: Figures of the family besides one phase diagram per sweep (``phase_<name>``).
+FIGURES = ("overview", "scaling")
+
+
+def target_paths(sweeps: Iterable[Sweep], directory: str) -> list[str]:
+    """Every output of the sweeps family under ``directory`` (tables, timing tables, figures, numbers)."""
+    out: list[str] = []
+    for sw in sweeps:
+        out += [f"{directory}/{sw.name}.csv", f"{directory}/{sw.name}_timing.csv"]
+        out += [f"{directory}/figures/phase_{sw.name}.{ext}" for ext in ("pdf", "png")]
+    out += [f"{directory}/figures/{f}.{ext}" for f in FIGURES for ext in ("pdf", "png")]
+    return out + [f"{directory}/scaling_timing.csv", f"{directory}/numbers.json"]
+
+
+# -- one grid point ----------------------------------------------------------------------------------
+def _default_shoot() -> Shooter:
+    from nofall.wazewski import shoot
+
+    return shoot
+
+
+def _status_counts(sweep: Sweep, pend: Pendulum, forcing: Forcing) -> dict[str, int]:
+    """Exit-map statuses on ``n_grid`` evenly spaced starts (includes failed trajectories)."""
+    from nofall.wazewski import LinearCurve, exit_map
+
+    em = exit_map(pend, forcing, LinearCurve(sweep.slope), np.linspace(0.0, math.pi, sweep.n_grid), sweep.t0,
+                  sweep.horizon, rtol=sweep.rtol, atol=sweep.atol, **dict(sweep.solver_options))
+    st = np.asarray(em.status)
+    out: dict[str, Any] = {f"n_{k}": int(np.count_nonzero(st == k)) for k in ("survived", "exit_left", "exit_right", "failed")}
+    failed = np.flatnonzero(st == "failed")
+    if failed.size:
+        # the batch keeps no messages: re-run the first failed start alone for its reason
+        from nofall.simulation import simulate
+
+        i = int(failed[0])
+        tr = simulate(pend, forcing, float(em.q0[i]), float(em.p0[i]), sweep.t0, sweep.t0 + sweep.horizon,
+                      rtol=sweep.rtol, atol=sweep.atol, **dict(sweep.solver_options))
+        out["reason"] = f"{failed.size} of {st.size} exit-map trajectories failed, e.g. s={em.s[i]!r}: {tr.message}"
+    return out
+
+
+def _nan() -> float:
+    return float("nan")
+
+
+def run_point(sweep: Sweep, i_mu: int, i_amp: int, *, shoot: Shooter | None = None) -> tuple[dict, dict]:
+    """The table row of grid point (mu[i_mu], amp_over_g[i_amp]) and its timing row (wall time [s]).
+
+    ``shoot`` defaults to ``nofall.wazewski.shoot`` (tests may pass another function of the same
+    signature). An exception inside the shooting is recorded as status "failed" with its message
+    instead of stopping the sweep.
+    """
+    i_mu = _validate.integer("i_mu", i_mu, minimum=0)
+    i_amp = _validate.integer("i_amp", i_amp, minimum=0)
+    if i_mu >= len(sweep.mu) or i_amp >= len(sweep.amp_over_g):
+        raise ValueError(f"grid index (i_mu, i_amp) = ({i_mu}, {i_amp}) outside {len(sweep.mu)} x {len(sweep.amp_over_g)}")
+    from nofall.wazewski import LinearCurve
+
+    shoot = shoot or _default_shoot()
+    mu, r = sweep.mu[i_mu], sweep.amp_over_g[i_amp]
+    pend, forcing = sweep.pendulum(i_mu), sweep.forcing_at(r)
+    A = r * sweep.g
+    row: dict[str, Any] = {
+        "sweep": sweep.name, "family": sweep.family, "i_mu": i_mu, "i_amp": i_amp, "mu": mu, "amp_over_g": r,
+        "amplitude": A, "mu_amp_over_g": mu * r, "prop_two": bool(mu * A < sweep.g),
+        "equilibria_exist": bool(A <= mu * sweep.g),
+        "status": "ok", "reason": "", "found": False, "s": _nan(), "q0": _nan(), "p0": _nan(), "kind": "",
+        "min_margin": _nan(), "survival_fraction": _nan(), "bracket_width": _nan(), "interval_lo": _nan(),
+        "interval_hi": _nan(), "t_survived": _nan(), "t_resolved": _nan(), "n_refresh": 0, "n_trajectories": 0,
+        "horizon": sweep.horizon, "reached_horizon": False,
+        "confirmed": False, "confirmation": "",
+    }
+    start = time.perf_counter()
+    try:
+        row.update(_status_counts(sweep, pend, forcing))
+        surv = shoot(pend, forcing, LinearCurve(sweep.slope), t0=sweep.t0, horizon=sweep.horizon, tol=sweep.tol,
+                     n_grid=sweep.n_grid, rtol=sweep.rtol, atol=sweep.atol, confirm=sweep.confirm,
+                     **dict(sweep.shoot_options), **dict(sweep.solver_options))
+    except (ValueError, RuntimeError, ArithmeticError) as exc:
+        row.update(status="failed", reason=f"{type(exc).__name__}: {exc}".replace("\n", " "))
+        for k in ("n_survived", "n_exit_left", "n_exit_right", "n_failed"):
+            row.setdefault(k, 0)
+    else:
+        row.update(_survivor_fields(surv, sweep))
+    wall = time.perf_counter() - start
+    return {c: row[c] for c in COLUMNS}, {"sweep": sweep.name, "i_mu": i_mu, "i_amp": i_amp, "wall_time": wall}
+
+
+def _survivor_fields(surv: Any, sweep: Sweep) -> dict[str, Any]:
+    bracket, interval = surv.bracket, surv.interval
+    t_end = sweep.t0 + sweep.horizon
+    t_surv = float(surv.t_survived)
+    return {
+        "found": True, "s": float(surv.s), "q0": float(surv.q0), "p0": float(surv.p0), "kind": str(surv.kind),
+        "min_margin": float(surv.min_margin), "survival_fraction": float(surv.survival_fraction),
+        "bracket_width": abs(float(bracket[1]) - float(bracket[0])) if bracket is not None else _nan(),
+        "interval_lo": float(min(interval)) if interval is not None else _nan(),
+        "interval_hi": float(max(interval)) if interval is not None else _nan(),
+        "t_survived": t_surv,
+        "t_resolved": float(getattr(surv, "t_resolved", math.nan)),
+        "n_refresh": int(getattr(surv, "n_refresh", 0)),
+        "n_trajectories": int(getattr(surv, "n_trajectories", 0)),
+        # relative slack: a survivor run to t_end lands on it up to the solver's last-step round-off
+        "reached_horizon": bool(t_surv >= t_end - 1e-12 * max(1.0, abs(t_end))),
+        "confirmed": bool(surv.confirmed), "confirmation": str(surv.confirmation).replace("\n", " "),
+    }
+
+
+def run_chunk(sweep: Sweep, i_mu: int, *, shoot: Shooter | None = None, progress: Any = None) -> tuple[list[dict], list[dict]]:
+    """Rows (and timing rows) of the mu row ``i_mu``, in amplitude order.
+
+    ``progress`` is a file (e.g. ``sys.stderr``, the rule's log) for a tqdm bar, or None for none.
+    """
+    indices: Iterable[int] = range(len(sweep.amp_over_g))
+    if progress is not None:
+        from tqdm import tqdm
+
+        indices = tqdm(indices, file=progress, desc=f"{sweep.name} mu={sweep.mu[i_mu]:g}", unit="point",
+                       mininterval=1.0, ascii=True)
+    rows, timing = [], []
+    for i_amp in indices:
+        row, t = run_point(sweep, i_mu, i_amp, shoot=shoot)
+        rows.append(row)
+        timing.append(t)
+    return rows, timing
+
+
+def run_sweep(sweep: Sweep, *, shoot: Shooter | None = None, progress: Any = None) -> tuple[list[dict], list[dict]]:
+    """The whole sweep unchunked, in (i_mu, i_amp) order (what ``merge_chunks`` must reproduce)."""
+    rows, timing = [], []
+    for i_mu in range(sweep.n_chunks):
+        r, t = run_chunk(sweep, i_mu, shoot=shoot, progress=progress)
+        rows += r
+        timing += t
+    return rows, timing
+
+
+def merge_chunks(sweep: Sweep, chunks: Sequence[Sequence[Mapping[str, Any]]]) -> list[dict]:
+    """Concatenate chunk rows into the sweep table, checking that every grid point is there once, in order."""
+    rows = [dict(r) for chunk in chunks for r in chunk]
+    expected = [(sweep.name, i, j) for i in range(len(sweep.mu)) for j in range(len(sweep.amp_over_g))]
+    got = [(r.get("sweep"), r.get("i_mu"), r.get("i_amp")) for r in rows]
+    if sorted(got, key=lambda x: (str(x[0]), x[1], x[2])) != expected or len(got) != len(expected):
+        missing = sorted(set(expected) - set(got))[:3]
+        raise ValueError(f"chunks must cover the {len(expected)} grid points of {sweep.name!r} once each, "
+                         f"got {len(got)} rows (missing e.g. {missing})")
+    rows.sort(key=lambda r: (r["i_mu"], r["i_amp"]))
+    return rows
+
+
+# -- reading tables back with their types --------------------------------------------------------------
+def _parse(kind: type, text: str) -> Any:
+    if kind is bool:
+        if text not in ("true", "false"):
+            raise ValueError(f"boolean cell must be 'true' or 'false', got {text!r}")
+        return text == "true"
+    if kind is int:
+        return int(text)
+    if kind is float:
+        return float(text)  # repr round-trips exactly, including 'nan'
+    return text
+
+
+def read_rows(path: str | os.PathLike, columns: Mapping[str, type] = COLUMNS) -> list[dict]:
+    """Rows of a table written by ``nofall.io.write_table``, each cell converted to its column's type."""
+    with open(path, newline="") as fh:
+        reader = csv.reader(fh)
+        header = next(reader)
+        unknown = [c for c in header if c not in columns]
+        if unknown:
+            raise ValueError(f"table {os.fspath(path)!r} has unknown column(s) {unknown}")
+        return [{c: _parse(columns[c], v) for c, v in zip(header, rec)} for rec in reader]
+
+
+TIMING_TYPES: dict[str, type] = {"sweep": str, "i_mu": int, "i_amp": int, "wall_time": float}
+
+
+def row_differences(a: Mapping[str, Any], b: Mapping[str, Any], rtol: float = 0.0) -> list[str]:
+    """Columns where rows ``a`` and ``b`` differ: floats beyond ``rtol`` (NaN equals NaN), others exactly."""
+    rtol = _validate.nonnegative("rtol", rtol)
+    out = []
+    for c in sorted(set(a) | set(b)):
+        x, y = a.get(c), b.get(c)
+        if isinstance(x, float) and isinstance(y, float):
+            same = (math.isnan(x) and math.isnan(y)) or x == y or abs(x - y) <= rtol * max(abs(x), abs(y))
+        else:
+            same = type(x) is type(y) and x == y
+        if not same:
+            out.append(c)
+    return out
+
+
+# -- headline numbers -----------------------------------------------------------------------------------
+def _share(k: int, n: int) -> float:
+    return float(k) / n if n else float("nan")
+
+
+#: The sweep whose phase diagram the paper shows (its section quotes this sweep's omega as phase_omega).
+PAPER_SWEEP = "harmonic_w1"
+
+
+def _fmt_list(values: Iterable[float]) -> str:
+    return ", ".join(f"{v:g}" for v in values)
+
+
+def setup_numbers(sweeps: Sequence[Sweep]) -> dict[str, Any]:
+    """Numbers describing the sweeps' set-up (grid ranges, tolerance, curve, frequencies) for the paper."""
+    harm = sorted({float(s.forcing["omega"]) for s in sweeps if s.family == "harmonic"})
+    paper = [s for s in sweeps if s.name == PAPER_SWEEP and s.family == "harmonic"]
+    return {
+        "mu_max": max(max(s.mu) for s in sweeps),
+        "amp_max": max(max(s.amp_over_g) for s in sweeps),
+        "tol": max(s.tol for s in sweeps),
+        "slope": sweeps[0].slope,
+        "n_grid": sweeps[0].n_grid,
+        "harmonic_omegas": _fmt_list(harm) if harm else "none",
+        "phase_omega": float(paper[0].forcing["omega"]) if paper else float("nan"),
+    }
+
+
+def headline_numbers(rows: Sequence[Mapping[str, Any]], timing: Sequence[Mapping[str, Any]] = ()) -> dict[str, Any]:
+    """The numbers the paper quotes, over the rows of every sweep (keys match [a-z][a-z_]*).
+
+    Proposition 1 predicts a survivor at every point; Proposition 2 predicts min_margin > 0 wherever
+    mu A < g. Where mu A >= g the survivor may lie flat (kind "boundary"). "Unstable" survivors are
+    those found by a bracket (no surviving interval): in double precision they reach only a finite
+    time, ``unstable_max_t_survived``.
+    """
+    n = len(rows)
+    ok = [r for r in rows if r["status"] == "ok"]
+    found = [r for r in ok if r["found"]]
+    p2 = [r for r in found if r["prop_two"]]
+    p2_all = [r for r in rows if r["prop_two"]]
+    ge = [r for r in found if not r["prop_two"]]
+    ge_all = [r for r in rows if not r["prop_two"]]
+    unstable = [r for r in found if math.isfinite(r["bracket_width"])]
+    kinds = {k: sum(1 for r in found if r["kind"] == k) for k in KINDS}
+    out: dict[str, Any] = {
+        "grid_points": n,
+        "sweeps": len({r["sweep"] for r in rows}),
+        "survivors_found": len(found),
+        "survivors_share": _share(len(found), n),
+        "reached_horizon_share": _share(sum(1 for r in found if r["reached_horizon"]), len(found)),
+        "confirmed_share": _share(sum(1 for r in found if r["confirmed"]), len(found)),
+        "failed_points": n - len(ok),
+        "failed_trajectories": int(sum(int(r["n_failed"]) for r in rows)),
+        "prop_two_points": len(p2_all),
+        "prop_two_positive_margin_share": _share(sum(1 for r in p2 if r["min_margin"] > 0.0), len(p2_all)),
+        "prop_two_min_margin": min((r["min_margin"] for r in p2), default=float("nan")),
+        "strong_points": len(ge_all),
+        "strong_boundary_share": _share(sum(1 for r in ge if r["kind"] == "boundary"), len(ge_all)),
+        "strong_positive_margin_share": _share(sum(1 for r in ge if r["min_margin"] > 0.0), len(ge_all)),
+        "unstable_survivors": len(unstable),
+        "unstable_max_t_survived": max((r["t_survived"] for r in unstable), default=float("nan")),
+        "unstable_min_t_survived": min((r["t_survived"] for r in unstable), default=float("nan")),
+        "unreached": sum(1 for r in found if not r["reached_horizon"]),
+        "unreached_min_t_survived": min((r["t_survived"] for r in found if not r["reached_horizon"]), default=float("nan")),
+        "unreached_max_t_survived": max((r["t_survived"] for r in found if not r["reached_horizon"]), default=float("nan")),
+        "unstable_reached_horizon_share": _share(sum(1 for r in unstable if r["reached_horizon"]), len(unstable)),
+        # survivors that reached the horizon: there a zero margin means lying flat, not the end of
+        # a finite-precision computation that ended in an exit
+        "prop_two_reached_positive_margin_share": _share(
+            sum(1 for r in p2 if r["reached_horizon"] and r["min_margin"] > 0.0),
+            sum(1 for r in p2 if r["reached_horizon"])),
+        "strong_reached_positive_margin_share": _share(
+            sum(1 for r in ge if r["reached_horizon"] and r["min_margin"] > 0.0),
+            sum(1 for r in ge if r["reached_horizon"])),
+        "boundary_reached_horizon": sum(1 for r in found if r["kind"] == "boundary" and r["reached_horizon"]),
+        "boundary_not_reached": sum(1 for r in found if r["kind"] == "boundary" and not r["reached_horizon"]),
+        "unconfirmed": sum(1 for r in found if not r["confirmed"]),
+        "interval_survivors": sum(1 for r in found if math.isfinite(r["interval_lo"])),
+        "trajectories": int(sum(int(r["n_trajectories"]) for r in rows)),
+        "strong_min_margin": min((r["min_margin"] for r in ge), default=float("nan")),
+        "horizon": max((r["horizon"] for r in rows), default=float("nan")),
+    }
+    for k in KINDS:
+        out[f"kind_{k}_share"] = _share(kinds[k], len(found))
+    eq_region = [r for r in found if r["equilibria_exist"]]
+    out["equilibria_region_equilibrium_share"] = _share(sum(1 for r in eq_region if r["kind"] == "equilibrium"),
+                                                         len(eq_region))
+    if timing:
+        walls = [float(t["wall_time"]) for t in timing]
+        out["wall_time_total"] = float(sum(walls))
+        out["wall_time_per_point"] = float(sum(walls) / len(walls))
+    return out
+
+
+# -- cost scaling ---------------------------------------------------------------------------------------
+def sample_points(sweep: Sweep, seed: int) -> list[tuple[int, int]]:
+    """Every grid point (i_mu, i_amp) of ``sweep`` in a seeded random order (numpy PCG64).
+
+    Prefixes of this order are representative samples of the grid (cost varies systematically along a
+    row), so the cost of the first n points grows like n times the mean cost per point.
+    """
+    seed = _validate.integer("seed", seed, minimum=0)
+    flat = [(i, j) for i in range(len(sweep.mu)) for j in range(len(sweep.amp_over_g))]
+    order = np.random.default_rng(seed).permutation(len(flat))
+    return [flat[int(k)] for k in order]
+
+
+def scaling_rows(sweep: Sweep, tols: Sequence[float], n_points: Sequence[int], *, tol_points: int = 4, seed: int = 0,
+                 repeats: int = 1, shoot: Shooter | None = None) -> list[dict]:
+    """Cost of the shooting against 1/tol and against the number of grid points.
+
+    Points are taken from ``sample_points(sweep, seed)``. Rows {"series": "tol", "tol", "n_points":
+    tol_points, ...}: the first ``tol_points`` points at each tolerance; rows {"series": "points", ...}:
+    the first ``n`` points at the sweep's tol. Cost is measured twice: ``trajectories`` integrated by
+    the shooting (deterministic) and ``wall_time`` [s] (minimum over ``repeats``, non-deterministic: the
+    table is a *_timing table). ``bisections`` = ceil(log2(pi/tol)) is the expected driver of the tol series.
+    """
+    from dataclasses import replace
+
+    repeats = _validate.integer("repeats", repeats, minimum=1)
+    order = sample_points(sweep, seed)
+    tol_points = _validate.integer("tol_points", tol_points, minimum=1)
+    if tol_points > len(order):
+        raise ValueError(f"tol_points must be <= the sweep's {len(order)} grid points, got {tol_points}")
+
+    def measure(sw: Sweep, points: Sequence[tuple[int, int]]) -> tuple[float, int]:
+        best, n_traj = math.inf, 0
+        for _ in range(repeats):
+            t = time.perf_counter()
+            rows = [run_point(sw, i, j, shoot=shoot)[0] for i, j in points]
+            best = min(best, time.perf_counter() - t)
+            n_traj = sum(int(r["n_trajectories"]) for r in rows)
+        return best, n_traj
+
+    rows = []
+    for tol in tols:
+        sw = replace(sweep, tol=_validate.positive("tol", tol))
+        wall, n_traj = measure(sw, order[:tol_points])
+        rows.append({"series": "tol", "tol": sw.tol, "n_points": tol_points,
+                     "bisections": math.ceil(math.log2(math.pi / sw.tol)), "trajectories": n_traj, "wall_time": wall})
+    for n in n_points:
+        n = _validate.integer("n_points", n, minimum=1)
+        if n > len(order):
+            raise ValueError(f"n_points must be <= the sweep's {len(order)} grid points, got {n}")
+        wall, n_traj = measure(sweep, order[:n])
+        rows.append({"series": "points", "tol": sweep.tol, "n_points": n,
+                     "bisections": math.ceil(math.log2(math.pi / sweep.tol)), "trajectories": n_traj, "wall_time": wall})
+    return rows
+
+
+SCALING_COLUMNS = ("series", "tol", "n_points", "bisections", "trajectories", "wall_time")
+
+
+@dataclass(frozen=True)
+class ScalingSpec:
+    """What ``scaling_rows`` measures: a sweep, tolerances, point counts, the sample's seed."""
+
+    sweep: Sweep
+    tols: tuple[float, ...]
+    n_points: tuple[int, ...]
+    tol_points: int = 4
+    seed: int = 0
+    repeats: int = 1
+
+
+def parse_scaling(section: Mapping[str, Any], sweeps: Sequence[Sweep]) -> ScalingSpec:
+    """The ``sweeps.scaling`` subsection, checked against the parsed sweeps (ValueError naming the key)."""
+    sc = dict(section.get("scaling") or {})
+    by_name = {s.name: s for s in sweeps}
+    name = sc.get("grid") or sweeps[0].name
+    if name not in by_name:
+        raise ValueError(f"config sweeps.scaling.grid must name one of the grids {sorted(by_name)}, got {name!r}")
+    sw = by_name[name]
+    tols = tuple(float(t) for t in sc.get("tols", (1e-3, 1e-6, 1e-9, 1e-12)))
+    if any(not (t > 0.0) for t in tols):
+        raise ValueError(f"config sweeps.scaling.tols must all be > 0, got {list(tols)}")
+    pts = tuple(int(n) for n in sc.get("n_points", (1, 2, 4)))
+    if any(n < 1 or n > sw.n_points for n in pts):
+        raise ValueError(f"config sweeps.scaling.n_points must lie in [1, {sw.n_points}] (grid {name!r}), got {list(pts)}")
+    tol_points = int(sc.get("tol_points", 4))
+    if not 1 <= tol_points <= sw.n_points:
+        raise ValueError(f"config sweeps.scaling.tol_points must lie in [1, {sw.n_points}] (grid {name!r}), "
+                         f"got {tol_points}")
+    return ScalingSpec(sw, tols, pts, tol_points, int(section.get("seed", 0)), int(sc.get("repeats", 1)))
+
+
+def loglog_slope(x: Sequence[float], y: Sequence[float]) -> float:
+    """Least-squares slope of log y against log x (1 = linear growth)."""
+    lx, ly = np.log(np.asarray(x, dtype=float)), np.log(np.asarray(y, dtype=float))
+    return float(np.polyfit(lx, ly, 1)[0])
+
+
+def semilog_slope(x: Sequence[float], y: Sequence[float]) -> float:
+    """Least-squares slope of y against log10 x (cost per decade of 1/tol when x = 1/tol)."""
+    return float(np.polyfit(np.log10(np.asarray(x, dtype=float)), np.asarray(y, dtype=float), 1)[0])

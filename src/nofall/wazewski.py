@@ -1,0 +1,851 @@
+"""Ważewski shooting: exit maps along a curve of starts and the surviving solutions they bracket.
+
+A *curve* is any callable ``s -> (q0, p0)`` for s in [0, pi] with q0(s) in [0, pi] and
+p0(0) < 0 < p0(pi) (so the start at s = 0 falls through q = 0 and the one at s = pi through q = pi).
+Each start is labelled by its exit side; where the label changes, Ważewski's argument gives a start
+whose solution never leaves [0, pi] (Propositions 1 and 2 of the paper).
+Units: SI; q [rad] from the horizontal, p [rad/s], t [s].
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from nofall import _validate
+from nofall.forcing import Forcing
+from nofall.model import Pendulum
+from nofall.model import STICK
+from nofall.simulation import simulate, simulate_batch
+from nofall.solvers.trajectory import Trajectory
+
+Curve = Callable[[ArrayLike], "tuple[np.ndarray, np.ndarray]"]
+
+
+@dataclass(frozen=True)
+class LinearCurve:
+    """The line p = slope (q - pi/2) + offset [rad/s], slope > 0 [1/s]; the parameter s is q itself.
+
+    ``offset`` [rad/s] (default 0) shifts the line; |offset| < slope pi/2 keeps sigma(0) < 0 < sigma(pi).
+    Lines of one slope and different offsets are disjoint (the paper's non-intersecting curves),
+    whereas lines of different slopes through (pi/2, 0) all meet there.
+    """
+
+    slope: float
+    offset: float = 0.0
+
+    def __post_init__(self) -> None:
+        c = _validate.positive("slope", self.slope)
+        b = _validate.finite("offset", self.offset)
+        if not abs(b) < c * 0.5 * math.pi:
+            raise ValueError(f"offset must satisfy |offset| < slope*pi/2 = {c * 0.5 * math.pi!r}, got {self.offset!r}")
+        object.__setattr__(self, "slope", c)
+        object.__setattr__(self, "offset", b)
+
+    def __call__(self, s: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+        q0 = np.asarray(s, dtype=float)
+        return q0, self.slope * (q0 - 0.5 * math.pi) + self.offset
+
+    @property
+    def q_rest(self) -> float:
+        """The q [rad] where the line crosses p = 0."""
+        return 0.5 * math.pi - self.offset / self.slope
+
+
+def parallel_lines(slope: float, offsets: ArrayLike) -> list[LinearCurve]:
+    """Disjoint lines p = slope (q - pi/2) + b for b in ``offsets`` (nested: ordered by b)."""
+    offs = np.atleast_1d(np.asarray(offsets, dtype=float))
+    if offs.size == 0:
+        raise ValueError("offsets must not be empty, got []")
+    return [LinearCurve(slope, float(b)) for b in np.sort(offs)]
+
+
+def check_curve(curve: Curve) -> None:
+    """Raise ValueError naming ``curve`` unless it maps [0, pi] into the strip with p0(0) < 0 < p0(pi)."""
+    if not callable(curve):
+        raise ValueError(f"curve must be callable s -> (q0, p0), got {curve!r}")
+    s = np.linspace(0.0, math.pi, 65)
+    try:
+        q0, p0 = curve(s)
+        q0 = np.broadcast_to(np.asarray(q0, dtype=float), s.shape)
+        p0 = np.broadcast_to(np.asarray(p0, dtype=float), s.shape)
+    except Exception as exc:
+        raise ValueError(f"curve must map an array s to arrays (q0, p0) of its shape, got error {exc!r}") from None
+    if not (np.all(np.isfinite(q0)) and np.all(np.isfinite(p0))):
+        raise ValueError(f"curve must give finite (q0, p0) on [0, pi], got {curve!r}")
+    if np.any(q0 < 0.0) or np.any(q0 > math.pi):
+        bad = int(np.flatnonzero((q0 < 0.0) | (q0 > math.pi))[0])
+        raise ValueError(f"curve must keep q0 in [0, pi], got q0={q0[bad]!r} at s={s[bad]!r} for {curve!r}")
+    if not p0[0] < 0.0:
+        raise ValueError(f"curve must have sigma(0) = p0(s=0) < 0, got {p0[0]!r} for {curve!r}")
+    if not p0[-1] > 0.0:
+        raise ValueError(f"curve must have sigma(pi) = p0(s=pi) > 0, got {p0[-1]!r} for {curve!r}")
+
+
+def _curve_points(curve: Curve, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    q0, p0 = curve(s)
+    q0 = np.array(np.broadcast_to(np.asarray(q0, dtype=float), s.shape))
+    p0 = np.array(np.broadcast_to(np.asarray(p0, dtype=float), s.shape))
+    # Round-off at the ends of a callable curve must not push a start outside the strip.
+    np.clip(q0, 0.0, math.pi, out=q0)
+    return q0, p0
+
+
+@dataclass(frozen=True)
+class ExitMap:
+    """Exit status of each start s on a curve, run from t0 to t0 + horizon [s]."""
+
+    s: np.ndarray
+    q0: np.ndarray
+    p0: np.ndarray
+    status: np.ndarray  # str, values from nofall.solvers.trajectory.STATUSES
+    exit_time: np.ndarray  # [s]; nan where the run survived to t0 + horizon (or failed)
+    side: np.ndarray  # int8: -1 exit through q = 0, +1 through q = pi, 0 survived or failed
+
+    def __len__(self) -> int:
+        return len(self.s)
+
+
+def _sides(status: np.ndarray) -> np.ndarray:
+    return np.where(status == "exit_left", -1, np.where(status == "exit_right", 1, 0)).astype(np.int8)
+
+
+def exit_map(
+    pend: Pendulum,
+    forcing: Forcing,
+    curve: Curve,
+    s_grid: ArrayLike,
+    t0: float,
+    horizon: float,
+    *,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    solver: str = "event",
+    **solver_options,
+) -> ExitMap:
+    """Run every start curve(s), s in ``s_grid`` (within [0, pi]), for ``horizon`` seconds in one batch."""
+    check_curve(curve)
+    t0 = _validate.finite("t0", t0)
+    horizon = _validate.positive("horizon", horizon)
+    s = np.asarray(s_grid, dtype=float).ravel()
+    if s.size == 0:
+        raise ValueError("s_grid must not be empty, got an empty array")
+    if not np.all(np.isfinite(s)) or np.any(s < 0.0) or np.any(s > math.pi):
+        raise ValueError(f"s_grid must be finite values in [0, pi], got range [{np.min(s)!r}, {np.max(s)!r}]")
+    q0, p0 = _curve_points(curve, s)
+    res = simulate_batch(pend, forcing, q0, p0, t0, t0 + horizon, rtol=rtol, atol=atol, solver=solver,
+                         stop_on_exit=True, **solver_options)
+    status = np.asarray(res.status).astype(str)
+    side = _sides(status)
+    exit_time = np.where(side != 0, np.asarray(res.exit_time, dtype=float), np.nan)
+    return ExitMap(s=s, q0=q0, p0=p0, status=status, exit_time=exit_time, side=side)
+
+
+# ---------------------------------------------------------------------------------------------
+# Shooting
+# ---------------------------------------------------------------------------------------------
+#: Survivor kinds: settles into a stuck state, keeps moving, or touches / sticks at q = 0 or pi.
+KINDS = ("equilibrium", "moving", "boundary")
+#: Label of a start in the search: exit sides -1 / +1, survived to the horizon 0, failed run 2.
+_FAILED = 2
+
+
+@dataclass(frozen=True)
+class Survivor:
+    """A start on the curve whose solution stays in [0, pi] (see :func:`shoot` for every field).
+
+    Fields of the interface: s, q0 [rad], p0 [rad/s], bracket, interval, t_survived [s], min_margin
+    [rad], kind, survival_fraction, confirmed, confirmation, trajectory, horizon [s], t0 [s].
+    Extra fields (defaults, so the interface is unchanged): ``t_direct`` [s] how long the single run
+    from (q0, p0) stays in [0, pi]; ``t_resolved`` [s] up to which the survivor is pinned down to
+    ``refresh_separation``; ``n_refresh`` bracket refreshes; ``max_jump`` [rad, rad/s] largest
+    state jump of the refreshed chain; ``bracket_sides`` the exit sides (-1/+1) of the bracket ends;
+    ``interval_ends`` what the starts at the two ends of a surviving interval do;
+    ``n_trajectories`` trajectories integrated by the event solver (the cost).
+    """
+
+    s: float
+    q0: float
+    p0: float
+    bracket: tuple[float, float] | None
+    interval: tuple[float, float] | None
+    t_survived: float
+    min_margin: float
+    kind: str
+    survival_fraction: float
+    confirmed: bool
+    confirmation: str
+    trajectory: Trajectory
+    horizon: float
+    t0: float
+    t_direct: float = math.nan
+    t_resolved: float = math.nan
+    n_refresh: int = 0
+    max_jump: float = 0.0
+    bracket_sides: tuple[int, int] | None = None
+    interval_ends: tuple[str, str] | None = None
+    n_trajectories: int = 0
+
+    @property
+    def bracket_width(self) -> float:
+        """Width of the bracket in s [rad], NaN when an interval survives."""
+        return math.nan if self.bracket is None else float(self.bracket[1] - self.bracket[0])
+
+    @property
+    def reached_horizon(self) -> bool:
+        return self.t_survived >= self.t0 + self.horizon
+
+
+class _Runner:
+    """Event-solver batches with fixed settings up to t_end [s]; counts the trajectories integrated."""
+
+    def __init__(self, pend, forcing, rtol, atol, t_end, options):
+        self.pend, self.forcing, self.rtol, self.atol, self.t_end = pend, forcing, rtol, atol, t_end
+        self.options = options
+        self.n = 0
+
+    def batch(self, q0, p0, t_start, t_stop=None):
+        q0 = np.clip(np.atleast_1d(np.asarray(q0, dtype=float)), 0.0, math.pi)
+        self.n += q0.size
+        return simulate_batch(self.pend, self.forcing, q0, np.atleast_1d(np.asarray(p0, dtype=float)), t_start,
+                              self.t_end if t_stop is None else t_stop, rtol=self.rtol, atol=self.atol,
+                              solver="event", stop_on_exit=True, **self.options)
+
+    def labels(self, q0, p0, t_start):
+        """Labels (-1 / +1 exit side, 0 survived to t_end, 2 failed) and exit times [s]."""
+        res = self.batch(q0, p0, t_start)
+        status = np.asarray(res.status).astype(str)
+        lab = _sides(status).astype(np.int64)
+        lab[status == "failed"] = _FAILED
+        return lab, np.where((lab == -1) | (lab == 1), res.exit_time, np.nan)
+
+    def trajectory(self, q0, p0, t_start, t_stop=None) -> Trajectory:
+        self.n += 1
+        q0, p0 = float(np.ravel(q0)[0]), float(np.ravel(p0)[0])
+        return simulate(self.pend, self.forcing, min(max(q0, 0.0), math.pi), p0, t_start,
+                        self.t_end if t_stop is None else t_stop, solver="event", rtol=self.rtol,
+                        atol=self.atol, stop_on_exit=True, **self.options)
+
+
+def _between(a: float, b: float, k: int) -> np.ndarray:
+    xs = a + (b - a) * np.arange(1, k + 1) / (k + 1)
+    return np.unique(xs[(xs > a) & (xs < b)])
+
+
+def _refine_side(evaluate, a, b, la, lb, ta, tb, width, k, max_rounds=64):
+    """Multisection of [a, b] whose ends exit on opposite sides la != lb (each -1 or +1).
+
+    Each round evaluates k interior points in one batch and keeps the leftmost adjacent pair of
+    opposite sides, so the width falls by about k + 1 per round, down to ``width`` or to machine
+    resolution. Failed runs are skipped. If an interior point survives, the search stops and returns
+    that round's points (the caller then refines the surviving set). Returns
+    (a, b, la, lb, ta, tb, survivors) with survivors None or (xs, labels, exit_times) of the round.
+    """
+    for _ in range(max_rounds):
+        if b - a <= width:
+            break
+        xs = _between(a, b, k)
+        if xs.size == 0:
+            break
+        lab, tex = evaluate(xs)
+        if np.any(lab == 0):
+            xs_all = np.concatenate(([a], xs, [b]))
+            return a, b, la, lb, ta, tb, (xs_all, np.concatenate(([la], lab, [lb])), np.concatenate(([ta], tex, [tb])))
+        pts = [(a, la, ta)] + [(float(x), int(l), float(t)) for x, l, t in zip(xs, lab, tex) if l != _FAILED]
+        pts.append((b, lb, tb))
+        i = next(i for i in range(1, len(pts)) if pts[i][1] != la)
+        (a, la, ta), (b, lb, tb) = pts[i - 1], pts[i]
+    return a, b, la, lb, ta, tb, None
+
+
+def _refine_edge(evaluate, x_in, x_out, l_out, t_out, width, k, max_rounds=64):
+    """Edge of the surviving run that contains x_in, between x_in (survives) and x_out (does not).
+
+    x_out may lie on either side of x_in. Returns (x_in, x_out, l_out, t_out) with |x_out - x_in| <= width
+    (or machine resolution).
+    """
+    for _ in range(max_rounds):
+        if abs(x_out - x_in) <= width:
+            break
+        lo, hi = min(x_in, x_out), max(x_in, x_out)
+        xs = _between(lo, hi, k)
+        if xs.size == 0:
+            break
+        lab, tex = evaluate(xs)
+        order = np.argsort(np.abs(xs - x_in))
+        for j in order:
+            if lab[j] == 0:
+                x_in = float(xs[j])
+            else:
+                x_out, l_out, t_out = float(xs[j]), int(lab[j]), float(tex[j])
+                break
+    return x_in, x_out, l_out, t_out
+
+
+def _pick_transition(lab: np.ndarray, tex: np.ndarray):
+    """Adjacent exiting grid points (i, j) of opposite sides that fall latest, or None."""
+    best, best_t = None, -math.inf
+    idx = np.flatnonzero((lab == -1) | (lab == 1))
+    for j0, j1 in zip(idx[:-1], idx[1:]):
+        if lab[j0] != lab[j1]:
+            t = min(tex[j0], tex[j1])
+            if t > best_t:
+                best, best_t = (int(j0), int(j1)), t
+    return best
+
+
+def _survivor_runs(lab: np.ndarray) -> list[tuple[int, int]]:
+    """Maximal runs [i, j] of consecutive survivors (label 0)."""
+    runs, i, n = [], 0, len(lab)
+    while i < n:
+        if lab[i] == 0:
+            j = i
+            while j + 1 < n and lab[j + 1] == 0:
+                j += 1
+            runs.append((i, j))
+            i = j + 1
+        else:
+            i += 1
+    return runs
+
+
+def _surviving_set(evaluate, xs, lab, tex, width, k):
+    """Refine the longest run of survivors among sorted points xs; returns its edges and neighbours.
+
+    Returns (lo_in, hi_in, lo_out, hi_out, l_lo, l_hi, t_lo, t_hi); lo_out / hi_out are None where the
+    run reaches the end of xs (no exiting neighbour there).
+    """
+    runs = _survivor_runs(lab)
+    i, j = max(runs, key=lambda r: (r[1] - r[0], -r[0]))
+    lo_in, hi_in = float(xs[i]), float(xs[j])
+    lo_out = hi_out = None
+    l_lo = l_hi = 0
+    t_lo = t_hi = math.nan
+    if i > 0:
+        lo_in, lo_out, l_lo, t_lo = _refine_edge(evaluate, lo_in, float(xs[i - 1]), int(lab[i - 1]), float(tex[i - 1]), width, k)
+    if j < len(xs) - 1:
+        hi_in, hi_out, l_hi, t_hi = _refine_edge(evaluate, hi_in, float(xs[j + 1]), int(lab[j + 1]), float(tex[j + 1]), width, k)
+    return lo_in, hi_in, lo_out, hi_out, l_lo, l_hi, t_lo, t_hi
+
+
+def _sep(x: np.ndarray, y: np.ndarray) -> float:
+    return float(np.max(np.abs(np.asarray(x) - np.asarray(y))))
+
+
+_FRACTIONS = (0.95, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05)
+
+
+def _resolved_time(runner, XL, XR, Y, t_k, t_esc, separation):
+    """Latest candidate time in (t_k, t_esc) at which the bracket ends are still inside and at most
+    ``separation`` apart (max norm over (q, p)); returns (t, XL(t), XR(t), Y(t)) or None."""
+    for f in _FRACTIONS:
+        tc = t_k + f * (t_esc - t_k)
+        if not tc > t_k:
+            continue
+        res = runner.batch([XL[0], XR[0], Y[0]], [XL[1], XR[1], Y[1]], t_k, tc)
+        if np.all(res.status == "survived"):
+            states = np.column_stack((res.q_end, res.p_end))
+            if _sep(states[0], states[1]) <= separation:
+                return tc, states[0], states[1], states[2]
+    return None
+
+
+def _concat(pieces: list[Trajectory]) -> Trajectory:
+    if len(pieces) == 1:
+        return pieces[0]
+    last = pieces[-1]
+    return Trajectory(
+        t=np.concatenate([p.t for p in pieces]), q=np.concatenate([p.q for p in pieces]),
+        p=np.concatenate([p.p for p in pieces]), mode=np.concatenate([p.mode for p in pieces]),
+        events=[e for p in pieces for e in p.events], status=last.status, solver=last.solver,
+        stats={"n_pieces": len(pieces), "n_steps": int(sum(p.stats.get("n_steps", 0) for p in pieces))},
+        message=last.message,
+    )
+
+
+def _margin(tr: Trajectory, t_max: float) -> float:
+    """min over the samples t <= t_max of min(q, pi - q), leaving out the exit itself.
+
+    An unstable survivor's computed path ends in a fall once round-off wins; the exit sample (q = 0
+    or pi) belongs to that fall, not to the survivor, and would make every such case "boundary".
+    """
+    keep = tr.t <= t_max
+    if tr.status in ("exit_left", "exit_right") and math.isfinite(tr.exit_time):
+        keep &= tr.t < tr.exit_time
+    q = tr.q[keep] if np.any(keep) else tr.q[:1]
+    return float(max(0.0, min(np.min(q), np.min(math.pi - q))))
+
+
+def _stuck_from(tr: Trajectory) -> float:
+    """Start time [s] of the stick the trajectory ends in (inf if it does not end stuck)."""
+    if int(tr.mode[-1]) != STICK:
+        return math.inf
+    moving = np.flatnonzero(tr.mode != STICK)
+    return float(tr.t[0] if moving.size == 0 else tr.t[moving[-1]])
+
+
+def _kind(tr: Trajectory, min_margin: float, reached: bool, t0: float, horizon: float, boundary_tol: float) -> str:
+    if min_margin <= boundary_tol:
+        return "boundary"
+    if reached and _stuck_from(tr) <= t0 + 0.5 * horizon:
+        return "equilibrium"
+    return "moving"
+
+
+_SIDE_NAME = {-1: "left (q = 0)", 1: "right (q = pi)", 0: "none (survived)", _FAILED: "failed"}
+
+
+def _describe_start(tr: Trajectory, s: float) -> str:
+    """One line on what the solution from curve point s does."""
+    if tr.status in ("exit_left", "exit_right"):
+        return f"s={s:.12g}: exits {tr.status[5:]} at t={tr.exit_time:.6g} s"
+    if tr.status == "failed":
+        return f"s={s:.12g}: failed ({tr.message})"
+    ts = _stuck_from(tr)
+    if math.isfinite(ts):
+        verb = "stuck from the start" if ts <= tr.t[0] else f"slides, then sticks from t={ts:.4g} s"
+        return f"s={s:.12g}: {verb} at q={tr.q[-1]:.6g} rad to t={tr.t_end:.6g} s"
+    return f"s={s:.12g}: keeps moving, q in [{np.min(tr.q):.4g}, {np.max(tr.q):.4g}] rad to t={tr.t_end:.6g} s"
+
+
+def _p0_root(curve, lo: float, hi: float) -> float | None:
+    """s in [lo, hi] where p0(s) changes sign (bisection), or None."""
+    _, (pa, pb) = _curve_points(curve, np.array([lo, hi]))
+    if pa == 0.0:
+        return lo
+    if pb == 0.0:
+        return hi
+    if pa * pb > 0.0:
+        return None
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if mid in (lo, hi):
+            break
+        pm = float(_curve_points(curve, np.array([mid]))[1][0])
+        if pm == 0.0:
+            return mid
+        if (pm < 0.0) == (pa < 0.0):
+            lo, pa = mid, pm
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def shoot(
+    pend: Pendulum,
+    forcing: Forcing,
+    curve: Curve,
+    t0: float = 0.0,
+    horizon: float = 20.0,
+    tol: float = 1e-12,
+    *,
+    n_grid: int = 513,
+    k: int = 15,
+    rtol: float = 1e-12,
+    atol: float = 1e-14,
+    confirm: bool = True,
+    interval_min: float = 1e-6,
+    boundary_tol: float = 1e-8,
+    refresh_separation: float = 1e-6,
+    max_refresh: int = 20,
+    confirm_rtol: float | None = None,
+    confirm_atol: float | None = None,
+    **solver_options,
+) -> Survivor:
+    """A start on ``curve`` whose solution stays in [0, pi] on [t0, t0 + horizon] as far as computable.
+
+    1. One batch over ``n_grid`` equally spaced s in [0, pi] (also gives ``survival_fraction``).
+    2. If some grid starts survive to the horizon, the longest run of them is refined at both edges to
+       ``tol``. Wider than ``interval_min`` [rad]: an interval survives (friction holds the pendulum),
+       ``bracket`` is None and the survivor is the start of the interval at p0 = 0 if there is one
+       (else its midpoint). Narrower: ``bracket`` = the exiting neighbours of the run.
+    3. Else the adjacent pair of opposite exit sides that falls latest is refined by multisection
+       (k points per batch) to a bracket of width <= ``tol``. The bracket ends' states are then
+       advanced to a time where they are still inside and at most ``refresh_separation`` apart; the
+       straight segment between them is again a curve with ends exiting on opposite sides, so it is
+       bisected again (to machine resolution) from that time: up to ``max_refresh`` refreshes. The
+       survivor trajectory is the chain of the pieces (jumps at refreshes <= ``max_jump``).
+    ``t_survived`` is how long that computed chain stays in [0, pi] (never more than computed);
+    ``t_resolved`` the time up to which its bracket ends stay within ``refresh_separation``;
+    ``min_margin`` = min of min(q, pi - q) over the chain's samples (every stop p = 0, hence every
+    extremum of q, is a sample) up to ``t_resolved``. ``kind``: "boundary" if min_margin <=
+    ``boundary_tol``; "equilibrium" if the survivor ends in a stick that begins by t0 + horizon/2;
+    else "moving". With ``confirm`` the reference solver re-runs the bracket ends (widened by factors
+    of 100 up to 1e-6 if needed, reported) or, for a survivor that reached the horizon without a
+    bracket, the survivor itself. Raises RuntimeError if the grid shows neither a change of exit
+    side nor a survivor (impossible for a curve whose ends lie on q = 0 and q = pi).
+    """
+    check_curve(curve)
+    t0 = _validate.finite("t0", t0)
+    horizon = _validate.positive("horizon", horizon)
+    tol = _validate.positive("tol", tol)
+    n_grid = _validate.integer("n_grid", n_grid, minimum=3)
+    k = _validate.integer("k", k, minimum=1)
+    interval_min = _validate.positive("interval_min", interval_min)
+    boundary_tol = _validate.nonnegative("boundary_tol", boundary_tol)
+    refresh_separation = _validate.positive("refresh_separation", refresh_separation)
+    max_refresh = _validate.integer("max_refresh", max_refresh, minimum=0)
+    t_end = t0 + horizon
+    run = _Runner(pend, forcing, rtol, atol, t_end, solver_options)
+
+    def ev_s(xs):
+        q, p = _curve_points(curve, np.asarray(xs, dtype=float))
+        return run.labels(q, p, t0)
+
+    s_grid = np.linspace(0.0, math.pi, n_grid)
+    lab, tex = ev_s(s_grid)
+    survival_fraction = float(np.mean(lab == 0))
+
+    found = None  # (xs, labels, exit times) containing a survivor
+    stage0 = None
+    if np.any(lab == 0):
+        found = (s_grid, lab, tex)
+    else:
+        pair = _pick_transition(lab, tex)
+        if pair is None:
+            raise RuntimeError(f"no change of exit side and no survivor on the s grid (n_grid={n_grid}) for {curve!r}")
+        j0, j1 = pair
+        a, b, la, lb, ta, tb, found = _refine_side(ev_s, s_grid[j0], s_grid[j1], int(lab[j0]), int(lab[j1]),
+                                                   float(tex[j0]), float(tex[j1]), tol, k)
+        stage0 = (a, b, la, lb, ta, tb)
+
+    interval = bracket = sides = ends = None
+    n_refresh, max_jump = 0, 0.0
+    if found is not None:
+        lo_in, hi_in, lo_out, hi_out, l_lo, l_hi, t_lo, t_hi = _surviving_set(ev_s, *found, tol, k)
+        if hi_in - lo_in > interval_min:
+            interval = (lo_in, hi_in)
+            s_star = _p0_root(curve, lo_in, hi_in)
+            if s_star is None or ev_s([s_star])[0][0] != 0:
+                s_star = 0.5 * (lo_in + hi_in)
+            tr_lo = run.trajectory(*_curve_points(curve, np.array([lo_in])), t0)
+            tr_hi = run.trajectory(*_curve_points(curve, np.array([hi_in])), t0)
+            out = lambda x, l, t: "" if x is None else f" (neighbour s={x:.12g} exits {_SIDE_NAME[l]} at t={t:.6g} s)"
+            ends = (_describe_start(tr_lo, lo_in) + out(lo_out, l_lo, t_lo),
+                    _describe_start(tr_hi, hi_in) + out(hi_out, l_hi, t_hi))
+        else:
+            s_star = 0.5 * (lo_in + hi_in)
+            if lo_out is not None and hi_out is not None:
+                bracket, sides = (lo_out, hi_out), (l_lo, l_hi)
+        q0, p0 = (float(v[0]) for v in _curve_points(curve, np.array([s_star])))
+        traj = run.trajectory(q0, p0, t0)
+        t_direct = traj.t_end if traj.status == "survived" else traj.exit_time
+        t_survived, t_resolved = t_direct, t_direct
+    else:
+        a, b, la, lb, ta, tb = stage0
+        bracket, sides = (a, b), (la, lb)
+        s_star = 0.5 * (a + b)
+        XL = np.array([float(v[0]) for v in _curve_points(curve, np.array([a]))])
+        XR = np.array([float(v[0]) for v in _curve_points(curve, np.array([b]))])
+        Y = np.array([float(v[0]) for v in _curve_points(curve, np.array([s_star]))])
+        q0, p0 = float(Y[0]), float(Y[1])
+        direct = run.trajectory(q0, p0, t0)
+        t_direct = direct.t_end if direct.status == "survived" else direct.exit_time
+        pieces, t_k = [], t0
+        while True:
+            res = _resolved_time(run, XL, XR, Y, t_k, min(ta, tb), refresh_separation)
+            if res is None or n_refresh >= max_refresh:
+                t_resolved = t_k if res is None else res[0]
+                break
+            t_r, XL_r, XR_r, Y_r = res
+            D = XR_r - XL_r
+
+            def ev_th(th, XL_r=XL_r, D=D, t_r=t_r):
+                th = np.asarray(th, dtype=float)
+                return run.labels(XL_r[0] + th * D[0], XL_r[1] + th * D[1], t_r)
+
+            end_lab, end_t = ev_th([0.0, 1.0])
+            if (int(end_lab[0]), int(end_lab[1])) != (la, lb):  # round-off changed a label: stop honestly
+                t_resolved = t_r
+                break
+            width = max(1e-15, 4.0 * np.finfo(float).eps * max(1.0, float(np.max(np.abs(XL_r)))) / max(_sep(XL_r, XR_r), 1e-300))
+            a2, b2, la2, lb2, ta2, tb2, found2 = _refine_side(ev_th, 0.0, 1.0, la, lb, float(end_t[0]), float(end_t[1]), width, k)
+            piece = run.trajectory(Y[0], Y[1], t_k, t_r)
+            if piece.status != "survived":
+                t_resolved = t_k
+                break
+            pieces.append(piece)
+            n_refresh += 1
+            if found2 is not None:  # a point of the segment survives to the horizon
+                # the middle of the segment's surviving set: its edges only just reach the horizon
+                lo2, hi2 = _surviving_set(ev_th, *found2, width, k)[:2]
+                th = 0.5 * (lo2 + hi2)
+                Y_new = XL_r + th * D
+                max_jump = max(max_jump, _sep(Y_new, Y_r))
+                Y, t_k = Y_new, t_r
+                t_resolved = t_end
+                break
+            th = 0.5 * (a2 + b2)
+            Y_new = XL_r + th * D
+            max_jump = max(max_jump, _sep(Y_new, Y_r))
+            if not min(ta2, tb2) > min(ta, tb):  # no progress: the new bracket falls no later
+                Y, t_k = Y_new, t_r
+                t_resolved = t_r
+                break
+            XL, XR, Y, t_k = XL_r + a2 * D, XL_r + b2 * D, Y_new, t_r
+            la, lb, ta, tb = la2, lb2, ta2, tb2
+        pieces.append(run.trajectory(Y[0], Y[1], t_k))
+        traj = _concat(pieces)
+        t_survived = traj.t_end if traj.status == "survived" else traj.exit_time
+        t_resolved = min(t_resolved, t_survived)
+
+    reached = t_survived >= t_end
+    if reached:
+        t_resolved = t_end
+    min_margin = _margin(traj, t_resolved)
+    kind = _kind(traj, min_margin, reached, t0, horizon, boundary_tol)
+    confirmed, confirmation = False, "not checked (confirm=False)"
+    if confirm:
+        confirmed, confirmation = _confirm(pend, forcing, curve, s_star, bracket, sides, t0, t_end,
+                                           confirm_rtol if confirm_rtol is not None else rtol,
+                                           confirm_atol if confirm_atol is not None else atol)
+    return Survivor(
+        s=float(s_star), q0=q0, p0=p0, bracket=None if bracket is None else (float(bracket[0]), float(bracket[1])),
+        interval=interval, t_survived=float(t_survived), min_margin=min_margin, kind=kind,
+        survival_fraction=survival_fraction, confirmed=bool(confirmed), confirmation=confirmation,
+        trajectory=traj, horizon=horizon, t0=t0, t_direct=float(t_direct), t_resolved=float(t_resolved),
+        n_refresh=n_refresh, max_jump=float(max_jump), bracket_sides=sides, interval_ends=ends,
+        n_trajectories=run.n,
+    )
+
+
+#: Bracket widths [rad] tried by the confirmation after the bracket itself.
+CONFIRM_WIDTHS = (1e-10, 1e-8, 1e-6)
+
+
+def _confirm(pend, forcing, curve, s_star, bracket, sides, t0, t_end, rtol, atol) -> tuple[bool, str]:
+    """Re-run with the reference solver (scipy DOP853, arc by arc): bracket ends or the survivor."""
+    def ref(s):
+        q, p = (float(v[0]) for v in _curve_points(curve, np.array([s])))
+        return simulate(pend, forcing, q, p, t0, t_end, solver="reference", rtol=rtol, atol=atol)
+
+    tag = f"reference solver (rtol={rtol:g}, atol={atol:g})"
+    if bracket is not None:
+        w0 = bracket[1] - bracket[0]
+        tried = []
+        for w in (w0,) + tuple(w for w in CONFIRM_WIDTHS if w > w0):
+            lo, hi = (bracket if w == w0 else (max(0.0, s_star - 0.5 * w), min(math.pi, s_star + 0.5 * w)))
+            tl, th = ref(lo), ref(hi)
+            got = (int(_sides(np.array([tl.status]))[0]), int(_sides(np.array([th.status]))[0]))
+            tried.append(f"width {w:.3g}: {tl.status}/{th.status}")
+            if got == tuple(sides) and got[0] != got[1]:
+                return True, (f"{tag}: s={lo:.15g} exits {_SIDE_NAME[got[0]]} at t={tl.exit_time:.6g} s, "
+                              f"s={hi:.15g} exits {_SIDE_NAME[got[1]]} at t={th.exit_time:.6g} s "
+                              f"(bracket width {w:.3g} rad)")
+        return False, f"{tag}: bracket ends do not exit on opposite sides ({'; '.join(tried)})"
+    tr = ref(s_star)
+    if tr.status == "survived":
+        m = float(min(np.min(tr.q), np.min(math.pi - tr.q)))
+        return m >= 0.0, (f"{tag}: the survivor s={s_star:.15g} stays in [0, pi] to t={tr.t_end:.6g} s "
+                          f"(min margin {m:.4g} rad, end mode {tr.mode_end})")
+    return False, f"{tag}: the survivor s={s_star:.15g} {tr.status} at t={tr.exit_time:.6g} s {tr.message}".strip()
+
+
+def survivor_family(
+    pend: Pendulum, forcing: Forcing, curves, t0: float = 0.0, horizon: float = 20.0, tol: float = 1e-12, **kw
+) -> list[Survivor]:
+    """One survivor per curve of a family of disjoint curves (the paper's one-parameter family)."""
+    curves = list(curves)
+    if not curves:
+        raise ValueError("curves must not be empty, got []")
+    return [shoot(pend, forcing, c, t0, horizon, tol, **kw) for c in curves]
+
+
+# ---------------------------------------------------------------------------------------------
+# Tables and config sections (used by workflow/scripts/wazewski_*.py)
+# ---------------------------------------------------------------------------------------------
+#: Columns of the survivor table: every Survivor field except the trajectory, plus the case.
+SURVIVOR_COLUMNS = (
+    "name", "curve", "mu", "forcing", "slope", "offset", "s", "q0", "p0", "bracket_lo", "bracket_hi",
+    "bracket_width", "side_lo", "side_hi", "interval_lo", "interval_hi", "t0", "horizon", "t_survived",
+    "t_direct", "t_resolved", "reached_horizon", "n_refresh", "max_jump", "min_margin", "kind",
+    "survival_fraction", "confirmed", "confirmation", "interval_end_lo", "interval_end_hi", "status",
+    "n_trajectories",
+)
+
+
+def case_objects(pendulum: dict, case: dict) -> tuple[Pendulum, Forcing, LinearCurve]:
+    """(Pendulum, Forcing, LinearCurve) of a config case {mu, forcing, slope, offset}; ValueError naming the key."""
+    name = case.get("name", "?")
+    pend = Pendulum(l=pendulum.get("l", 1.0), g=pendulum.get("g", 9.81), mu=case["mu"])
+    forcing = Forcing.from_dict(dict(case["forcing"]))
+    try:
+        curve = LinearCurve(case["slope"], case.get("offset", 0.0))
+    except ValueError as exc:
+        raise ValueError(f"config wazewski case {name!r}: the curve needs sigma(0) < 0 < sigma(pi): {exc}") from None
+    return pend, forcing, curve
+
+
+def check_section(section: dict) -> None:
+    """Cross-key checks of the config section ``wazewski`` the schema cannot express."""
+    names = [c["name"] for c in section.get("cases", [])] + [f["name"] for f in section.get("families", [])]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise ValueError(f"config wazewski case/family names must be unique, got duplicates {dup!r}")
+    for case in section.get("cases", []):
+        case_objects({}, case)
+    for fam in section.get("families", []):
+        for b in fam["offsets"]:
+            if not abs(b) < fam["slope"] * 0.5 * math.pi:
+                raise ValueError(
+                    f"config wazewski.families[{fam['name']!r}].offsets must satisfy |offset| < slope*pi/2 "
+                    f"(sigma(0) < 0 < sigma(pi)), got {b!r}"
+                )
+        if len(set(fam["offsets"])) != len(fam["offsets"]):
+            raise ValueError(f"config wazewski.families[{fam['name']!r}].offsets must be distinct (disjoint curves), got {fam['offsets']!r}")
+    t = section.get("tol", 1e-12)
+    if not t > 0:
+        raise ValueError(f"config wazewski.tol must be > 0, got {t!r}")
+
+
+def survivor_row(name: str, sv: Survivor, case: dict, curve: str = "") -> dict:
+    """One row of the survivor table (SURVIVOR_COLUMNS)."""
+    nan = math.nan
+    br, iv = sv.bracket, sv.interval
+    ends = sv.interval_ends or ("", "")
+    return {
+        "name": name, "curve": curve or f"p = {case['slope']!r} (q - pi/2) + {case.get('offset', 0.0)!r}",
+        "mu": float(case["mu"]), "forcing": _forcing_text(case["forcing"]),
+        "slope": float(case["slope"]), "offset": float(case.get("offset", 0.0)),
+        "s": sv.s, "q0": sv.q0, "p0": sv.p0,
+        "bracket_lo": br[0] if br else nan, "bracket_hi": br[1] if br else nan, "bracket_width": sv.bracket_width,
+        "side_lo": sv.bracket_sides[0] if sv.bracket_sides else 0, "side_hi": sv.bracket_sides[1] if sv.bracket_sides else 0,
+        "interval_lo": iv[0] if iv else nan, "interval_hi": iv[1] if iv else nan,
+        "t0": sv.t0, "horizon": sv.horizon, "t_survived": sv.t_survived, "t_direct": sv.t_direct,
+        "t_resolved": sv.t_resolved, "reached_horizon": sv.reached_horizon, "n_refresh": sv.n_refresh,
+        "max_jump": sv.max_jump, "min_margin": sv.min_margin, "kind": sv.kind,
+        "survival_fraction": sv.survival_fraction, "confirmed": sv.confirmed, "confirmation": sv.confirmation,
+        "interval_end_lo": ends[0], "interval_end_hi": ends[1],
+        "status": sv.trajectory.status if sv.trajectory.status == "failed" else "ok",
+        "n_trajectories": sv.n_trajectories,
+    }
+
+
+def _forcing_text(spec: dict) -> str:
+    d = dict(spec)
+    fam = d.pop("family")
+    return fam + ":" + ",".join(f"{k}={'/'.join(map(repr, v)) if isinstance(v, list) else repr(v)}" for k, v in sorted(d.items()))
+
+
+def exit_map_columns(name: str, em: ExitMap) -> dict[str, list]:
+    """Columns of an exit-map table (exit_time NaN where the run survived)."""
+    n = len(em)
+    return {"name": [name] * n, "s": list(em.s), "q0": list(em.q0), "p0": list(em.p0),
+            "status": list(em.status), "side": [int(v) for v in em.side], "exit_time": list(em.exit_time)}
+
+
+def trajectory_columns(name: str, tr: Trajectory, index: int = 0) -> dict[str, list]:
+    """Columns of a trajectory table (one row per sample; mode as +1 / -1 / 0)."""
+    n = len(tr.t)
+    return {"name": [name] * n, "index": [index] * n, "t": list(tr.t), "q": list(tr.q), "p": list(tr.p),
+            "mode": [int(m) for m in tr.mode]}
+
+
+def headline_numbers(rows: list[dict], family_rows: list[dict]) -> dict:
+    """numbers.json of the family from the survivor and family tables (rows as dicts)."""
+    def truthy(v):
+        return v if isinstance(v, bool) else str(v).strip().lower() == "true"
+
+    unstable = [r for r in rows + family_rows if r["interval_lo"] != r["interval_lo"]]  # NaN: a bracket
+    kinds = [r["kind"] for r in rows]
+    fam_q0 = [float(r["q0"]) for r in family_rows]
+    return {
+        "n_cases": len(rows),
+        "n_confirmed": sum(truthy(r["confirmed"]) for r in rows),
+        "n_reached_horizon": sum(truthy(r["reached_horizon"]) for r in rows),
+        "n_equilibrium": kinds.count("equilibrium"),
+        "n_moving": kinds.count("moving"),
+        "n_boundary": kinds.count("boundary"),
+        "n_failed": sum(r["status"] == "failed" for r in rows + family_rows),
+        "horizon": max(float(r["horizon"]) for r in rows + family_rows),
+        "largest_t_survived_unstable": max((float(r["t_survived"]) for r in unstable), default=0.0),
+        "largest_t_direct_unstable": max((float(r["t_direct"]) for r in unstable), default=0.0),
+        "max_refreshes": max((int(float(r["n_refresh"])) for r in rows + family_rows), default=0),
+        "max_jump": max((float(r["max_jump"]) for r in rows + family_rows), default=0.0),
+        "max_bracket_width": max((float(r["bracket_width"]) for r in unstable), default=0.0),
+        "min_margin_smallest": min(float(r["min_margin"]) for r in rows + family_rows),
+        "n_family_curves": len(family_rows),
+        "n_family_confirmed": sum(truthy(r["confirmed"]) for r in family_rows),
+        "n_family_distinct_starts": len(set(fam_q0)),
+        "all_confirmed": all(truthy(r["confirmed"]) for r in rows + family_rows),
+    }
+
+
+def concat_tables(paths, out, metadata: dict | None = None) -> None:
+    """Concatenate CSV tables with one header (bytes of the rows kept) and write a JSON sidecar."""
+    from pathlib import Path
+
+    from nofall.io import atomic_write, write_json
+
+    header, lines = None, []
+    for p in paths:
+        with open(p, newline="") as fh:
+            text = fh.read().splitlines()
+        if header is None:
+            header = text[0]
+        elif text[0] != header:
+            raise ValueError(f"paths must share one header, got {text[0]!r} in {p} vs {header!r}")
+        lines.extend(text[1:])
+    if header is None:
+        raise ValueError("paths must not be empty, got []")
+    out = Path(out)
+    with atomic_write(out) as fh:
+        fh.write("\n".join([header] + lines) + "\n")
+    import nofall
+
+    meta = {"nofall_version": nofall.__version__, "columns": header.split(","), "table": out.name,
+            "merged_from": [Path(p).name for p in paths]}
+    meta.update(metadata or {})
+    write_json(out.with_suffix(".json"), meta)
+
+
+def run_section(pendulum: dict, section: dict, log=None) -> dict:
+    """Every case and family of the config section ``wazewski``: tables as rows / columns.
+
+    Returns {"survivors", "family": rows (SURVIVOR_COLUMNS); "exit_maps", "trajectories",
+    "family_trajectories": columns; "timing": rows with wall times [s] and trajectories per second}.
+    """
+    import time
+
+    check_section(section)
+    keys = ("rtol", "atol", "n_grid", "k", "max_refresh", "refresh_separation")
+    opts = {k: section[k] for k in keys if k in section}
+    t0, horizon, tol = section.get("t0", 0.0), section.get("horizon", 20.0), section.get("tol", 1e-12)
+    out = {"survivors": [], "family": [], "exit_maps": {}, "trajectories": {}, "family_trajectories": {}, "timing": []}
+
+    def extend(cols, new):
+        for key, col in new.items():
+            cols.setdefault(key, []).extend(col)
+
+    def timing(name, what, wall, n):
+        out["timing"].append({"name": name, "what": what, "wall_time_s": wall, "n_trajectories": n,
+                              "trajectories_per_second": n / wall if wall > 0 else math.nan})
+
+    for case in section["cases"]:
+        pend, forcing, curve = case_objects(pendulum, case)
+        start = time.perf_counter()
+        sv = shoot(pend, forcing, curve, t0, horizon, tol, **opts)
+        timing(case["name"], "case", time.perf_counter() - start, sv.n_trajectories)
+        em = exit_map(pend, forcing, curve, np.linspace(0.0, math.pi, section.get("map_points", 801)), t0, horizon,
+                      rtol=opts.get("rtol", 1e-12), atol=opts.get("atol", 1e-14))
+        out["survivors"].append(survivor_row(case["name"], sv, case))
+        extend(out["exit_maps"], exit_map_columns(case["name"], em))
+        extend(out["trajectories"], trajectory_columns(case["name"], sv.trajectory))
+        if log:
+            log(f"{case['name']}: s={sv.s!r} kind={sv.kind} t_survived={sv.t_survived} confirmed={sv.confirmed}; {sv.confirmation}")
+    for fam in section["families"]:
+        pend, forcing, _ = case_objects(pendulum, {**fam, "offset": 0.0})
+        curves = parallel_lines(fam.get("slope", 1.0), fam["offsets"])
+        start = time.perf_counter()
+        svs = survivor_family(pend, forcing, curves, t0, horizon, tol, **opts)
+        timing(fam["name"], "family", time.perf_counter() - start, sum(sv.n_trajectories for sv in svs))
+        for i, (c, sv) in enumerate(zip(curves, svs)):
+            out["family"].append(survivor_row(fam["name"], sv, {**fam, "offset": c.offset}))
+            extend(out["family_trajectories"], trajectory_columns(fam["name"], sv.trajectory, index=i))
+            if log:
+                log(f"{fam['name']} b={c.offset}: s={sv.s!r} kind={sv.kind} t_survived={sv.t_survived} confirmed={sv.confirmed}")
+    return out

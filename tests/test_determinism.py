@@ -1,0 +1,60 @@
+"""A rerun gives the same answer: the quick DAG with -j1 and with -j2, in separate directories.
+
+Every file under results/ must be byte-identical, except the files that record times, dates or the
+machine (``nofall.archive.NONDETERMINISTIC``: *_timing.csv, benchmarks, logs, notebooks' execution
+metadata, the paper PDF and its build files, the archive itself). Those must exist in both runs.
+The archives' MANIFEST.sha256 must agree entry by entry outside that list.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from conftest import NONDETERMINISTIC, TARGETS, compare_results, is_nondeterministic, result_files, run_snakemake
+
+#: The result tables the family tests used to compare between their own -j1 and -j2 runs; the one
+#: whole-DAG comparison here replaces those runs, so it must cover them.
+FAMILY_TABLES = ("results/validation/orbit_errors.csv", "results/validation/orders.csv",
+                 "results/validation/numbers.json", "results/sweeps/harmonic_w1.csv",
+                 "results/sweeps/random_smooth.csv", "results/sweeps/numbers.json",
+                 "results/equilibria/numbers.json")
+
+
+def _manifest(workdir: Path) -> dict[str, str] | None:
+    """MANIFEST.sha256 of the run's archive (read and checked by nofall.archive), or None."""
+    from nofall.archive import read_archive
+
+    archives = sorted((workdir / "results" / "archive").glob("*.tar.gz"))
+    return read_archive(archives[0]).manifest if archives else None
+
+
+@pytest.mark.slow
+def test_j1_and_j2_runs_are_byte_identical(quick_run, tmp_path):
+    r = run_snakemake(tmp_path, "-j1")
+    assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
+    missing, differ, skipped = compare_results(quick_run, tmp_path)
+    assert not missing, f"files produced by only one of the runs: {missing}"
+    assert not differ, f"files that differ between -j2 and -j1 (not in NONDETERMINISTIC): {differ}"
+    files = result_files(tmp_path)
+    compared = [f for f in files if not is_nondeterministic(f)]
+    # the comparison is not vacuous: tables, sidecars, numbers and figures are all compared
+    assert any(f.endswith(".csv") for f in compared) and any(f.endswith("numbers.json") for f in compared)
+    assert any(f.endswith(".pdf") for f in compared) and any(f.endswith(".png") for f in compared)
+    if not TARGETS:  # the whole DAG ran: every family's tables are among the compared files
+        uncovered = [f for f in FAMILY_TABLES if f not in compared]
+        assert not uncovered, f"family tables the -j1/-j2 comparison does not cover: {uncovered}"
+        eq_tables = [f for f in compared if f.startswith("results/equilibria/") and f.endswith(".csv")]
+        assert len(eq_tables) >= 6, eq_tables
+        assert any(f.startswith("results/validation/") and f.endswith(".csv") for f in compared)
+    # every exception is a pattern of the documented list, and the wall-clock tables are among them
+    assert all(is_nondeterministic(f, NONDETERMINISTIC) for f in skipped)
+    assert any(f.endswith("_timing.csv") for f in skipped)
+
+    ma, mb = _manifest(quick_run), _manifest(tmp_path)
+    if ma is not None or mb is not None:
+        assert ma is not None and mb is not None, "only one run built the archive"
+        assert set(ma) == set(mb), sorted(set(ma) ^ set(mb))
+        bad = [p for p in ma if ma[p] != mb[p] and not is_nondeterministic(p)]
+        assert not bad, f"MANIFEST.sha256 entries that differ: {bad}"

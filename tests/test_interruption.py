@@ -1,0 +1,243 @@
+"""A crash does not leave results that look complete, and a rerun repairs it.
+
+1. (slow) The quick DAG is started with -j2 in its own process group and SIGKILLed (the group and,
+   since Snakemake runs each job in a session of its own, every job process) while a long job
+   (LONG_RULE) runs. The plain rerun of ``snakemake -j2`` (the default profile sets ``nolock``, so the
+   killed run's stale lock does not block it) must complete, must not redo any job whose
+   outputs were complete (their files keep inode and mtime), must redo the killed one, and must end
+   with results identical to an uninterrupted run (outside nofall.archive.NONDETERMINISTIC).
+2. (fast) ``nofall.io.atomic_write`` / ``write_table`` / ``write_json``: a writer killed or failing in
+   the middle leaves the old file (or none) at the target path, never a partial one.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from conftest import ROOT, compare_results, result_files, run_snakemake, snakemake_cmd
+
+#: The job to kill: the first of these rules the workflow defines (a sweep chunk, else a
+#: work-precision ladder); each runs for seconds in the quick config, long enough to be hit.
+LONG_RULES = ("sweeps_chunk", "validation_work_precision")
+
+
+def _long_rule() -> str:
+    text = "".join(p.read_text() for p in (ROOT / "workflow" / "rules").glob("*.smk"))
+    for name in LONG_RULES:
+        if re.search(rf"^rule {name}:", text, re.M):
+            return name
+    raise AssertionError(f"none of {LONG_RULES} is a rule of the workflow")
+
+
+LONG_RULE = _long_rule()
+
+
+def _incomplete(workdir: Path) -> set[str]:
+    """Outputs Snakemake marked as being written (.snakemake/incomplete holds base64 names)."""
+    d = workdir / ".snakemake" / "incomplete"
+    out = set()
+    for p in d.rglob("*") if d.exists() else ():
+        if p.is_file():
+            try:
+                out.add(base64.b64decode(p.name.replace("-", "+").replace("_", "/") + "==").decode())
+            except (ValueError, UnicodeDecodeError):
+                out.add(p.name)
+    return out
+
+
+def _descendants(pid: int) -> list[int]:
+    """Processes whose parent chain reaches ``pid`` (from /proc)."""
+    parents = {}
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                parents[int(d.name)] = int((d / "stat").read_text().rsplit(")", 1)[1].split()[1])
+            except (OSError, ValueError, IndexError):
+                pass
+    out, frontier = [], {pid}
+    while frontier:
+        kids = [p for p, pp in parents.items() if pp in frontier]
+        out += kids
+        frontier = set(kids)
+    return out
+
+
+def _state(pid: int) -> str:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (OSError, IndexError):
+        return "X"
+
+
+def _job_count(output: str) -> int | None:
+    """The 'total' line of Snakemake's job-stats table, if any."""
+    m = re.search(r"^total\s+(\d+)\s*$", output, re.M)
+    return int(m.group(1)) if m else None
+
+
+@pytest.mark.slow
+def test_sigkill_mid_job_then_rerun_completes_and_matches(quick_run, tmp_path):
+    work = tmp_path / "run"
+    work.mkdir()
+    cmd = snakemake_cmd(work, "-j2")
+    log = open(tmp_path / "first.log", "w")
+    proc = subprocess.Popen(cmd, cwd=work, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    victims: list[int] = []
+    try:
+        deadline = time.monotonic() + 900
+        logs = work / "results" / "logs"
+        while time.monotonic() < deadline and proc.poll() is None:
+            # a LONG_RULE job is running and some job has already finished (its benchmark is
+            # written at the end), so the rerun has something to keep and something to redo
+            running = [p for p in _incomplete(work) if LONG_RULE.split("_")[0] in p]
+            done = list((work / "results" / "benchmarks").glob("*.tsv"))
+            if running and done and list(logs.glob(f"{LONG_RULE}*.log")):
+                break
+            time.sleep(0.05)
+        assert proc.poll() is None, f"the DAG ended before a {LONG_RULE} job could be killed"
+        time.sleep(0.5)  # well inside the job (it runs for seconds)
+        # Snakemake starts each job in a session of its own, so a SIGKILL to snakemake's process
+        # group alone leaves the running jobs alive (they would finish and write their outputs).
+        # A crash kills everything: stop snakemake (no new jobs), then SIGKILL its group and every
+        # descendant by pid, at once.
+        os.kill(proc.pid, signal.SIGSTOP)
+        victims = _descendants(proc.pid)
+        os.killpg(proc.pid, signal.SIGKILL)
+        for p in victims:
+            try:
+                os.kill(p, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        proc.wait(timeout=30)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+        log.close()
+    time.sleep(0.5)
+    assert not [p for p in victims if Path(f"/proc/{p}").exists() and _state(p) != "Z"], "a job survived the kill"
+
+    incomplete = _incomplete(work)
+    assert incomplete, "no job was marked incomplete: the kill did not hit a running job"
+    assert any(LONG_RULE.split("_")[0] in p for p in incomplete), incomplete
+    before = {rel: (p.stat().st_ino, p.stat().st_mtime_ns) for rel, p in result_files(work).items()
+              if rel not in incomplete and not rel.startswith(("results/logs/", "results/benchmarks/"))}
+    assert before, "no job had finished before the kill"
+    # No reader sees a half-written table: every CSV/JSON present is complete and parseable.
+    for rel, p in result_files(work).items():
+        if rel.endswith(".json") and rel not in incomplete:
+            json.loads(p.read_text())
+    plan = run_snakemake(work, "-n", "-j2")
+    assert plan.returncode == 0, plan.stdout[-3000:] + plan.stderr[-3000:]
+
+    # The plain rerun, as a reviewer would type it: the default profile turns the directory lock off,
+    # so the killed run's stale lock does not stop it (workflow/profiles/default/config.yaml).
+    r = run_snakemake(work, "-j2")
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out[-4000:]
+    after = result_files(work)
+    redone = [rel for rel, st in before.items() if rel in after and
+              (after[rel].stat().st_ino, after[rel].stat().st_mtime_ns) != st]
+    reasons = sorted({ln.strip() for ln in out.splitlines() if ln.strip().startswith("reason:")})
+    assert not redone, f"the rerun rewrote outputs that were complete: {redone}; its reasons: {reasons}"
+    assert all(rel in after for rel in incomplete if rel.startswith("results/")), "killed outputs not rebuilt"
+    # the rerun ran exactly the jobs its dry run planned, fewer than a full run
+    (tmp_path / "plan_full").mkdir()
+    full = run_snakemake(tmp_path / "plan_full", "-n", "-j2")
+    n_plan, n_run, n_full = _job_count(plan.stdout + plan.stderr), _job_count(out), _job_count(full.stdout + full.stderr)
+    assert n_plan is not None and n_plan == n_run and n_run < n_full, (n_plan, n_run, n_full)
+
+    missing, differ, _ = compare_results(quick_run, work)
+    assert not missing, f"files present in only one of the runs: {missing}"
+    assert not differ, f"interrupted + rerun differs from an uninterrupted run: {differ}"
+
+
+# ---------------------------------------------------------------------------- atomic writes
+def _writer_script(tmp_path: Path) -> Path:
+    # write_table takes a sequence; a lazily generated one keeps the write going while we kill it.
+    src = r"""
+import sys, time
+from nofall import io
+
+class Rows:
+    def __init__(self, n): self.n = n
+    def __len__(self): return self.n
+    def __getitem__(self, i):
+        if i >= self.n: raise IndexError(i)
+        if i == 5000: print("writing", flush=True)
+        if i >= 5000: time.sleep(0.0002)
+        return {"i": i, "x": i * 0.5, "label": "row%d" % i}
+    def __iter__(self):
+        return (self[i] for i in range(self.n))
+
+io.write_table(sys.argv[1], Rows(10**7), {"seed": 1})
+"""
+    path = tmp_path / "writer.py"
+    path.write_text(src)
+    return path
+
+
+def test_a_writer_killed_mid_write_leaves_the_old_table(tmp_path):
+    target = tmp_path / "table.csv"
+    target.write_text("old,table\n1,2\n")
+    (tmp_path / "table.json").write_text('{"old": true}\n')
+    proc = subprocess.Popen([sys.executable, str(_writer_script(tmp_path)), str(target)],
+                            stdout=subprocess.PIPE, text=True)
+    try:
+        assert proc.stdout.readline().strip() == "writing"
+        time.sleep(0.2)
+        temps = list(tmp_path.glob(".table.csv.*.tmp"))
+        assert temps and temps[0].stat().st_size > 0, "the writer does not write through a temporary file"
+        proc.kill()
+        proc.wait(timeout=10)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert target.read_text() == "old,table\n1,2\n"  # the old table, whole
+    assert json.loads((tmp_path / "table.json").read_text()) == {"old": True}
+    # The killed writer's temporary file stays behind (nothing can clean up after SIGKILL): it is a
+    # hidden sibling, never the table's name, so no reader picks it up.
+    assert all(p.name.startswith(".") for p in tmp_path.glob("*table.csv*") if p != target)
+
+
+def test_a_writer_failing_mid_write_leaves_the_old_files_and_no_temporary(tmp_path):
+    from nofall import io
+
+    target = tmp_path / "t.csv"
+    io.write_table(target, [{"a": 1.0, "b": 2}], {"seed": 0})
+    old_csv, old_json = target.read_bytes(), target.with_suffix(".json").read_bytes()
+
+    class Broken(list):
+        def __iter__(self):
+            for i in range(1000):
+                if i == 500:
+                    raise RuntimeError("disk full (simulated)")
+                yield {"a": float(i), "b": i}
+
+    with pytest.raises(RuntimeError, match="simulated"):
+        io.write_table(target, Broken([{"a": 0.0, "b": 0}]), {"seed": 0})
+    assert target.read_bytes() == old_csv and target.with_suffix(".json").read_bytes() == old_json
+    with pytest.raises(TypeError):
+        io.write_json(target.with_suffix(".json"), {"x": object()})  # not serialisable, mid-dump
+    assert target.with_suffix(".json").read_bytes() == old_json
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["t.csv", "t.json"], "temporary files left behind"
+
+
+def test_atomic_write_replaces_in_one_step(tmp_path):
+    from nofall import io
+
+    target = tmp_path / "x.txt"
+    target.write_text("old")
+    with io.atomic_write(target) as fh:
+        fh.write("new" * 1000)
+        assert target.read_text() == "old"  # until the block ends, readers see the old file
+    assert target.read_text() == "new" * 1000

@@ -1,0 +1,26 @@
+"""Snakemake script: the results archive (nofall.archive.write_archive) with its manifest and metadata.
+
+Holds the declared inputs, the JSON sidecar of every CSV table, and every log and benchmark of the run
+except this job's own (still being written)."""
+import sys
+from pathlib import Path
+
+from nofall import archive
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+inp, out, p = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
+own = {Path(snakemake.log[0]).resolve(), Path(f"{p.benchmarks}/archive.tsv").resolve()}  # noqa: F821
+paths = set(inp.files)
+paths |= {str(Path(f).with_suffix(".json")) for f in inp.files
+          if f.endswith(".csv") and Path(f).with_suffix(".json").is_file()}
+for d, pattern in ((p.logs, "*.log"), (p.benchmarks, "*.tsv")):
+    paths |= {str(f) for f in Path(d).glob(pattern) if f.resolve() not in own}
+outside = sorted(f for f in paths if not Path(f).as_posix().startswith(f"{p.results}/"))
+if outside:
+    raise SystemExit(f"files outside {p.results}/ cannot be archived: {outside[:5]}")
+files = {Path(f).as_posix(): f for f in sorted(paths)}
+meta = archive.collect_metadata(p.config, p.basedir, p.benchmarks, exclude=["archive"],
+                                version=p.version, families=list(p.families),
+                                nondeterministic=list(archive.NONDETERMINISTIC))
+entries = archive.write_archive(out.archive, files, meta, p.version)
+print(f"{out.archive}: {len(entries)} files, total wall time {meta['total_wall_time_s']:.1f} s")

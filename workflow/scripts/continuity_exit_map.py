@@ -1,0 +1,32 @@
+"""Snakemake script: exit time and side along p = c (q - pi/2), with the exit-time jumps located."""
+import sys
+
+from nofall import Forcing, Pendulum, io
+from nofall.checks import continuity as C
+from nofall.validation import provenance
+from nofall.wazewski import LinearCurve
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+p = snakemake.params  # noqa: F821
+sec = p.section
+cols, jumps, summary = {}, [], []
+for case in sec["cases"]:
+    pend = Pendulum(l=p.pendulum["l"], g=p.pendulum["g"], mu=case["mu"])
+    forcing = Forcing.from_dict(case["forcing"])
+    em, js, info = C.exit_map_scan(pend, forcing, LinearCurve(case["slope"]), sec["n_grid"], case["t0"], case["horizon"],
+                                   jump_tol=sec["jump_tol"], refine_steps=sec["refine_steps"],
+                                   rtol=sec["rtol"], atol=sec["rtol"] / 100.0)
+    part = {"case": [case["name"]] * len(em), "t0": [float(case["t0"])] * len(em),
+            "horizon": [float(case["horizon"])] * len(em), **C.exit_map_rows(em)}
+    for k, v in part.items():
+        cols.setdefault(k, []).extend(list(v))
+    jumps += [{"case": case["name"], **j} for j in C.jump_rows(js)]
+    row = {"case": case["name"], **C.exit_summary(em, js, info)}
+    summary.append(row)
+    print(row)
+meta = provenance({"pendulum": p.pendulum, "continuity.exit_map": sec}, p.seed,
+                  side="-1: exit through q = 0, +1: through q = pi, 0: survived to t0 + horizon (or failed)")
+io.write_table(snakemake.output.table, cols, meta)  # noqa: F821
+io.write_table(snakemake.output.jumps, jumps, meta,  # noqa: F821
+               columns=["case", "s", "s_lo", "s_hi", "width", "kind", "side_lo", "side_hi", "exit_time_lo", "exit_time_hi"])
+io.write_table(snakemake.output.summary, summary, meta)  # noqa: F821

@@ -1,0 +1,30 @@
+"""Snakemake script: the headline numbers of the equilibria family for the paper (numbers.json)."""
+import sys
+
+import nofall
+from nofall import Forcing
+from nofall import equilibria as eq
+from nofall import io
+from nofall.validation import provenance, rows_from_columns
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+inp, p = snakemake.input, snakemake.params  # noqa: F821
+rows = {k: rows_from_columns(io.read_table(getattr(inp, k))) for k in ("sweep", "intervals", "fan", "summary")}
+interval_summary = io.read_json(str(inp.intervals).removesuffix(".csv") + ".json")["summary"]
+sec = p.section
+d, sw = sec["default"], sec["sweep"]
+f = Forcing.from_dict(d["forcing"])
+extra = {  # the parameters the paper quotes, so that no number is typed by hand
+    "default_mu": d["mu"], "default_amplitude": f.bound(), "default_omega": f.max_omega(),
+    "default_horizon": d["t1"] - d["t0"], "default_n_grid": d["n_grid"],
+    "default_mu_g": d["mu"] * p.pendulum["g"],
+    "sweep_mu_min": sw["mu"]["min"], "sweep_mu_max": sw["mu"]["max"], "sweep_mu_n": sw["mu"]["n"],
+    "sweep_amplitude_min": sw["amplitude_over_g"]["min"], "sweep_amplitude_max": sw["amplitude_over_g"]["max"],
+    "sweep_amplitude_n": sw["amplitude_over_g"]["n"], "sweep_omega": sw["omega"],
+    "sweep_horizon": sw["t1"] - sw["t0"], "sweep_n_grid": sw["n_grid"],
+    "fan_dq": sec["fan"]["dq"], "fan_n_q": sec["fan"]["n_q"],
+}
+numbers = eq.headline_numbers(rows["sweep"], rows["intervals"], interval_summary, rows["fan"], rows["summary"], extra)
+meta = provenance({"pendulum": p.pendulum, "equilibria": p.section}, p.seed, nofall_version=nofall.__version__)
+io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})  # noqa: F821
+print(numbers)

@@ -1,0 +1,33 @@
+"""Snakemake script: a fan of starts just outside the default case's equilibrium interval (fan.csv) and
+the trajectories of the figure (trajectories.csv, trajectory_summary.csv)."""
+import sys
+
+from nofall import Forcing, Pendulum, io
+from nofall import equilibria as eq
+from nofall.validation import provenance, rows_from_columns
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+p = snakemake.params  # noqa: F821
+d = p.default
+pend = Pendulum(l=p.pendulum["l"], g=p.pendulum["g"], mu=d["mu"])
+f = Forcing.from_dict(d["forcing"])
+ivs = rows_from_columns(io.read_table(snakemake.input.intervals))  # noqa: F821
+central = [r for r in ivs if r["source"] == "closed" and r["central"] == "true"]
+sections = {"pendulum": p.pendulum, "equilibria.default": d, "equilibria.fan": p.fan,
+            "equilibria.trajectories": p.trajectories, "equilibria.rtol": p.rtol, "equilibria.atol": p.atol}
+fan_cols = ["q0", "p0", "side", "offset", "status", "moved", "survivor", "q_end", "p_end", "mode_end", "ends_in_set", "n_events"]
+if central:
+    interval = (central[0]["lo"], central[0]["hi"])
+    fan = eq.fan_survivors(pend, f, d["t0"], d["t1"], interval, p.fan["dq"], p.fan["n_q"], p.fan["p0s"], p.rtol, p.atol)
+    starts = eq.trajectory_starts(interval, p.trajectories["inside"], p.trajectories["outside"])
+    starts += eq.pick_survivors(fan, p.trajectories["survivors"])
+    samples, summary = eq.trajectory_rows(pend, f, d["t0"], d["t1"], starts, p.rtol, p.atol)
+    note = f"equilibrium interval [{interval[0]!r}, {interval[1]!r}] rad (closed form)"
+else:  # no permanent equilibrium in the default case: nothing to fan out from
+    fan, samples, summary, note = [], [], [], "the default case has no permanent equilibrium"
+print(note, "| fan starts:", len(fan), "survivors:", sum(r["survivor"] for r in fan))
+meta = provenance(sections, p.seed, note=note)
+io.write_table(snakemake.output.fan, fan, meta, columns=fan_cols)  # noqa: F821
+io.write_table(snakemake.output.samples, samples, meta, columns=["id", "t", "q", "p", "mode"])  # noqa: F821
+io.write_table(snakemake.output.summary, summary, meta,  # noqa: F821
+               columns=["id", "kind", "q0", "p0", "status", "moved", "t_end", "q_end", "n_events", "message"])

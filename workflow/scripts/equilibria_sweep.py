@@ -1,0 +1,29 @@
+"""Snakemake script: the permanent-equilibrium interval over (mu, A/g), closed form vs enumeration (sweep.csv)."""
+import sys
+import time
+
+import numba
+import numpy as np
+
+from nofall import equilibria as eq
+from nofall import io
+from nofall.validation import provenance
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+p = snakemake.params  # noqa: F821
+sec = p.section
+numba.set_num_threads(min(int(snakemake.threads), numba.config.NUMBA_NUM_THREADS))  # noqa: F821
+axis = lambda ax: np.linspace(ax["min"], ax["max"], ax["n"])  # noqa: E731
+kw = dict(omega=sec["omega"], t0=sec["t0"], t1=sec["t1"], n_grid=sec["n_grid"], phase=sec["phase"],
+          rtol=p.rtol, atol=p.atol)
+eq.sweep_harmonic(p.pendulum["l"], p.pendulum["g"], [1.0], [0.1], **{**kw, "n_grid": 3})  # warm-up (numba)
+start = time.perf_counter()
+rows = eq.sweep_harmonic(p.pendulum["l"], p.pendulum["g"], axis(sec["mu"]), axis(sec["amplitude_over_g"]), **kw)
+wall = time.perf_counter() - start
+sections = {"pendulum": p.pendulum, "equilibria.sweep": sec, "equilibria.rtol": p.rtol, "equilibria.atol": p.atol}
+meta = provenance(sections, p.seed, pendulum=p.pendulum, sweep=sec, rtol=p.rtol, atol=p.atol, forcing="a(t) = A sin(omega t + phase), A = (A/g) g",
+                  discrepancy="max |numerical end-point - closed end-point| / grid spacing (nofall.equilibria.interval_discrepancy)")
+io.write_table(snakemake.output.table, rows, meta)  # noqa: F821
+timing = [{"points": len(rows), "n_grid": sec["n_grid"], "threads": int(snakemake.threads), "wall_s": wall}]  # noqa: F821
+io.write_table(snakemake.output.timing, timing, {**meta, "note": "wall-clock time: not reproducible"})  # noqa: F821
+print(f"{len(rows)} sweep points in {wall:.2f} s", eq.sweep_numbers(rows))

@@ -1,0 +1,23 @@
+"""Snakemake script: buildinfo.tex (commit, \\figsource) and the generated reproducibility section."""
+import sys
+
+from nofall import archive
+from nofall import io
+from nofall import papernumbers as pn
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+inp, out, p = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
+git = dict(p.git)
+meta = {
+    "git": git,
+    "config_hash": io.config_hash(dict(p.config)),
+    "packages": archive.package_versions(),
+    "platform": archive.platform_info(),
+    "wall_times": archive.benchmark_times(p.benchmarks, exclude=p.exclude),
+    "toolchain": io.read_json(inp.toolchain),
+}
+with io.atomic_write(out.buildinfo) as fh:
+    fh.write(pn.render_buildinfo(p.repository_url, git["commit"], git["dirty"]))
+with io.atomic_write(out.reproducibility) as fh:
+    fh.write(pn.render_reproducibility(meta))
+print(meta)

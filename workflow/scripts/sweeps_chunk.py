@@ -1,0 +1,21 @@
+"""Snakemake script: one mu row of one sweep (a chunk): rows and wall times, tqdm progress in the log."""
+import sys
+
+import numba
+
+import nofall
+from nofall import io, sweeps
+from nofall.validation import provenance
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+numba.set_num_threads(max(1, min(snakemake.threads, numba.config.NUMBA_NUM_THREADS)))  # noqa: F821
+p, w, out = snakemake.params, snakemake.wildcards, snakemake.output  # noqa: F821
+sweep = sweeps.get_sweep(p.section, p.pendulum, w.sweep)
+i_mu = int(w.i_mu)
+rows, timing = sweeps.run_chunk(sweep, i_mu, progress=sys.stderr)
+meta = provenance({"sweeps": p.section, "pendulum": p.pendulum}, p.section["seed"], nofall_version=nofall.__version__,
+                  sweep=sweep.name, i_mu=i_mu, mu=sweep.mu[i_mu], chunk_of=sweep.n_chunks)
+io.write_table(out.table, rows, meta, columns=list(sweeps.COLUMNS))
+io.write_table(out.timing, timing, {**meta, "wall_time": "seconds per grid point (shooting + status counts)"},
+               columns=list(sweeps.TIMING_COLUMNS))
+print(f"{len(rows)} points, {sum(t['wall_time'] for t in timing):.2f} s")

@@ -1,0 +1,19 @@
+"""Snakemake script: every figure of the sweeps family (phase diagrams, overview, cost scaling)."""
+import sys
+
+from nofall import io, sweeps
+from nofall.figures import sweeps as fig
+from nofall.validation import rows_from_columns
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+inp, out = snakemake.input, snakemake.output  # noqa: F821
+tables = {}
+for path in inp.tables:
+    rows = sweeps.read_rows(path)
+    tables[rows[0]["sweep"]] = rows
+for (name, rows), pdf, png in zip(tables.items(), out.phase_pdf, out.phase_png):
+    assert pdf.endswith(f"phase_{name}.pdf"), (pdf, name)  # outputs and tables are both in config order
+    fig.plot_phase_diagram(rows, [pdf, png], title=name)
+    print("drew", pdf)
+fig.plot_overview(tables, [out.overview_pdf, out.overview_png])
+fig.plot_scaling(rows_from_columns(io.read_table(inp.scaling)), [out.scaling_pdf, out.scaling_png])

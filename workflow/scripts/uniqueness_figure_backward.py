@@ -1,0 +1,18 @@
+"""Snakemake script: phase plane of the starts that merge in one stick (backward non-uniqueness)."""
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+from nofall import Pendulum, io  # noqa: E402
+from nofall.analytic import stick_set  # noqa: E402
+from nofall.figures import uniqueness as fu  # noqa: E402
+from nofall.validation import rows_from_columns  # noqa: E402
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+p = snakemake.params  # noqa: F821
+summary = rows_from_columns(io.read_table(snakemake.input.table))[0]  # noqa: F821
+samples = rows_from_columns(io.read_table(snakemake.input.samples))  # noqa: F821
+pend = Pendulum(l=p.pendulum["l"], g=p.pendulum["g"], mu=p.section["mu"])
+band = next((iv for iv in stick_set(pend, p.section["a"]) if iv[0] <= summary["q_star"] <= iv[1]), None)
+fu.plot_backward(samples, summary, band, [snakemake.output.pdf, snakemake.output.png])  # noqa: F821

@@ -1,0 +1,22 @@
+"""Snakemake script: n.f+ - n.f- on a (q, t) grid of G for every parameter set of the rho check."""
+import sys
+
+from nofall import Forcing, Pendulum, io
+from nofall.checks import uniqueness as U
+from nofall.validation import provenance
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+p = snakemake.params  # noqa: F821
+rho, sec = p.rho, p.section
+box = U.Box.from_dict(rho["domain"])
+sets = [(f, mu, False) for f in rho["forcings"] for mu in rho["mus"]]
+sets += [(f, rho["control_mu"], True) for f in rho["forcings"]]
+rows = []
+for named, mu, control in sets:
+    pend = Pendulum(l=p.pendulum["l"], g=p.pendulum["g"], mu=mu, allow_negative_mu=control)
+    res = U.transversality(pend, Forcing.from_dict(named["forcing"]), box, sec["n_q"], sec["n_t"])
+    rows.append({"forcing": named["name"], "mu": float(mu), "control": control, **res})
+    print(rows[-1])
+meta = provenance({"pendulum": p.pendulum, "uniqueness.rho.domain": rho["domain"], "uniqueness.transversality": sec},
+                  p.seed, jump="n.f+ - n.f- = -(2 mu / l)|N0| [rad/s^2]; satisfied = max <= 0")
+io.write_table(snakemake.output.table, rows, meta)  # noqa: F821
