@@ -329,3 +329,27 @@ def test_two_normal_flips_inside_one_step_around_a_stop():
     first = simulate(pend, Forcing.constant(a), q0, p0, 0.0, tm, **kw)
     second = simulate(pend, Forcing.constant(a), first.q_end, first.p_end, tm, 4.0, **kw)
     assert abs(second.t_end - ex.t_end) <= 1e-9 and abs(second.p_end - ex.p_end) <= 1e-9
+
+
+def test_two_normal_flips_inside_one_step_without_other_events():
+    # PITFALL: a fast swing over the top, q0 = 0.3, p0 = 5.057, a = 0, mu = 0.1: N = g sin q - l p^2 < 0
+    # except near q = pi/2, where l p^2 only just drops below g sin q, so N > 0 for ~0.031 s (flips
+    # at t ~ 0.3229 and 0.3536 s). At rtol = 1e-6 one DOPRI5 step (~0.11 s) spans both roots with no
+    # stop or exit in it, sigma N has the same sign at both ends, and the kernel checked only the end:
+    # it reported no flips and the exit time was 1.15e-5 s, the exit p 6.2e-5 rad/s off. The stages'
+    # N values (C4 = 0.8 falls in the window here) now reveal the pair.
+    # Tolerance: the fixed run is at DOPRI5's rtol = 1e-6 global error (measured 3.7e-7 s on the
+    # flip times, 2.0e-7 s on the exit time, 5.8e-6 rad/s on the exit p; worst 2e-7 s on the exit
+    # time over 200 starts in p0 in [5.03, 5.0616]), so 2e-6 s and 2e-5 rad/s leave a margin of 3-5
+    # while staying 3-5x below the bug's error.
+    pend, a, q0, p0 = Pendulum(1.0, G, 0.1), 0.0, 0.3, 5.057
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # quad's round-off notice near stops is harmless here
+        ex = constant_a_solution(pend, a, q0, p0, 0.0, 3.0)
+    assert [e.kind for e in ex.events] == ["normal_flip", "normal_flip", "exit_right"]
+    tr = simulate(pend, Forcing.constant(a), q0, p0, 0.0, 3.0, rtol=1e-6, atol=1e-9)
+    assert [e.kind for e in tr.events] == [e.kind for e in ex.events]
+    for e_num, e_ex in zip(tr.events, ex.events):
+        assert abs(e_num.t - e_ex.t) <= 2e-6
+    assert tr.status == ex.status == "exit_right"
+    assert abs(tr.t_end - ex.t_end) <= 2e-6 and abs(tr.p_end - ex.p_end) <= 2e-5

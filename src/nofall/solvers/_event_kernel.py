@@ -419,12 +419,12 @@ def integrate(
                 break
             # -- one Dormand-Prince step (k1 = dq, dp by FSAL)
             k1q, k1p = dq, dp
-            k2q, k2p, _ = slip_field(t + C2 * h, q + h * A21 * k1q, p + h * A21 * k1p, s, sig, l, g, mu, off, amp, om, ph)
-            k3q, k3p, _ = slip_field(t + C3 * h, q + h * (A31 * k1q + A32 * k2q), p + h * (A31 * k1p + A32 * k2p),
+            k2q, k2p, n2 = slip_field(t + C2 * h, q + h * A21 * k1q, p + h * A21 * k1p, s, sig, l, g, mu, off, amp, om, ph)
+            k3q, k3p, n3 = slip_field(t + C3 * h, q + h * (A31 * k1q + A32 * k2q), p + h * (A31 * k1p + A32 * k2p),
                                      s, sig, l, g, mu, off, amp, om, ph)
-            k4q, k4p, _ = slip_field(t + C4 * h, q + h * (A41 * k1q + A42 * k2q + A43 * k3q),
+            k4q, k4p, n4 = slip_field(t + C4 * h, q + h * (A41 * k1q + A42 * k2q + A43 * k3q),
                                      p + h * (A41 * k1p + A42 * k2p + A43 * k3p), s, sig, l, g, mu, off, amp, om, ph)
-            k5q, k5p, _ = slip_field(t + C5 * h, q + h * (A51 * k1q + A52 * k2q + A53 * k3q + A54 * k4q),
+            k5q, k5p, n5 = slip_field(t + C5 * h, q + h * (A51 * k1q + A52 * k2q + A53 * k3q + A54 * k4q),
                                      p + h * (A51 * k1p + A52 * k2p + A53 * k3p + A54 * k4p),
                                      s, sig, l, g, mu, off, amp, om, ph)
             k6q, k6p, _ = slip_field(t + h, q + h * (A61 * k1q + A62 * k2q + A63 * k3q + A64 * k4q + A65 * k5q),
@@ -512,7 +512,35 @@ def integrate(
                 # PITFALL: sigma N can cross 0 twice in one step and have the same sign at both ends,
                 # e.g. N = g sin q - l p^2 near q = 0 turns > 0 before a stop and < 0 after it: test
                 # sigma N at th_o, not only at the step's end (one extra evaluation per event).
-                if th_o == 1.0:
+                # PITFALL: the same pair can lie inside a step with no other event (a rotation whose
+                # l p^2 grazes a cos q + g sin q). The stages' N values come free with the step, so a
+                # stage with sigma N < 0 before th_o gives an earlier bracket end th_e, confirmed on
+                # the dense output (an extra evaluation only then: stage states are not on it).
+                # A window of sigma N < 0 inside the stage gap theta in (0.3, 0.8) is still missed.
+                th_e = th_o
+                fo = 1.0
+                if min(sig * n2, sig * n3, sig * n4, sig * n5) < 0.0:
+                    for k in range(4):
+                        if k == 0:
+                            ck, fk = C2, sig * n2
+                        elif k == 1:
+                            ck, fk = C3, sig * n3
+                        elif k == 2:
+                            ck, fk = C4, sig * n4
+                        else:
+                            ck, fk = C5, sig * n5
+                        if ck >= th_o:
+                            break
+                        if fk < 0.0:
+                            fo = sig_normal_on_dense(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
+                                                     sig, l, g, off, amp, om, ph, ck)
+                            n_rhs += 1
+                            if fo < 0.0:
+                                th_e = ck
+                                break
+                if th_e < th_o:
+                    pass  # fo = sigma N < 0 at th_e
+                elif th_o == 1.0:
                     fo = sig * nn7
                 else:
                     fo = sig_normal_on_dense(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
@@ -526,9 +554,9 @@ def integrate(
                         f_lo = sig * nn
                     else:
                         # N ~ 0 at the step start (after a flip, or started at N = 0). PITFALL: the
-                        # root near th_o may be a second one; look for sigma N > 0 in between first.
+                        # root near th_e may be a second one; look for sigma N > 0 in between first.
                         for k in range(1, N_SAMPLES):
-                            thk = th_o * k / N_SAMPLES
+                            thk = th_e * k / N_SAMPLES
                             fk = sig_normal_on_dense(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
                                                      sig, l, g, off, amp, om, ph, thk)
                             n_rhs += 1
@@ -551,7 +579,7 @@ def integrate(
                                 continue
                     if lo_n >= 0.0:
                         th_n = normal_root(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
-                                           sig, l, g, off, amp, om, ph, lo_n, f_lo, th_o, fo)
+                                           sig, l, g, off, amp, om, ph, lo_n, f_lo, th_e, fo)
 
             n_steps += 1
             redo = 0
