@@ -51,7 +51,12 @@ def exit_maps_figure(exit_maps: Mapping[str, np.ndarray], survivors: Sequence[Ma
             ax.set_xlabel("start $s$ on the curve [rad]")
             ax.set_title(labels.get(row["name"], row["name"]))
         axes[0].set_ylabel("exit time $t - t_0$ [s]")
-        axes[0].legend(loc="upper left", fontsize=6, framealpha=0.9)
+        # one legend for all panels, below them, so that it hides no survivor
+        entries = {}
+        for ax in axes:
+            for h, lab in zip(*ax.get_legend_handles_labels()):
+                entries.setdefault(lab, h)
+        fig.legend(list(entries.values()), list(entries), loc="outside lower center", ncol=len(entries), fontsize=6)
     return fig
 
 
