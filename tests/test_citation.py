@@ -26,6 +26,13 @@ def load_cff(text: str | None = None) -> dict:
     return yaml.safe_load(text if text is not None else (ROOT / "CITATION.cff").read_text())
 
 
+def seed_paper(cff: dict) -> dict:
+    """The seed paper: the first of the CFF's references (the artifact itself is what a citer cites)."""
+    ref = cff["references"][0]
+    assert ref["type"] == "article" and ref["authors"][0]["family-names"] == "Polekhin"
+    return ref
+
+
 def validator():
     cls = jsonschema.validators.validator_for(SCHEMA)
     cls.check_schema(SCHEMA)
@@ -70,5 +77,26 @@ def test_zenodo_json_agrees_with_citation_cff():
     names = [a.get("name") or f"{a['family-names']}, {a['given-names']}" for a in cff["authors"]]
     assert [c["name"] for c in zen["creators"]] == names
     related = {r["identifier"] for r in zen["related_identifiers"]}
-    assert cff["repository-code"] in related and cff["preferred-citation"]["doi"] in related
+    assert cff["repository-code"] in related and seed_paper(cff)["doi"] in related
     assert zen["description"].startswith(" ".join(cff["abstract"].split()).rstrip("."))
+
+
+def test_release_metadata_agrees_everywhere():
+    """Version and release date agree across CITATION.cff, .zenodo.json, the package and the archive name."""
+    import datetime
+
+    from nofall.archive import archive_name
+
+    cff, zen = load_cff(), json.loads((ROOT / ".zenodo.json").read_text())
+    released = datetime.date.fromisoformat(cff["date-released"])  # a real date, as a quoted string
+    assert zen["publication_date"] == released.isoformat()
+    assert archive_name(nofall.__version__) == f"nofall-results-{cff['version']}"
+    # the seed paper is referenced, not supplemented: this artifact is not part of that publication
+    seed = {r["identifier"]: r["relation"] for r in zen["related_identifiers"]}[seed_paper(cff)["doi"]]
+    assert seed == "references"
+
+
+def test_license_file_is_the_declared_license():
+    text = (ROOT / "LICENSE").read_text()
+    assert load_cff()["license"] == "MIT" and text.startswith("MIT License")
+    assert "Permission is hereby granted, free of charge" in text
