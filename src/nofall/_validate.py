@@ -1,4 +1,8 @@
-"""Argument checks shared by the library: each raises ``ValueError`` naming the parameter and value."""
+"""Argument checks shared by the library: each raises ``ValueError`` naming the parameter and value.
+
+Numbers must be real numbers (Python or numpy ints and floats); strings, bools, complex numbers and
+containers are refused rather than converted, so "1.2", True or 1+2j never pass as a float.
+"""
 
 from __future__ import annotations
 
@@ -6,14 +10,20 @@ import math
 import numbers
 from typing import Any
 
+import numpy as np
+
+from nofall import limits
+
 
 def finite(name: str, value: Any) -> float:
     """Return ``value`` as a float, or raise if it is not a finite real number."""
+    if isinstance(value, (bool, np.bool_, str, bytes)) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name} must be a finite real number, got {value!r}")
     try:
         x = float(value)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(f"{name} must be a finite real number, got {value!r}") from None
-    if isinstance(value, bool) or not math.isfinite(x):
+    if not math.isfinite(x):
         raise ValueError(f"{name} must be a finite real number, got {value!r}")
     return x
 
@@ -32,11 +42,97 @@ def nonnegative(name: str, value: Any) -> float:
     return x
 
 
-def integer(name: str, value: Any, minimum: int | None = None) -> int:
+def within(name: str, value: Any, lo: float, hi: float) -> float:
+    """Return ``value`` as a float in [lo, hi] (the admissible range of ``nofall.limits``)."""
+    x = finite(name, value)
+    if not (lo <= x <= hi):
+        raise ValueError(f"{name} must lie in [{lo:g}, {hi:g}] (the admissible range), got {value!r}")
+    return x
+
+
+def magnitude(name: str, value: Any, bound: float) -> float:
+    """Return ``value`` as a float with |value| <= bound."""
+    x = finite(name, value)
+    if abs(x) > bound:
+        raise ValueError(f"{name} must satisfy |{name}| <= {bound:g} (the admissible range), got {value!r}")
+    return x
+
+
+def integer(name: str, value: Any, minimum: int | None = None, maximum: int | None = None) -> int:
     """Return ``value`` as an int (Python or numpy integer; bools and floats are refused)."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
         raise ValueError(f"{name} must be an integer, got {value!r}")
     n = int(value)
     if minimum is not None and n < minimum:
         raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
+    if maximum is not None and n > maximum:
+        raise ValueError(f"{name} must be an integer <= {maximum} (the admissible range), got {value!r}")
     return n
+
+
+def boolean(name: str, value: Any) -> bool:
+    """Return ``value`` as a bool; only True/False (or numpy bools) are accepted, not "False" or 0."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
+
+
+def real_array(name: str, values: Any) -> np.ndarray:
+    """``values`` as a flat float64 array of finite numbers; bool, complex, text and masked input refused."""
+    if isinstance(values, np.ma.MaskedArray):
+        raise ValueError(f"{name} must not be a masked array (its mask would be ignored), got {values!r}")
+    arr = np.asarray(values)
+    if arr.dtype.kind == "O":
+        arr = np.array([finite(f"{name}[{i}]", v) for i, v in enumerate(arr.ravel())], dtype=float)
+    elif arr.dtype.kind not in "iuf":
+        raise ValueError(f"{name} must hold real numbers, got an array of dtype {arr.dtype} ({values!r})"[:300])
+    arr = arr.astype(float).ravel()
+    bad = np.flatnonzero(~np.isfinite(arr))
+    if bad.size:
+        raise ValueError(f"{name} must be finite, got {arr[bad[0]]!r} at index {bad[0]}")
+    return arr
+
+
+#: Solver options that are step or event caps (checked against ``limits.COUNT_MAX`` for every solver).
+COUNT_OPTIONS = ("max_steps", "max_events", "record_every")
+
+
+def check_counts(options: dict) -> None:
+    """Check the cap options among ``options`` before a solver (or its compilation) sees them."""
+    for key in COUNT_OPTIONS:
+        if key in options and options[key] is not None:
+            integer(key, options[key], minimum=1, maximum=limits.COUNT_MAX)
+
+
+def check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit, p_max: float | None = None):
+    """Validate the common arguments of a run; returns the floats (q0, p0, t0, t1, rtol, atol).
+
+    Every value must lie in its admissible range (``nofall.limits``), and doubles near [t0, t1] must
+    resolve the motion's time scale. ``p_max`` (default |p0|) is the largest |p0| of a batch.
+    """
+    from nofall.forcing import Forcing  # late: forcing and model import this module
+    from nofall.model import Pendulum
+
+    if not isinstance(pend, Pendulum):
+        raise ValueError(f"pend must be a nofall.Pendulum, got {type(pend).__name__}")
+    if not isinstance(forcing, Forcing):
+        raise ValueError(f"forcing must be a nofall.Forcing, got {type(forcing).__name__}")
+    stop_on_exit = boolean("stop_on_exit", stop_on_exit)
+    q0 = magnitude("q0", q0, limits.Q_MAX)
+    p0 = magnitude("p0", p0, limits.P_MAX)
+    t0 = finite("t0", t0)
+    t1 = finite("t1", t1)
+    if t1 < t0:
+        raise ValueError(f"t1 must be >= t0, got t1={t1!r} < t0={t0!r}")
+    rtol = positive("rtol", rtol)
+    rtol = within("rtol", rtol, limits.RTOL_MIN, limits.RTOL_MAX)
+    atol = positive("atol", atol)
+    atol = within("atol", atol, limits.ATOL_MIN, limits.ATOL_MAX)
+    if stop_on_exit and not (0.0 <= q0 <= math.pi):
+        raise ValueError(f"q0 must lie in [0, pi] when stop_on_exit=True, got {q0!r}")
+    tau = limits.time_scale(pend.l, pend.g, pend.mu, forcing.bound(), forcing.max_omega(),
+                            abs(p0) if p_max is None else p_max)
+    limits.check_time_resolution(t0, t1, tau)  # before the plain range: its message says why
+    magnitude("t0", t0, limits.T_MAX)
+    magnitude("t1", t1, limits.T_MAX)
+    return q0, p0, t0, t1, rtol, atol

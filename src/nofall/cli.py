@@ -123,6 +123,9 @@ def _check_simulate(args: argparse.Namespace) -> tuple[Any, Any, dict]:
     """Build (pendulum, forcing, solver options) from ``args``; raise ``UsageError`` on bad input."""
     from nofall.simulation import check_run
 
+    if math.isfinite(args.mu) and args.mu < 0.0:
+        # the library's anti-friction switch (allow_negative_mu) is a control model of one check, not a CLI option
+        raise UsageError(f"--mu must be >= 0 (Coulomb friction), got {args.mu!r}")
     try:
         pend = nofall.Pendulum(l=args.l, g=args.g, mu=args.mu)
     except ValueError as exc:
@@ -150,18 +153,45 @@ def _check_simulate(args: argparse.Namespace) -> tuple[Any, Any, dict]:
     if out.suffix.lower() != ".csv":
         # the sidecar is OUT with suffix .json: any other suffix could make the two collide
         raise UsageError(f"--out must be a .csv path, got {args.out!r}")
-    if out.exists() and out.is_dir():
-        raise UsageError(f"--out must be a file path, got the directory {args.out!r}")
     if args.plot is not None:
         from nofall.figures.trajectory import FORMATS
 
         if Path(args.plot).suffix.lower() not in FORMATS:
             raise UsageError(f"--plot must end in one of {', '.join(FORMATS)}, got {args.plot!r}")
+    for option, path in _output_paths(args):
+        _check_writable(option, path)
     return pend, forcing, options
 
 
+def _output_paths(args: argparse.Namespace) -> list[tuple[str, Path]]:
+    """(option, path) of every file ``simulate`` writes, in the order it writes them."""
+    out = Path(args.out)
+    events = _events_path(out)
+    paths = [("--out", out), ("--out", out.with_suffix(".json")), ("--out", events), ("--out", events.with_suffix(".json"))]
+    return paths + ([("--plot", Path(args.plot))] if args.plot is not None else [])
+
+
+def _check_writable(option: str, path: Path) -> None:
+    """Raise ``UsageError`` unless ``path`` can be written (not a directory; its directory writable).
+
+    Files are written through a temporary sibling and a rename, so what matters is the directory:
+    the nearest existing ancestor must be a writable directory (missing ones are created).
+    """
+    import os
+
+    if path.is_dir():
+        raise UsageError(f"{option}: {str(path)!r} is a directory, not a file path")
+    parent = path.parent
+    while not parent.exists():
+        parent = parent.parent
+    if not parent.is_dir():
+        raise UsageError(f"{option}: cannot write {str(path)!r}: {str(parent)!r} is not a directory")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise UsageError(f"{option}: cannot write {str(path)!r}: directory {str(parent)!r} is not writable")
+
+
 def _simulate(args: argparse.Namespace, argv: Sequence[str]) -> int:
-    from nofall.io import config_hash, write_table
+    from nofall.io import config_hash
     from nofall.solvers.trajectory import EVENT_KINDS
 
     pend, forcing, options = _check_simulate(args)
@@ -191,6 +221,35 @@ def _simulate(args: argparse.Namespace, argv: Sequence[str]) -> int:
         "event_counts": counts,
         "stats": dict(traj.stats),
     }
+    written = _write_outputs(args, traj, meta)
+    exit_time = traj.exit_time
+    print(f"status:      {traj.status}" + (f" ({traj.message})" if traj.message else ""))
+    print(f"exit time:   {exit_time!r} s" if math.isfinite(exit_time) else "exit time:   none (stayed in [0, pi])")
+    print(f"t_end:       {traj.t_end!r} s")
+    print(f"final state: q = {traj.q_end!r} rad, p = {traj.p_end!r} rad/s, mode {traj.mode_end}")
+    print("events:      " + ", ".join(f"{k} {counts[k]}" for k in EVENT_KINDS))
+    print("wrote:       " + ", ".join(written))
+    return 1 if traj.status == "failed" else 0
+
+
+def _write_outputs(args: argparse.Namespace, traj: Any, meta: dict) -> list[str]:
+    """Write the tables, sidecars and plot; on a write error remove what this call wrote (UsageError)."""
+    out = Path(args.out)
+    paths = [p for _, p in _output_paths(args)]
+    try:
+        _write_files(args, traj, meta)
+    except OSError as exc:  # e.g. the disk filled or permissions changed after the checks
+        for p in paths:
+            if p.is_file():
+                p.unlink()
+        raise UsageError(f"cannot write the outputs ({exc}); nothing was kept") from None
+    return [str(p) for p in paths if p.suffix != ".json" or p == out.with_suffix(".json")]
+
+
+def _write_files(args: argparse.Namespace, traj: Any, meta: dict) -> None:
+    from nofall.io import write_table
+    from nofall.solvers.trajectory import EVENT_KINDS
+
     out = Path(args.out)
     units = {"t": "s", "q": "rad (from the horizontal)", "p": "rad/s", "mode": "+1 slip+, -1 slip-, 0 stick (motion ending at t)"}
     write_table(out, {"t": traj.t, "q": traj.q, "p": traj.p, "mode": traj.mode}, metadata={**meta, "units": units},
@@ -207,18 +266,6 @@ def _simulate(args: argparse.Namespace, argv: Sequence[str]) -> int:
         from nofall.figures.trajectory import plot_trajectory
 
         plot_trajectory(traj, [args.plot])
-
-    exit_time = traj.exit_time
-    print(f"status:      {traj.status}" + (f" ({traj.message})" if traj.message else ""))
-    print(f"exit time:   {exit_time!r} s" if math.isfinite(exit_time) else "exit time:   none (stayed in [0, pi])")
-    print(f"t_end:       {traj.t_end!r} s")
-    print(f"final state: q = {traj.q_end!r} rad, p = {traj.p_end!r} rad/s, mode {traj.mode_end}")
-    print("events:      " + ", ".join(f"{k} {counts[k]}" for k in EVENT_KINDS))
-    written = [str(out), str(out.with_suffix(".json")), str(_events_path(out))]
-    if args.plot is not None:
-        written.append(str(args.plot))
-    print("wrote:       " + ", ".join(written))
-    return 1 if traj.status == "failed" else 0
 
 
 # -- verify --------------------------------------------------------------------------------------
@@ -297,6 +344,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
     try:
+        if argv and argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version"):
+            # argparse would only say COMMAND is required; name the option it did not know
+            raise UsageError(f"unrecognized option {argv[0]!r} before COMMAND (see '{PROG} --help')")
         args = parser.parse_args(argv)
         func: Callable[[argparse.Namespace, Sequence[str]], int] = args.func
         return func(args, argv)

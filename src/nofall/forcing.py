@@ -11,13 +11,14 @@ are exact upper bounds, and a is smooth (hence Lipschitz, as the paper assumes).
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from nofall import _validate
+from nofall import _validate, limits
 
 FAMILIES = ("constant", "harmonic", "multiharmonic", "random_smooth")
 
@@ -28,6 +29,23 @@ def _vector(name: str, values: Any) -> tuple[float, ...]:
     except Exception:  # pragma: no cover - numpy accepts almost anything as object
         raise ValueError(f"{name} must be a list of finite numbers, got {values!r}") from None
     return tuple(_validate.finite(f"{name}[{i}]", v) for i, v in enumerate(seq))
+
+
+def _check_ranges(family: str, offset: float, amps: tuple, oms: tuple, phs: tuple) -> None:
+    """The admissible ranges of a law (``nofall.limits``): magnitudes, number of terms, bound()."""
+    if len(amps) > limits.MODES_MAX:
+        raise ValueError(f"a forcing law may have at most {limits.MODES_MAX} terms, got {len(amps)}")
+    if family != "constant" and len(amps) == 0:
+        raise ValueError(f"a {family} forcing law needs at least one harmonic, got none")
+    _validate.magnitude("offset", offset, limits.ACCEL_MAX)
+    for i, (A, w, ph) in enumerate(zip(amps, oms, phs)):
+        _validate.magnitude(f"amplitudes[{i}]", A, limits.ACCEL_MAX)
+        _validate.magnitude(f"omegas[{i}]", w, limits.OMEGA_MAX)
+        _validate.magnitude(f"phases[{i}]", ph, limits.PHASE_MAX)
+    bound = abs(offset) + sum(abs(A) for A in amps)
+    if bound > limits.ACCEL_MAX:
+        raise ValueError(f"the forcing bound |offset| + sum |amplitudes| must be <= {limits.ACCEL_MAX:g} m/s^2 "
+                         f"(the admissible range), got {bound!r}")
 
 
 @dataclass(frozen=True)
@@ -55,6 +73,7 @@ class Forcing:
         for i, w in enumerate(oms):
             if w < 0.0:
                 raise ValueError(f"omegas[{i}] must be >= 0, got {w!r}")
+        _check_ranges(self.family, self.offset, amps, oms, phs)
         object.__setattr__(self, "amplitudes", amps)
         object.__setattr__(self, "omegas", oms)
         object.__setattr__(self, "phases", phs)
@@ -100,7 +119,7 @@ class Forcing:
         """
         A = _validate.nonnegative("amplitude", amplitude)
         wmax = _validate.positive("max_omega", max_omega)
-        n = _validate.integer("n_modes", n_modes, minimum=1)
+        n = _validate.integer("n_modes", n_modes, minimum=1, maximum=limits.MODES_MAX)
         s = _validate.integer("seed", seed, minimum=0)
         rng = np.random.default_rng(s)
         oms = wmax * (1.0 - rng.random(n))  # in (0, wmax]
@@ -128,17 +147,20 @@ class Forcing:
             if not eq or not key.strip():
                 raise ValueError(f"forcing parameter must be key=value, got {item!r} in {spec!r}")
             key = key.strip()
-            parts = [v for v in val.replace(";", "/").split("/") if v.strip()]
+            parts = [v.strip() for v in val.replace(";", "/").split("/") if v.strip()]
+            if key in ("n_modes", "seed"):
+                # int(), not float(): a seed above 2**53 must not be rounded to a neighbour
+                if len(parts) != 1 or not re.fullmatch(r"[+-]?[0-9]+", parts[0]):
+                    raise ValueError(f"forcing parameter {key} must be an integer, got {val!r}")
+                kwargs[key] = int(parts[0])
+                continue
             try:
                 nums = [float(v) for v in parts]
             except ValueError:
-                raise ValueError(f"forcing parameter {key} must be numeric, got {val!r} in {spec!r}") from None
-            if key in ("n_modes", "seed"):
-                if len(nums) != 1 or not nums[0].is_integer():
-                    raise ValueError(f"forcing parameter {key} must be an integer, got {val!r}")
-                kwargs[key] = int(nums[0])
-            else:
-                kwargs[key] = nums if key in ("amplitudes", "omegas", "phases") else (nums[0] if len(nums) == 1 else nums)
+                nums = []
+            if not nums:
+                raise ValueError(f"forcing parameter {key} must be numeric, got {val!r} in {spec!r}")
+            kwargs[key] = nums if key in ("amplitudes", "omegas", "phases") else (nums[0] if len(nums) == 1 else nums)
         return cls.from_dict({"family": family, **kwargs})
 
     @classmethod

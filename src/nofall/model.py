@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from nofall import _validate
+from nofall import _validate, limits
 
 #: Mode codes shared by every solver: slip with p > 0, slip with p < 0, stick (p = 0, q frozen).
 SLIP_POS, SLIP_NEG, STICK = 1, -1, 0
@@ -40,12 +40,15 @@ class Pendulum:
     allow_negative_mu: bool = False
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "l", _validate.positive("l", self.l))
-        object.__setattr__(self, "g", _validate.positive("g", self.g))
+        # Ranges: nofall.limits (README, "Guarantees"); positivity first, for the plainer message.
+        object.__setattr__(self, "l", _validate.within("l", _validate.positive("l", self.l), *limits.L_RANGE))
+        object.__setattr__(self, "g", _validate.within("g", _validate.positive("g", self.g), *limits.G_RANGE))
+        negative_ok = _validate.boolean("allow_negative_mu", self.allow_negative_mu)
         mu = _validate.finite("mu", self.mu)
-        if mu < 0.0 and not self.allow_negative_mu:
+        if mu < 0.0 and not negative_ok:
             raise ValueError(f"mu must be >= 0, got {self.mu!r} (anti-friction needs allow_negative_mu=True)")
-        object.__setattr__(self, "mu", mu)
+        object.__setattr__(self, "mu", _validate.magnitude("mu", mu, limits.MU_MAX))
+        object.__setattr__(self, "allow_negative_mu", negative_ok)
 
     def as_tuple(self) -> tuple[float, float, float]:
         """(l, g, mu), the order the compiled kernels take."""

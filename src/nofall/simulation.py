@@ -7,30 +7,15 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
-from nofall import _validate
+from nofall import _validate, limits
 from nofall.forcing import Forcing
 from nofall.model import Pendulum
 from nofall.solvers import get_solver
 from nofall.solvers.trajectory import BatchResult, Trajectory
 
 
-def check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit) -> tuple[float, float, float, float, float, float]:
-    """Validate the common arguments of a run; returns the floats (q0, p0, t0, t1, rtol, atol)."""
-    if not isinstance(pend, Pendulum):
-        raise ValueError(f"pend must be a nofall.Pendulum, got {type(pend).__name__}")
-    if not isinstance(forcing, Forcing):
-        raise ValueError(f"forcing must be a nofall.Forcing, got {type(forcing).__name__}")
-    q0 = _validate.finite("q0", q0)
-    p0 = _validate.finite("p0", p0)
-    t0 = _validate.finite("t0", t0)
-    t1 = _validate.finite("t1", t1)
-    if t1 < t0:
-        raise ValueError(f"t1 must be >= t0, got t1={t1!r} < t0={t0!r}")
-    rtol = _validate.positive("rtol", rtol)
-    atol = _validate.positive("atol", atol)
-    if stop_on_exit and not (0.0 <= q0 <= math.pi):
-        raise ValueError(f"q0 must lie in [0, pi] when stop_on_exit=True, got {q0!r}")
-    return q0, p0, t0, t1, rtol, atol
+#: Kept importable from here; the checks live in ``nofall._validate`` so the solvers need not import this module.
+check_run = _validate.check_run
 
 
 def simulate(
@@ -53,6 +38,7 @@ def simulate(
     passed to the solver (e.g. ``h`` for "timestep", ``eps`` for "regularized", ``max_steps``).
     """
     q0, p0, t0, t1, rtol, atol = check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit)
+    _validate.check_counts(solver_options)
     solve = get_solver(solver)
     return solve(pend, forcing, q0, p0, t0, t1, rtol=rtol, atol=atol, stop_on_exit=bool(stop_on_exit), **solver_options)
 
@@ -75,15 +61,21 @@ def simulate_batch(
     The event solver runs the batch in compiled code, in parallel over trajectories (each trajectory
     is computed independently, so results do not depend on the number of threads). Other solvers loop.
     """
-    q0s, p0s = np.broadcast_arrays(np.asarray(q0s, dtype=float).ravel(), np.asarray(p0s, dtype=float).ravel())
+    q0s, p0s = _validate.real_array("q0s", q0s), _validate.real_array("p0s", p0s)
+    try:
+        q0s, p0s = np.broadcast_arrays(q0s, p0s)
+    except ValueError:
+        raise ValueError(f"q0s and p0s must broadcast, got sizes {q0s.size} and {p0s.size}") from None
     if q0s.size == 0:
         raise ValueError("q0s must not be empty, got an empty array")
-    for name, arr in (("q0s", q0s), ("p0s", p0s)):
-        bad = np.flatnonzero(~np.isfinite(arr))
+    for name, arr, bound in (("q0s", q0s, limits.Q_MAX), ("p0s", p0s, limits.P_MAX)):
+        bad = np.flatnonzero(np.abs(arr) > bound)
         if bad.size:
-            raise ValueError(f"{name} must be finite, got {arr[bad[0]]!r} at index {bad[0]}")
-    # Validate scalars (and the first start) once, with the single-run rules.
-    check_run(pend, forcing, q0s[0], p0s[0], t0, t1, rtol, atol, stop_on_exit)
+            raise ValueError(f"{name} must satisfy |{name}| <= {bound:g} (the admissible range), "
+                             f"got {arr[bad[0]]!r} at index {bad[0]}")
+    # Validate scalars (and the first start) once, with the single-run rules; the time scale uses max |p0|.
+    check_run(pend, forcing, q0s[0], p0s[0], t0, t1, rtol, atol, stop_on_exit, p_max=float(np.max(np.abs(p0s))))
+    _validate.check_counts(solver_options)
     if stop_on_exit:
         bad = np.flatnonzero((q0s < 0.0) | (q0s > math.pi))
         if bad.size:

@@ -1,0 +1,272 @@
+"""Regression tests of issue 13 (reliability defects found by adversarial input).
+
+Each test fails on the code before the fix (f0122c0) and states the defect it pins. The rule they
+check: bad input gives a ``ValueError`` naming the parameter and value (before any work), a CLI exit 2
+with one line, or status "failed" with a reason; never a hang, a traceback, NaN or a wrong "survived".
+Admissible ranges: ``nofall.limits`` (README, "Guarantees").
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from nofall import Forcing, Pendulum, limits, simulate, simulate_batch
+from nofall.cli import main
+from nofall.solvers import SOLVERS
+
+P = Pendulum(mu=1.0)
+F = Forcing.harmonic(1.0, 3.0)
+
+
+def names(param: str, also: str = ""):
+    """pytest.raises(ValueError) whose message names ``param`` as a word (and contains ``also``)."""
+    return pytest.raises(ValueError, match=rf"(?<![A-Za-z_]){re.escape(param)}(?![A-Za-z_]).*{re.escape(also)}")
+
+
+# -- item 2: a [t0, t1] that doubles cannot resolve -----------------------------------------------
+@pytest.mark.parametrize("solver", SOLVERS)
+@pytest.mark.parametrize("t0", [1e16, 1e12, 1e9])
+def test_large_t0_is_refused_saying_why(solver, t0):
+    # before: t0 = 1e16 returned "survived" after 0 steps with the start state as the end state
+    with pytest.raises(ValueError, match="double precision cannot resolve"):
+        simulate(P, F, 1.2, 0.5, t0, t0 + 20.0, solver=solver)
+
+
+def test_resolution_depends_on_the_time_scale_not_on_t_alone():
+    # a slow law is resolvable at a t0 where a fast one is not: the check compares spacing with dynamics
+    slow, fast = Forcing.harmonic(1.0, 3.0), Forcing.harmonic(1.0, 3e5)
+    t0 = 2e5
+    assert simulate(P, slow, 1.2, 0.0, t0, t0 + 0.01).status in ("survived", "exit_left", "exit_right")
+    with pytest.raises(ValueError, match="double precision cannot resolve"):
+        simulate(P, fast, 1.2, 0.0, t0, t0 + 0.01)
+
+
+def test_time_scale_formula():
+    # sqrt of (g + A)(1 + mu)/l + mu p^2, against |p| and omega: the fastest wins
+    assert limits.time_scale(1.0, 9.0, 0.0, 0.0, 0.0, 0.0) == pytest.approx(1.0 / 3.0)
+    assert limits.time_scale(1.0, 9.0, 0.0, 0.0, 50.0, 0.0) == pytest.approx(1.0 / 50.0)
+    assert limits.time_scale(1.0, 9.0, 0.0, 0.0, 0.0, 7.0) == pytest.approx(1.0 / 7.0)
+    assert limits.time_scale(1.0, 1.0, 3.0, 1.0, 0.0, 0.0) == pytest.approx(1.0 / math.sqrt(8.0))
+
+
+# -- items 3, 4, 5: values that broke the kernels, now outside the documented ranges --------------
+@pytest.mark.parametrize("solver", SOLVERS)
+@pytest.mark.parametrize("p0", [1e154, 1e200, -1e200])
+def test_huge_p0_is_refused_naming_p0(solver, p0):
+    # before: ZeroDivisionError (event), NaN sample + "survived" (timestep), math domain error (reference)
+    with names("p0", "admissible range"):
+        simulate(P, F, 1.2, p0, 0.0, 1.0, solver=solver, stop_on_exit=False)
+
+
+def test_huge_p0_in_a_batch_is_refused_naming_p0s():
+    # before: SystemError from the compiled batch
+    with names("p0s", "at index 1"):
+        simulate_batch(P, F, [1.2, 1.2], [0.5, 1e154], 0.0, 1.0)
+
+
+@pytest.mark.parametrize("kwargs, param", [({"l": 1e-300}, "l"), ({"l": 1e7}, "l"), ({"g": 1e-300}, "g"),
+                                           ({"g": 1e7}, "g"), ({"mu": 1e300}, "mu"),
+                                           ({"mu": -1e300, "allow_negative_mu": True}, "mu")])
+def test_pendulum_ranges(kwargs, param):
+    with names(param, "admissible range"):
+        Pendulum(**kwargs)
+
+
+@pytest.mark.parametrize("make, param", [
+    (lambda: Forcing.constant(1e300), "offset"),
+    (lambda: Forcing.harmonic(1e300, 1.0), "amplitudes[0]"),
+    (lambda: Forcing.harmonic(1.0, 1e300), "omegas[0]"),
+    (lambda: Forcing.harmonic(1.0, 1.0, 1e300), "phases[0]"),
+    (lambda: Forcing.multiharmonic([6e7, 6e7], [1.0, 2.0]), "bound"),
+])
+def test_forcing_ranges(make, param):
+    with names(param, "admissible range"):
+        make()
+
+
+@pytest.mark.parametrize("param, value", [("rtol", 1e-300), ("rtol", 2.0), ("atol", 1e-300), ("atol", 1e9)])
+def test_tolerance_ranges(param, value):
+    with names(param, "admissible range"):
+        simulate(P, F, 1.2, 0.5, 0.0, 1.0, **{param: value})
+
+
+def test_range_edges_run_cleanly_in_the_compiled_kernel():
+    # the corners of the admissible box: each must end in a status (possibly "failed", with a reason),
+    # never an exception, and the batch must agree with the single runs
+    pend = Pendulum(l=limits.L_RANGE[0], g=limits.G_RANGE[1], mu=limits.MU_MAX)
+    forcing = Forcing.constant(limits.ACCEL_MAX)
+    for p0 in (limits.P_MAX, -limits.P_MAX, 0.0):
+        tr = simulate(pend, forcing, 1.2, p0, 0.0, 1e-3, max_steps=2000, atol=limits.ATOL_MIN, rtol=limits.RTOL_MIN)
+        assert tr.status in ("survived", "exit_left", "exit_right", "failed")
+        assert tr.status != "failed" or tr.message
+        assert np.all(np.isfinite(tr.q)) and np.all(np.isfinite(tr.p))
+    b = simulate_batch(pend, forcing, [1.2, 1.2, 1.2], [limits.P_MAX, -limits.P_MAX, 0.0], 0.0, 1e-3, max_steps=2000,
+                       atol=limits.ATOL_MIN, rtol=limits.RTOL_MIN)
+    assert set(b.status) <= {"survived", "exit_left", "exit_right", "failed"}
+
+
+# -- item 6: caps beyond int64 ------------------------------------------------------------------
+@pytest.mark.parametrize("solver", SOLVERS)
+@pytest.mark.parametrize("option", ["max_steps", "max_events"])
+def test_huge_caps_are_refused_before_compiling(solver, option):
+    # before: 2**70 ran ~40 s into a numba TypingError
+    with names(option, "admissible range"):
+        simulate(P, F, 1.2, 0.5, 0.0, 1.0, solver=solver, **{option: 2**70})
+    with names(option, "admissible range"):
+        simulate_batch(P, F, [1.2], [0.5], 0.0, 1.0, solver=solver, **{option: 2**70})
+
+
+# -- item 7: integer seeds ----------------------------------------------------------------------
+def test_spec_seed_above_2_53_is_kept_exactly():
+    seed = 2**64 + 1
+    f = Forcing.from_spec(f"random_smooth:amplitude=2,max_omega=3,seed={seed}")
+    assert f.params["seed"] == seed
+    assert f == Forcing.random_smooth(2.0, 3.0, seed=seed)
+    assert f != Forcing.random_smooth(2.0, 3.0, seed=int(float(seed)))  # the float-rounded seed is another law
+
+
+@pytest.mark.parametrize("val", ["1.5", "1e3", "nan", "3/4", ""])
+def test_spec_integer_keys_refuse_non_integers(val):
+    with names("seed", "integer"):
+        Forcing.from_spec(f"random_smooth:amplitude=2,max_omega=3,seed={val}")
+
+
+# -- minor list -----------------------------------------------------------------------------------
+@pytest.mark.parametrize("value", ["False", "True", 0, 1, None])
+def test_stop_on_exit_must_be_a_bool(value):
+    # before: "False" acted as True
+    with names("stop_on_exit"):
+        simulate(P, F, 1.2, 0.5, 0.0, 1.0, stop_on_exit=value)
+    with names("stop_on_exit"):
+        simulate_batch(P, F, [1.2], [0.5], 0.0, 1.0, stop_on_exit=value)
+
+
+@pytest.mark.parametrize("param", ["q0", "p0", "t0", "t1", "rtol", "atol"])
+def test_numeric_strings_are_refused(param):
+    args = {"q0": 1.2, "p0": 0.5, "t0": 0.0, "t1": 1.0, "rtol": 1e-8, "atol": 1e-10}
+    with names(param):
+        simulate(P, F, **{**args, param: str(args[param])})
+
+
+def test_numeric_strings_refused_by_pendulum_and_forcing():
+    with names("mu"):
+        Pendulum(mu="0.3")
+    with names("amplitude"):
+        Forcing.harmonic("1.0", 2.0)
+    with names("allow_negative_mu"):
+        Pendulum(mu=-0.1, allow_negative_mu="False")
+
+
+@pytest.mark.parametrize("q0s, why", [
+    (np.array([1.2 + 1e-3j]), "dtype complex"),
+    (np.array([True, False]), "dtype bool"),
+    (np.ma.array([1.2, 7.0], mask=[False, True]), "masked"),
+    (np.array(["1.2"]), "dtype <U"),
+    ([1.2, "x"], "q0s"),
+])
+def test_batch_refuses_complex_bool_masked_and_text(q0s, why):
+    # before: complex lost its imaginary part silently, the mask was ignored, bools became 0/1
+    with pytest.raises(ValueError, match=re.escape(why)):
+        simulate_batch(P, F, q0s, 0.0, 0.0, 1.0, stop_on_exit=False)
+
+
+def test_multiharmonic_without_harmonics_is_refused():
+    with pytest.raises(ValueError, match="at least one harmonic"):
+        Forcing("multiharmonic")
+    with names("amplitudes"):
+        Forcing.from_spec("multiharmonic:amplitudes=,omegas=")
+
+
+def test_random_smooth_mode_count_is_capped_before_work():
+    # before: n_modes = 10**7 ran for minutes
+    with names("n_modes", "admissible range"):
+        Forcing.random_smooth(1.0, 2.0, n_modes=10**7)
+    with pytest.raises(ValueError, match="terms"):
+        Forcing.multiharmonic(np.ones(limits.MODES_MAX + 1), np.ones(limits.MODES_MAX + 1))
+
+
+def test_every_existing_default_lies_in_range():
+    # the defaults of Pendulum and simulate must pass their own checks
+    tr = simulate(Pendulum(), Forcing.constant(0.0), 1.2, 0.0)
+    assert tr.status in ("survived", "exit_left", "exit_right")
+
+
+# -- item 8 and the CLI's minor items -------------------------------------------------------------
+CLI_GOOD = ["simulate", "--mu", "0.3", "--forcing", "harmonic:amplitude=2,omega=3", "--q0", "1.2", "--p0", "0.5",
+            "--t1", "0.5", "--solver", "timestep", "--h", "2e-3"]
+
+
+def _files(path: Path) -> list[Path]:
+    return sorted(p for p in path.rglob("*") if p.is_file())
+
+
+@pytest.mark.parametrize("blocker", ["traj.json", "traj_events.csv", "traj_events.json", "fig.png"])
+def test_cli_output_path_that_is_a_directory_exits_2_before_work(tmp_path, capsys, blocker):
+    # before: IsADirectoryError traceback, exit 1, with the CSV already written
+    (tmp_path / blocker).mkdir()
+    rc = main([*CLI_GOOD, "--out", str(tmp_path / "traj.csv"), "--plot", str(tmp_path / "fig.png")])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.startswith("nofall: error: ") and "is a directory" in err and "Traceback" not in err
+    assert _files(tmp_path) == []
+
+
+def test_cli_output_below_a_regular_file_exits_2(tmp_path, capsys):
+    (tmp_path / "f").write_text("x")
+    rc = main([*CLI_GOOD, "--out", str(tmp_path / "traj.csv"), "--plot", str(tmp_path / "f" / "sub" / "fig.png")])
+    err = capsys.readouterr().err
+    assert rc == 2 and "--plot" in err and "not a directory" in err
+    assert _files(tmp_path) == [tmp_path / "f"]
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root may write into a read-only directory")
+def test_cli_read_only_directory_exits_2_and_writes_nothing(tmp_path, capsys):
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o555)
+    try:
+        rc = main([*CLI_GOOD, "--out", str(tmp_path / "traj.csv"), "--plot", str(ro / "fig.png")])
+    finally:
+        ro.chmod(0o755)
+    err = capsys.readouterr().err
+    assert rc == 2 and "not writable" in err
+    assert _files(tmp_path) == []
+
+
+def test_cli_write_failure_after_the_run_leaves_nothing(tmp_path, capsys, monkeypatch):
+    # a failure the checks cannot foresee (disk full, permissions changed): exit 2, the written files removed
+    import nofall.figures.trajectory as figs
+
+    def boom(*a, **k):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(figs, "plot_trajectory", boom)
+    rc = main([*CLI_GOOD, "--out", str(tmp_path / "traj.csv"), "--plot", str(tmp_path / "fig.png")])
+    err = capsys.readouterr().err
+    assert rc == 2 and "No space left" in err and "Traceback" not in err
+    assert _files(tmp_path) == []
+
+
+def test_cli_unknown_top_level_option_is_named(capsys):
+    # before: "the following arguments are required: COMMAND"
+    assert main(["--bogus"]) == 2
+    err = capsys.readouterr().err
+    assert "--bogus" in err and "COMMAND required" not in err
+
+
+def test_cli_negative_mu_message_is_actionable(tmp_path, capsys):
+    # before: "set allow_negative_mu=True", which the command line cannot do
+    assert main([*CLI_GOOD[:2], "-0.3", *CLI_GOOD[3:], "--out", str(tmp_path / "t.csv")]) == 2
+    err = capsys.readouterr().err
+    assert "--mu must be >= 0" in err and "allow_negative_mu" not in err
+    assert _files(tmp_path) == []
+
+
+def test_cli_huge_t0_exits_2(tmp_path, capsys):
+    assert main([*CLI_GOOD, "--t0", "1e16", "--t1", "1.00000000000002e16", "--out", str(tmp_path / "t.csv")]) == 2
+    assert "double precision cannot resolve" in capsys.readouterr().err
