@@ -270,3 +270,158 @@ def test_cli_negative_mu_message_is_actionable(tmp_path, capsys):
 def test_cli_huge_t0_exits_2(tmp_path, capsys):
     assert main([*CLI_GOOD, "--t0", "1e16", "--t1", "1.00000000000002e16", "--out", str(tmp_path / "t.csv")]) == 2
     assert "double precision cannot resolve" in capsys.readouterr().err
+
+
+# -- items 9, 10 and the verify minor items ---------------------------------------------------------
+def _archive(tmp_path: Path, extra: dict[str, Path] | None = None) -> tuple[Path, Path]:
+    """A small results directory and its archive (as tests/test_archive.py builds them)."""
+    from nofall import archive
+
+    run = tmp_path / "run" / "results"
+    (run / "fam").mkdir(parents=True)
+    (run / "fam" / "t.csv").write_text("x,y\n1.0,2.0\n")
+    (run / "fam" / "n.json").write_text('{"numbers": {"k": 0.5}}')
+    files = {f"results/{p.relative_to(run).as_posix()}": p for p in sorted(run.rglob("*")) if p.is_file()}
+    out = tmp_path / "arc.tar.gz"
+    archive.write_archive(out, {**files, **(extra or {})}, {"git": {"commit": "abc"}}, "1.0")
+    return run, out
+
+
+class _Zeros:
+    """A read-only file object of ``n`` zero bytes, produced in chunks (never held whole)."""
+
+    def __init__(self, n: int):
+        self.left = n
+
+    def read(self, size: int = -1) -> bytes:
+        size = self.left if size is None or size < 0 else min(size, self.left)
+        self.left -= size
+        return bytes(size)
+
+
+def test_verify_streams_members_memory_stays_bounded(tmp_path):
+    # before: every member was read whole (a 3 GiB member peaked at 3.19 GB); here 128 MiB, peak < 16 MiB
+    import gzip
+    import hashlib
+    import tarfile
+    import tracemalloc
+
+    from nofall import archive
+
+    n = 128 << 20
+    digest = hashlib.sha256()
+    z = _Zeros(n)
+    for chunk in iter(lambda: z.read(1 << 20), b""):
+        digest.update(chunk)
+    man = f"{digest.hexdigest()}  results/big.bin\n{hashlib.sha256(b'{}').hexdigest()}  metadata.json\n".encode()
+    out = tmp_path / "big.tar.gz"
+    with gzip.open(out, "wb", compresslevel=1) as gz, tarfile.open(fileobj=gz, mode="w|") as tar:
+        for name, size, fh in (("MANIFEST.sha256", len(man), __import__("io").BytesIO(man)),
+                               ("metadata.json", 2, __import__("io").BytesIO(b"{}")),
+                               ("results/big.bin", n, _Zeros(n))):
+            info = tarfile.TarInfo(f"top/{name}")
+            info.size = size
+            tar.addfile(info, fh)
+    tracemalloc.start()
+    try:
+        arc = archive.read_archive(out)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 16 << 20, peak
+    assert arc.sizes["results/big.bin"] == n
+
+
+def _rewrite_member(src: Path, dst: Path, member: str, data: bytes) -> None:
+    """Copy archive ``src`` to ``dst`` with ``member`` replaced by ``data`` and the manifest updated."""
+    import hashlib
+    import io
+    import tarfile
+
+    with tarfile.open(src) as tin:
+        items = [(m, tin.extractfile(m).read()) for m in tin.getmembers() if m.isfile()]
+    new_hash = hashlib.sha256(data).hexdigest()
+    with tarfile.open(dst, "w:gz") as tout:
+        for m, d in items:
+            if m.name.endswith("/" + member):
+                d = data
+            elif m.name.endswith("/MANIFEST.sha256"):
+                d = b"".join(
+                    (f"{new_hash}  {member}\n".encode() if line.endswith(f"  {member}".encode()) else line + b"\n")
+                    for line in d.splitlines()
+                )
+            m.size = len(d)
+            tout.addfile(m, io.BytesIO(d))
+
+
+def test_verify_deep_metadata_json_exits_2(tmp_path, capsys):
+    # before: RecursionError traceback, exit 1
+    run, out = _archive(tmp_path)
+    deep = tmp_path / "deep.tar.gz"
+    _rewrite_member(out, deep, "metadata.json", b"[" * 100_000 + b"]" * 100_000)
+    assert main(["verify", str(deep), "--results", str(run)]) == 2
+    err = capsys.readouterr().err
+    assert "nested too deeply" in err and "Traceback" not in err
+
+
+def test_verify_deep_json_table_is_a_difference_not_a_crash(tmp_path, capsys):
+    run, out = _archive(tmp_path)
+    (run / "fam" / "n.json").write_text("[" * 100_000 + "]" * 100_000)
+    assert main(["verify", str(out), "--results", str(run)]) == 1
+    assert "nested too deeply" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("damage", ["crc", "garbage"])
+def test_verify_refuses_bad_crc_and_trailing_garbage(tmp_path, capsys, damage):
+    # before: both accepted (tarfile stops reading at the tar end, before the gzip trailer)
+    run, out = _archive(tmp_path)
+    data = bytearray(out.read_bytes())
+    if damage == "crc":
+        data[-8] ^= 0xFF  # first byte of the CRC32 in the gzip trailer
+    else:
+        data += b"trailing garbage, not gzip"
+    bad = tmp_path / "bad.tar.gz"
+    bad.write_bytes(bytes(data))
+    assert main(["verify", str(out), "--results", str(run)]) == 0
+    assert main(["verify", str(bad), "--results", str(run)]) == 2
+    assert "not a readable .tar.gz" in capsys.readouterr().err
+
+
+def test_verify_refuses_symlinks_inside_results(tmp_path, capsys):
+    # before: a link to a copy elsewhere was followed and reported OK
+    run, out = _archive(tmp_path)
+    elsewhere = tmp_path / "elsewhere.csv"
+    elsewhere.write_bytes((run / "fam" / "t.csv").read_bytes())
+    (run / "fam" / "t.csv").unlink()
+    (run / "fam" / "t.csv").symlink_to(elsewhere)
+    assert main(["verify", str(out), "--results", str(run)]) == 2
+    assert "symbolic link" in capsys.readouterr().err
+
+
+def test_verify_refuses_a_member_twice(tmp_path):
+    import io
+    import tarfile
+
+    from nofall import archive
+
+    run, out = _archive(tmp_path)
+    dup = tmp_path / "dup.tar.gz"
+    with tarfile.open(out) as tin, tarfile.open(dup, "w:gz") as tout:
+        for m in tin.getmembers():
+            d = tin.extractfile(m).read()
+            tout.addfile(m, io.BytesIO(d))
+            if m.name.endswith("t.csv"):
+                tout.addfile(m, io.BytesIO(d))
+    with pytest.raises(archive.ArchiveError, match="twice"):
+        archive.read_archive(dup)
+
+
+def test_verify_large_differing_table_is_compared_by_checksum(tmp_path, monkeypatch, capsys):
+    from nofall import archive
+
+    run, out = _archive(tmp_path)
+    (run / "fam" / "t.csv").write_text("x,y\n1.0,2.5\n")
+    monkeypatch.setattr(archive, "MAX_TABLE_BYTES", 4)
+    rep = archive.verify(out, run)
+    assert [(d.path, d.kind) for d in rep.differences] == [("results/fam/t.csv", "checksum")]
+    assert any("compared by checksum only" in n for n in rep.notes)

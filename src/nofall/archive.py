@@ -28,6 +28,7 @@ import platform
 import re
 import subprocess
 import tarfile
+import zlib
 from dataclasses import dataclass, field
 from importlib import metadata as _im
 from pathlib import Path, PurePosixPath
@@ -233,26 +234,50 @@ def write_archive(out: str | os.PathLike, files: Mapping[str, str | os.PathLike]
 
 
 # -- reading and verifying ------------------------------------------------------------------------
+#: Largest MANIFEST.sha256 or metadata.json, the only members read whole [bytes]; every other member is
+#: hashed as a stream, so memory stays bounded whatever the archive holds.
+MAX_META_BYTES = 64 << 20
+#: Largest CSV or JSON member (or fresh file) compared cell by cell [bytes]; a larger pair that differs
+#: is reported as a checksum difference without being loaded.
+MAX_TABLE_BYTES = 256 << 20
+
+
 @dataclass
 class Archive:
-    """An archive read into memory: top directory, manifest, metadata and member bytes by path."""
+    """A checked archive: top directory, manifest, metadata, member sizes; member bytes read on demand."""
 
     top: str
     manifest: dict[str, str]
     metadata: dict[str, Any]
-    members: dict[str, bytes]
+    sizes: dict[str, int]
+    path: Path
+
+    def member(self, rel: str, limit: int = MAX_TABLE_BYTES) -> bytes | None:
+        """The bytes of member ``rel`` (archive-relative), or None if it is larger than ``limit``."""
+        if self.sizes.get(rel, limit + 1) > limit:
+            return None
+        for _, r, fh in _stream_members(self.path):
+            if r == rel:
+                return fh.read()
+        raise ArchiveError(f"archive member {rel!r} vanished from {str(self.path)!r}")
 
 
-def read_archive(path: str | os.PathLike) -> Archive:
-    """Read and check an archive: one top directory, a manifest that matches every member's checksum."""
-    path = Path(path)
-    if not path.is_file():
-        raise ArchiveError(f"archive not found: {str(path)!r}")
-    members: dict[str, bytes] = {}
-    tops = set()
-    try:
-        with tarfile.open(path, mode="r:gz") as tar:
-            for m in tar.getmembers():
+def _hash_stream(fh) -> str:
+    h = hashlib.sha256()
+    for chunk in iter(lambda: fh.read(1 << 20), b""):
+        h.update(chunk)
+    return h.hexdigest()
+
+
+def _stream_members(path: Path):
+    """Yield (TarInfo, archive-relative path, file object) of each regular member, in one streamed pass.
+
+    Checks names (safe, inside one top directory) and types on the way. After the last member the rest
+    of the gzip stream is read, so a bad CRC or trailing data raise instead of passing unseen.
+    """
+    with gzip.open(path, "rb") as gz:
+        with tarfile.open(fileobj=gz, mode="r|") as tar:
+            for m in tar:
                 name = _safe(m.name)
                 if m.isdir():
                     continue
@@ -261,30 +286,76 @@ def read_archive(path: str | os.PathLike) -> Archive:
                 top, _, rel = name.partition("/")
                 if not rel:
                     raise ArchiveError(f"archive member {m.name!r} is not inside a top directory")
-                tops.add(top)
-                members[rel] = tar.extractfile(m).read()
-    except (tarfile.TarError, OSError, EOFError, gzip.BadGzipFile) as exc:
+                yield m, rel, tar.extractfile(m)
+        while gz.read(1 << 20):
+            pass
+
+
+def _load_json(what: str, data: bytes) -> Any:
+    try:
+        return json.loads(data)
+    except RecursionError:
+        raise ArchiveError(f"{what} is nested too deeply to be read") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise ArchiveError(f"{what} is not JSON: {exc}") from None
+
+
+def _scan(path: Path) -> tuple[set, dict[str, str], dict[str, int], dict[str, bytes]]:
+    """(top directories, sha256 and size of every member, bytes of the manifest and metadata)."""
+    tops: set[str] = set()
+    hashes: dict[str, str] = {}
+    sizes: dict[str, int] = {}
+    small: dict[str, bytes] = {}
+    manifest: dict[str, str] | None = None
+    for m, rel, fh in _stream_members(path):
+        tops.add(m.name.partition("/")[0])
+        if rel in sizes:
+            raise ArchiveError(f"archive member {m.name!r} occurs twice")
+        if manifest is not None and rel != MANIFEST and rel not in manifest:
+            raise ArchiveError(f"archive members missing from {MANIFEST}: {rel}")  # refused unread
+        if rel in (MANIFEST, METADATA):
+            if m.size > MAX_META_BYTES:
+                raise ArchiveError(f"archive member {rel} is {m.size} bytes, more than the {MAX_META_BYTES} allowed")
+            small[rel] = fh.read()
+            hashes[rel] = hashlib.sha256(small[rel]).hexdigest()
+            if rel == MANIFEST:
+                manifest = parse_manifest(small[rel].decode("utf-8", "replace"))
+        else:
+            hashes[rel] = _hash_stream(fh)
+        sizes[rel] = m.size
+    return tops, hashes, sizes, small
+
+
+def read_archive(path: str | os.PathLike) -> Archive:
+    """Read and check an archive: one top directory, a manifest that matches every member's checksum.
+
+    One streamed pass (memory bounded by ``MAX_META_BYTES``); ``ArchiveError`` names what is wrong.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ArchiveError(f"archive not found: {str(path)!r}")
+    try:
+        tops, hashes, sizes, small = _scan(path)
+    except (tarfile.TarError, OSError, EOFError, zlib.error) as exc:  # gzip.BadGzipFile is an OSError
         raise ArchiveError(f"{str(path)!r} is not a readable .tar.gz archive: {exc}") from None
     if len(tops) != 1:
         raise ArchiveError(f"archive must hold exactly one top directory, found {sorted(tops)}")
     for required in (MANIFEST, METADATA):
-        if required not in members:
+        if required not in small:
             raise ArchiveError(f"archive {str(path)!r} has no {required}")
-    manifest = parse_manifest(members.pop(MANIFEST).decode("utf-8", "replace"))
-    try:
-        meta = json.loads(members[METADATA])
-    except json.JSONDecodeError as exc:
-        raise ArchiveError(f"{METADATA} in the archive is not JSON: {exc}") from None
-    unlisted = sorted(set(members) - set(manifest))
+    manifest = parse_manifest(small[MANIFEST].decode("utf-8", "replace"))
+    del hashes[MANIFEST], sizes[MANIFEST]
+    meta = _load_json(f"{METADATA} in the archive", small[METADATA])
+    unlisted = sorted(set(hashes) - set(manifest))
     if unlisted:
         raise ArchiveError(f"archive members missing from {MANIFEST}: {', '.join(unlisted[:5])}")
-    absent = sorted(set(manifest) - set(members))
+    absent = sorted(set(manifest) - set(hashes))
     if absent:
         raise ArchiveError(f"{MANIFEST} lists files the archive does not hold: {', '.join(absent[:5])}")
-    corrupt = sorted(p for p, h in manifest.items() if hashlib.sha256(members[p]).hexdigest() != h)
+    corrupt = sorted(p for p, h in manifest.items() if hashes[p] != h)
     if corrupt:
         raise ArchiveError(f"archive corrupt: checksum mismatch for {', '.join(corrupt[:5])}")
-    return Archive(tops.pop(), manifest, meta, members)
+    return Archive(tops.pop(), manifest, meta, sizes, path)
 
 
 @dataclass(frozen=True)
@@ -391,10 +462,15 @@ def compare_json(path: str, old: bytes, new: bytes, rtol: float) -> list[Differe
     """Value-by-value comparison of two JSON documents: numbers within ``rtol``, the rest exactly."""
     try:
         a, b = json.loads(old), json.loads(new)
-    except json.JSONDecodeError as exc:
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         return [Difference(path, "text", "JSON", "", f"not JSON: {exc}")]
+    except RecursionError:
+        return [Difference(path, "text", "JSON", "", "nested too deeply to be read")]
     out: list[Difference] = []
-    _walk_json(path, a, b, "", rtol, out)
+    try:
+        _walk_json(path, a, b, "", rtol, out)
+    except RecursionError:
+        return [Difference(path, "text", "JSON", "", "nested too deeply to be compared")]
     return out
 
 
@@ -418,6 +494,10 @@ def verify(archive: str | os.PathLike, results: str | os.PathLike = "results", r
         if not path.startswith("results/"):
             continue  # metadata.json describes the archived run itself
         fresh = results / path[len("results/"):]
+        link = _symlink_below(results, path[len("results/"):])
+        if link is not None:
+            raise ValueError(f"results: {str(link)!r} is a symbolic link; verify compares the run's own files "
+                             "and does not follow links")
         nondet = is_nondeterministic(path)
         if not fresh.is_file():
             if nondet:
@@ -428,24 +508,41 @@ def verify(archive: str | os.PathLike, results: str | os.PathLike = "results", r
         if nondet:
             rep.nondeterministic.append(path)
             continue
-        new = fresh.read_bytes()
-        if hashlib.sha256(new).hexdigest() == arc.manifest[path]:
+        new_hash = sha256_file(fresh)
+        if new_hash == arc.manifest[path]:
             rep.identical.append(path)
             continue
-        old = arc.members[path]
-        suffix = PurePosixPath(path).suffix.lower()
-        if suffix == ".csv":
-            diffs = compare_csv(path, old, new, rtol)
-        elif suffix == ".json":
-            diffs = compare_json(path, old, new, rtol)
-        else:
-            diffs = [Difference(path, "checksum", "", arc.manifest[path][:12],
-                                hashlib.sha256(new).hexdigest()[:12])]
+        diffs = _compare_member(arc, path, fresh, new_hash, rtol, rep)
         if diffs:
             rep.differences.extend(diffs)
         else:
             rep.within_rtol.append(path)
     return rep
+
+
+def _symlink_below(results: Path, rel: str) -> Path | None:
+    """The first symbolic link on the way from ``results`` to ``results/rel``, if any."""
+    p = results
+    for part in PurePosixPath(rel).parts:
+        p = p / part
+        if p.is_symlink():
+            return p
+    return None
+
+
+def _compare_member(arc: Archive, path: str, fresh: Path, new_hash: str, rtol: float,
+                    rep: VerifyReport) -> list[Difference]:
+    """The differences of a file whose checksum differs: per cell for tables and JSON, else the checksum."""
+    suffix = PurePosixPath(path).suffix.lower()
+    checksum = [Difference(path, "checksum", "", arc.manifest[path][:12], new_hash[:12])]
+    if suffix not in (".csv", ".json"):
+        return checksum
+    old = arc.member(path, MAX_TABLE_BYTES)
+    if old is None or fresh.stat().st_size > MAX_TABLE_BYTES:
+        rep.notes.append(f"{path} is larger than {MAX_TABLE_BYTES} bytes: compared by checksum only")
+        return checksum
+    new = fresh.read_bytes()
+    return compare_csv(path, old, new, rtol) if suffix == ".csv" else compare_json(path, old, new, rtol)
 
 
 def format_report(rep: VerifyReport, max_rows: int = 50) -> str:
