@@ -425,3 +425,72 @@ def test_verify_large_differing_table_is_compared_by_checksum(tmp_path, monkeypa
     rep = archive.verify(out, run)
     assert [(d.path, d.kind) for d in rep.differences] == [("results/fam/t.csv", "checksum")]
     assert any("compared by checksum only" in n for n in rep.notes)
+
+
+# -- item 11: a damaged numba cache -----------------------------------------------------------------
+def _copy_package(tmp_path: Path) -> Path:
+    """A copy of src/ with the current numba cache files; returns the copy's src directory."""
+    import shutil
+
+    import nofall
+
+    src = Path(nofall.__file__).resolve().parents[1]
+    dst = tmp_path / "src"
+    shutil.copytree(src / "nofall", dst / "nofall", ignore=shutil.ignore_patterns("*.pyc"))
+    return dst
+
+
+def _damage(cache: Path) -> tuple[Path, Path]:
+    nbc = sorted(cache.glob("_event_kernel.integrate-*.nbc"))[0]
+    nbc.write_bytes(nbc.read_bytes()[:100])  # truncated data
+    nbi = sorted(cache.glob("_event_kernel.integrate_batch-*.nbi"))[0]
+    nbi.write_bytes(b"")  # empty index
+    return nbc, nbi
+
+
+def test_damaged_cache_files_are_found_and_only_that_module_purged(tmp_path):
+    import io
+
+    from nofall import _numba_cache
+
+    pkg = _copy_package(tmp_path) / "nofall"
+    cache = pkg / "solvers" / "__pycache__"
+    if not list(cache.glob("_event_kernel.*.nbc")):
+        pytest.skip("no numba cache to damage (kernels not compiled with cache=True here)")
+    (cache / "other.f-1.py311.nbi").write_bytes(b"\x80\x04K\x01.\x80\x04K\x02.")  # two sound pickles
+    assert _numba_cache.corrupt_modules(pkg) == {}
+    _damage(cache)
+    assert list(_numba_cache.corrupt_modules(pkg)) == [cache / "_event_kernel"]
+    msg = io.StringIO()
+    removed = _numba_cache.repair(pkg, stream=msg)
+    assert removed and all(p.name.startswith("_event_kernel.") for p in removed)
+    assert not list(cache.glob("_event_kernel.*.nb?")) and (cache / "other.f-1.py311.nbi").exists()
+    assert msg.getvalue().count("\n") == 1 and "nofall.solvers._event_kernel" in msg.getvalue()
+    msg2 = io.StringIO()
+    assert _numba_cache.repair(pkg, stream=msg2) == [] and msg2.getvalue() == ""
+
+
+@pytest.mark.slow
+def test_damaged_cache_is_rebuilt_in_a_fresh_process_and_said_once(tmp_path):
+    # before: every later process failed with UnpicklingError / EOFError until the cache was deleted
+    import subprocess
+    import sys
+
+    src = _copy_package(tmp_path)
+    cache = src / "nofall" / "solvers" / "__pycache__"
+    if not list(cache.glob("_event_kernel.*.nbc")):
+        pytest.skip("no numba cache to damage")
+    _damage(cache)
+    code = ("import nofall; f = nofall.Forcing.harmonic(1.0, 3.0); p = nofall.Pendulum(mu=0.3); "
+            "print(nofall.simulate(p, f, 1.2, 0.5, 0, 1).status, nofall.simulate_batch(p, f, [1.2], [0.5], 0, 1).status[0])")
+    env = {**os.environ, "PYTHONPATH": str(src)}
+    runs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd=tmp_path,
+                           timeout=1500) for _ in range(2)]
+    for r in runs:
+        assert r.returncode == 0, r.stderr[-2000:]
+    # the rebuilt kernels give the same answer as the library in this process
+    f, p = Forcing.harmonic(1.0, 3.0), Pendulum(mu=0.3)
+    expected = [simulate(p, f, 1.2, 0.5, 0, 1).status, simulate_batch(p, f, [1.2], [0.5], 0, 1).status[0]]
+    assert runs[0].stdout.split() == runs[1].stdout.split() == expected
+    assert "numba cache" in runs[0].stderr and "damaged" in runs[0].stderr
+    assert "numba cache" not in runs[1].stderr

@@ -4,10 +4,14 @@ Conventions: SI units; q [rad] is the angle from the horizontal (q = 0, pi horiz
 p = dq/dt [rad/s]; the pivot acceleration a(t) = xi''(t) [m/s^2]; time t [s].
 """
 
-from nofall.forcing import Forcing
-from nofall.model import Pendulum
-from nofall.simulation import simulate, simulate_batch
-from nofall.solvers.trajectory import BatchResult, Event, Trajectory
+from nofall import _numba_cache
+
+_numba_cache.repair()  # before any compiled kernel is loaded (see the module)
+
+from nofall.forcing import Forcing  # noqa: E402
+from nofall.model import Pendulum  # noqa: E402
+from nofall.simulation import simulate, simulate_batch  # noqa: E402
+from nofall.solvers.trajectory import BatchResult, Event, Trajectory  # noqa: E402
 
 __version__ = "0.1.0"
 
