@@ -494,3 +494,69 @@ def test_damaged_cache_is_rebuilt_in_a_fresh_process_and_said_once(tmp_path):
     assert runs[0].stdout.split() == runs[1].stdout.split() == expected
     assert "numba cache" in runs[0].stderr and "damaged" in runs[0].stderr
     assert "numba cache" not in runs[1].stderr
+
+
+# -- item 12: two runs in one directory -----------------------------------------------------------
+HOLD = "import sys, time; from nofall.runlock import acquire; acquire(sys.argv[1]); print('held', flush=True); time.sleep(600)"
+
+
+def _holder(lock: Path):
+    """A separate process holding the run lock at ``lock`` (started, lock taken, still alive)."""
+    import subprocess
+    import sys
+
+    proc = subprocess.Popen([sys.executable, "-c", HOLD, str(lock)], stdout=subprocess.PIPE, text=True)
+    assert proc.stdout.readline().strip() == "held"
+    return proc
+
+
+def test_run_lock_refuses_a_second_holder_and_a_killed_one_blocks_nothing(tmp_path):
+    import signal
+
+    from nofall import runlock
+
+    lock = tmp_path / ".snakemake" / "nofall-run.lock"
+    proc = _holder(lock)
+    try:
+        with pytest.raises(runlock.RunLockError, match=rf"pid {proc.pid} .*another directory"):
+            runlock.acquire(lock)
+    finally:
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+    assert lock.exists()  # the killed run's file stays, and must not block
+    runlock.acquire(lock)
+    assert f"pid {os.getpid()}" in lock.read_text()
+    runlock.release(lock)
+
+
+@pytest.mark.slow
+def test_second_concurrent_workflow_run_refuses_before_any_job(tmp_path):
+    # before: both runs went on (the default profile sets nolock) and deleted each other's outputs
+    import signal
+    import subprocess
+
+    from conftest import ROOT, SNAKEMAKE
+
+    cmd = [str(SNAKEMAKE), "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path), "-j1",
+           "results/paper/toolchain.json", "--configfile", str(ROOT / "config" / "quick.yaml")]
+    proc = _holder(tmp_path / ".snakemake" / "nofall-run.lock")  # stands in for a live run
+    try:
+        r = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=900)
+    finally:
+        proc.send_signal(signal.SIGKILL)  # a run killed hard: its lock must not outlive it
+        proc.wait()
+    assert r.returncode != 0
+    assert "another nofall workflow run is active" in r.stdout + r.stderr
+    assert not (tmp_path / "results").exists()
+    r = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=900)  # the plain rerun
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    assert (tmp_path / "results" / "paper" / "toolchain.json").is_file()
+    # a dry run takes no lock (it starts no job), so it works while a run holds one
+    proc = _holder(tmp_path / ".snakemake" / "nofall-run.lock")
+    try:
+        r = subprocess.run([*cmd, "-n", "--forcerun", "paper_toolchain"], cwd=tmp_path, capture_output=True,
+                           text=True, timeout=900)
+    finally:
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]

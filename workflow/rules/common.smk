@@ -100,3 +100,19 @@ NOTEBOOK_INPUTS = {}
 def all_targets():
     """The default target: every output of every family registered in TARGETS."""
     return [path for family in TARGETS for path in TARGETS[family]()]
+
+
+# -- one run per directory (issue 13) --------------------------------------------------------------
+# The default profile sets nolock, so two runs here would delete each other's outputs. Our own lock
+# (nofall.runlock: an flock, dropped by the kernel when the process dies, so a killed run never blocks
+# the rerun) is taken by the main process when it starts executing jobs: not in dry runs, --lint or
+# --list, and not by SLURM/remote jobs or local job subprocesses, which re-read this file.
+onstart:
+    if workflow.is_main_process:
+        from nofall.runlock import RunLockError, acquire
+        from snakemake.exceptions import WorkflowError
+
+        try:
+            acquire()
+        except RunLockError as exc:
+            raise WorkflowError(str(exc)) from None
