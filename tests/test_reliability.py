@@ -560,3 +560,40 @@ def test_second_concurrent_workflow_run_refuses_before_any_job(tmp_path):
         proc.send_signal(signal.SIGKILL)
         proc.wait()
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+
+
+# -- minor: the same config values in another key order rerun nothing ------------------------------
+REORDERED = """\
+sweeps:
+  grids:
+    - {amp_over_g: {n: 4, max: 3.0, min: 0.0}, mu: {n: 3, max: 2.0, min: 0.0},
+       forcing: {omega: 1.0, family: harmonic}, name: harmonic_w1}
+    - {amp_over_g: {n: 4, max: 3.0, min: 0.0}, mu: {n: 3, max: 2.0, min: 0.0},
+       forcing: {seed: 1, n_modes: 8, max_omega: 10.0, family: random_smooth}, name: random_smooth}
+  horizon: 10.0
+pendulum: {g: 9.81, l: 1.0}
+"""
+
+
+@pytest.mark.slow
+def test_reordered_config_keys_do_not_rerun_sweep_chunks(tmp_path):
+    # before: "Params have changed" for every chunk (params compared by repr, key order included)
+    import subprocess
+
+    from conftest import ROOT, SNAKEMAKE
+
+    target = "results/sweeps/chunks/harmonic_w1/mu0.csv"
+    base = [str(SNAKEMAKE), "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path), "-j1", target,
+            "--configfile", str(ROOT / "config" / "quick.yaml")]
+    r = subprocess.run(base, cwd=tmp_path, capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    (tmp_path / "reordered.yaml").write_text(REORDERED)
+    dry = subprocess.run([*base, str(tmp_path / "reordered.yaml"), "-n"], cwd=tmp_path, capture_output=True,
+                         text=True, timeout=900)
+    assert dry.returncode == 0, dry.stdout[-2000:] + dry.stderr[-2000:]
+    assert "Nothing to be done" in dry.stdout + dry.stderr, dry.stdout[-3000:]
+    # and a real change of a value is still seen
+    (tmp_path / "changed.yaml").write_text(REORDERED.replace("horizon: 10.0", "horizon: 11.0"))
+    changed = subprocess.run([*base, str(tmp_path / "changed.yaml"), "-n"], cwd=tmp_path, capture_output=True,
+                             text=True, timeout=900)
+    assert "sweeps_chunk" in changed.stdout + changed.stderr

@@ -97,6 +97,19 @@ PAPER_FIGURES = {"validation": [figure_path(f, "pdf") for f in VALIDATION_FIGURE
 NOTEBOOK_INPUTS = {}
 
 
+def canonical(node):
+    """``node`` with every mapping's keys sorted (lists keep their order), for rule params.
+
+    Snakemake compares params by repr, so the same values in another key order would look changed
+    ("Params have changed") and rerun every job; only for params whose consumers look values up by key.
+    """
+    if isinstance(node, dict):
+        return {k: canonical(node[k]) for k in sorted(node, key=str)}
+    if isinstance(node, (list, tuple)):
+        return [canonical(v) for v in node]
+    return node
+
+
 def all_targets():
     """The default target: every output of every family registered in TARGETS."""
     return [path for family in TARGETS for path in TARGETS[family]()]

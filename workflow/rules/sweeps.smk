@@ -39,8 +39,8 @@ rule sweeps_chunk:
     benchmark:
         benchmark_path("sweeps_chunk_{sweep}_mu{i_mu}")
     params:
-        section=lambda wildcards: sweeps_lib.section_for(config["sweeps"], wildcards.sweep),
-        pendulum=config["pendulum"],
+        section=lambda wildcards: canonical(sweeps_lib.section_for(config["sweeps"], wildcards.sweep)),
+        pendulum=canonical(config["pendulum"]),
     # the shooting is sequential (bisection); parallelism comes from running chunks side by side
     threads: 1
     conda:
@@ -69,8 +69,8 @@ rule sweeps_merge:
     benchmark:
         benchmark_path("sweeps_merge_{sweep}")
     params:
-        section=lambda wildcards: sweeps_lib.section_for(config["sweeps"], wildcards.sweep),
-        pendulum=config["pendulum"],
+        section=lambda wildcards: canonical(sweeps_lib.section_for(config["sweeps"], wildcards.sweep)),
+        pendulum=canonical(config["pendulum"]),
     conda:
         NOFALL_ENV
     script:
@@ -93,8 +93,8 @@ rule sweeps_scaling:
     benchmark:
         benchmark_path("sweeps_scaling")
     params:
-        section=config["sweeps"],
-        pendulum=config["pendulum"],
+        section=canonical(config["sweeps"]),
+        pendulum=canonical(config["pendulum"]),
     threads: 1
     conda:
         NOFALL_ENV
@@ -159,8 +159,8 @@ rule sweeps_numbers:
     benchmark:
         benchmark_path("sweeps_numbers")
     params:
-        section=config["sweeps"],
-        pendulum=config["pendulum"],
+        section=canonical(config["sweeps"]),
+        pendulum=canonical(config["pendulum"]),
     conda:
         NOFALL_ENV
     script:
