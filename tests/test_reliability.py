@@ -597,3 +597,15 @@ def test_reordered_config_keys_do_not_rerun_sweep_chunks(tmp_path):
     changed = subprocess.run([*base, str(tmp_path / "changed.yaml"), "-n"], cwd=tmp_path, capture_output=True,
                              text=True, timeout=900)
     assert "sweeps_chunk" in changed.stdout + changed.stderr
+
+
+def test_readme_guarantees_match_the_limits():
+    # the README's table is written by hand: this keeps it equal to nofall.limits
+    text = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    sec = text[text.index("### Guarantees: admissible inputs"):]
+    sec = sec[:sec.index("\n## ")]
+    for value in (*limits.L_RANGE, limits.MU_MAX, limits.ACCEL_MAX, limits.OMEGA_MAX, limits.PHASE_MAX, limits.Q_MAX,
+                  limits.P_MAX, limits.T_MAX, limits.TIME_RESOLUTION, limits.RTOL_MIN, limits.ATOL_MIN, limits.ATOL_MAX):
+        assert f"{value:g}" in sec, value
+    assert f"1 … {limits.MODES_MAX}" in sec and "1 … 1e15" in sec and limits.COUNT_MAX == 10**15
+    assert limits.L_RANGE == limits.G_RANGE and limits.RTOL_MAX == 1.0
