@@ -609,3 +609,38 @@ def test_readme_guarantees_match_the_limits():
         assert f"{value:g}" in sec, value
     assert f"1 … {limits.MODES_MAX}" in sec and "1 … 1e15" in sec and limits.COUNT_MAX == 10**15
     assert limits.L_RANGE == limits.G_RANGE and limits.RTOL_MAX == 1.0
+
+
+@pytest.mark.parametrize("solver, n", [("event", 60), ("timestep", 15), ("reference", 15), ("regularized", 8)])
+def test_random_points_of_the_admissible_box_end_cleanly(solver, n):
+    # log-uniform draws over the whole box of nofall.limits (fixed seed): every run ends in a documented
+    # status with finite samples, "failed" only with a reason; no exception (item 3's ZeroDivisionError)
+    import warnings
+
+    rng = np.random.default_rng(13)
+
+    def logu(lo, hi):
+        return float(np.exp(rng.uniform(np.log(lo), np.log(hi))))
+
+    for _ in range(n):
+        pend = Pendulum(l=logu(*limits.L_RANGE), g=logu(*limits.G_RANGE),
+                        mu=float(rng.choice([0.0, logu(1e-6, limits.MU_MAX)])))
+        A = float(rng.choice([0.0, logu(1e-6, limits.ACCEL_MAX)]))
+        f = Forcing.harmonic(A, logu(1e-3, limits.OMEGA_MAX), rng.uniform(-7, 7)) if rng.random() < 0.7 \
+            else Forcing.constant(A * float(rng.choice([-1.0, 1.0])))
+        p0 = float(rng.choice([0.0, 1.0, -1.0])) * logu(1e-6, limits.P_MAX)
+        rtol, atol = logu(limits.RTOL_MIN, limits.RTOL_MAX), logu(limits.ATOL_MIN, limits.ATOL_MAX)
+        tau = limits.time_scale(pend.l, pend.g, pend.mu, f.bound(), f.max_omega(), abs(p0))
+        opts = {"max_events": 200} if solver == "reference" else {"max_steps": 3000}
+        if solver == "timestep":
+            opts["h"] = tau / 20
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # scipy raises rtol < 2.2e-14 to its floor, with a warning
+            tr = simulate(pend, f, rng.uniform(0, math.pi), p0, 0.0, 50 * tau, solver=solver, rtol=rtol, atol=atol,
+                          **opts)
+        assert tr.status in ("survived", "exit_left", "exit_right", "failed")
+        assert tr.status != "failed" or tr.message
+        assert np.all(np.isfinite(tr.q)) and np.all(np.isfinite(tr.p))
+        if solver == "event":
+            b = simulate_batch(pend, f, [tr.q[0]] * 2, [p0, -p0], 0.0, 50 * tau, rtol=rtol, atol=atol, **opts)
+            assert np.all(np.isfinite(b.q_end)) and np.all(np.isfinite(b.p_end))

@@ -221,6 +221,8 @@ def _slip_arc(m: _Model, t_s: float, q_s: float, p_s: float, s: int, sigma: int,
 
     def rhs(t, y):
         q, p = y
+        if not (math.isfinite(q) and math.isfinite(p)):  # solve_ivp overshot (loose tolerances): fail, with a reason
+            raise _Failed(f"non-finite state q={q!r}, p={p!r} at t={t!r}")
         a = a_of(t)
         c, sn = math.cos(q), math.sin(q)
         return [p, (a * sn - g * c) / l - k * (a * c + g * sn - l * p * p)]
