@@ -551,15 +551,20 @@ def test_second_concurrent_workflow_run_refuses_before_any_job(tmp_path):
     r = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=900)  # the plain rerun
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
     assert (tmp_path / "results" / "paper" / "toolchain.json").is_file()
-    # a dry run takes no lock (it starts no job), so it works while a run holds one
+    # while a run holds the lock: a dry run takes none (it starts no job), and neither does a job that an
+    # executor (SLURM) starts as `snakemake --mode remote`, re-reading the Snakefile
     proc = _holder(tmp_path / ".snakemake" / "nofall-run.lock")
     try:
-        r = subprocess.run([*cmd, "-n", "--forcerun", "paper_toolchain"], cwd=tmp_path, capture_output=True,
-                           text=True, timeout=900)
+        dry = subprocess.run([*cmd, "-n", "--forcerun", "paper_toolchain"], cwd=tmp_path, capture_output=True,
+                             text=True, timeout=900)
+        remote = subprocess.run([*cmd, "--mode", "remote", "--forcerun", "paper_toolchain"], cwd=tmp_path,
+                                capture_output=True, text=True, timeout=900)
     finally:
         proc.send_signal(signal.SIGKILL)
         proc.wait()
-    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    assert dry.returncode == 0, dry.stdout[-2000:] + dry.stderr[-2000:]
+    assert remote.returncode == 0, remote.stdout[-2000:] + remote.stderr[-2000:]
+    assert "another nofall workflow run" not in remote.stdout + remote.stderr
 
 
 # -- minor: the same config values in another key order rerun nothing ------------------------------

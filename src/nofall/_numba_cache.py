@@ -6,7 +6,8 @@ file (a killed process, a full disk, a bad copy) makes every later load raise ``
 ``EOFError``, in every process, until the files are deleted. Here each file's pickle stream is parsed
 (``pickletools.genops``: structure only, nothing is executed or loaded); every cache file of a module
 with a damaged one is removed, numba recompiles that module on first use, and one line on stderr says
-so (the next process finds a sound cache and says nothing).
+so (the next process finds a sound cache and says nothing). numba writes each file under a temporary
+name (``<file>.tmp.<uuid>``) and renames it, so a file being written by another process is never seen.
 """
 
 from __future__ import annotations
