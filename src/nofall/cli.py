@@ -8,8 +8,9 @@ malformed archive, a missing results directory, a bad --rtol).
 
 ``simulate`` exit codes: 0 on success (whatever the pendulum did: surviving and falling are both results), 1 if the
 solver reported status "failed" (outputs are still written, for inspection), 2 on bad input. Bad input
-prints ``nofall: error: <message naming the parameter>`` to stderr and writes no file: every argument
-is checked before anything is computed or written.
+prints ``nofall: error: <message naming the parameter>`` to stderr and writes no file: every argument,
+including every output path (not a directory, its directory writable), is checked before anything is
+computed or written; a write that still fails removes the files of this run and exits 2.
 """
 
 from __future__ import annotations
