@@ -97,6 +97,35 @@ PAPER_FIGURES = {"validation": [figure_path(f, "pdf") for f in VALIDATION_FIGURE
 NOTEBOOK_INPUTS = {}
 
 
+def canonical(node):
+    """``node`` with every mapping's keys sorted (lists keep their order), for rule params.
+
+    Snakemake compares params by repr, so the same values in another key order would look changed
+    ("Params have changed") and rerun every job; only for params whose consumers look values up by key.
+    """
+    if isinstance(node, dict):
+        return {k: canonical(node[k]) for k in sorted(node, key=str)}
+    if isinstance(node, (list, tuple)):
+        return [canonical(v) for v in node]
+    return node
+
+
 def all_targets():
     """The default target: every output of every family registered in TARGETS."""
     return [path for family in TARGETS for path in TARGETS[family]()]
+
+
+# -- one run per directory (issue 13) --------------------------------------------------------------
+# The default profile sets nolock, so two runs here would delete each other's outputs. Our own lock
+# (nofall.runlock: an flock, dropped by the kernel when the process dies, so a killed run never blocks
+# the rerun) is taken by the main process when it starts executing jobs: not in dry runs, --lint or
+# --list, and not by SLURM/remote jobs or local job subprocesses, which re-read this file.
+onstart:
+    if workflow.is_main_process:
+        from nofall.runlock import RunLockError, acquire
+        from snakemake.exceptions import WorkflowError
+
+        try:
+            acquire()
+        except RunLockError as exc:
+            raise WorkflowError(str(exc)) from None
