@@ -1,0 +1,277 @@
+"""Validated enclosure of one solution of the inclusion: smooth arcs, proved events, stick phases.
+
+A slip arc (s = sign p, sigma = sign N fixed) is integrated by a Taylor method with a proved
+remainder (``taylor``). On every step the signs of s p, sigma N, q and pi - q are proved (``roots``);
+where one of them has a root the event is proved simple and its time enclosed. At a stop (p = 0) the
+stick margin decides, with a proved sign, between a stick and a reversal ("cross"); a stick lasts until
+the margin, analytic in t at the frozen angle, has a proved simple root ("release"). Anything a ball
+cannot decide raises CertificationFailed with the reason.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from flint import arb, ctx
+
+from nofall.forcing import Forcing
+from nofall.model import Pendulum
+from nofall.rigorous import roots
+from nofall.rigorous.balls import ArbModel, CertificationFailed, dec, interval, lower, sign, upper
+from nofall.rigorous.taylor import apriori, derivative, horner, series
+
+ORDER, TOL, H_MAX, MAX_STEPS = 20, 1e-24, 0.25, 20000
+
+
+@dataclass
+class Enclosure:
+    """Balls containing the exact solution: end state at t1, events, q range over [t0, t1], status."""
+
+    q: arb
+    p: arb
+    t: arb
+    events: list = field(default_factory=list)  # (kind, t_ball, q_ball, p_ball)
+    q_range: tuple = (arb(0), arb(0))
+    status: str = "survived"
+    mode_end: str = "stick"
+    n_steps: int = 0
+
+    def _widen(self, q: arb) -> None:
+        self.q_range = (self.q_range[0].min(q), self.q_range[1].max(q))
+
+
+@dataclass
+class _Arc:
+    q: arb
+    p: arb
+    t: arb
+    s: int
+    sigma: int
+    shift_p: int = 0
+    shift_n: int = 0
+    pin_p1: bool = False
+
+
+def _choose_h(c: list[arb], h_max: float) -> float:
+    big = max(abs(float(c[k].mid())) + float(c[k].rad()) for k in (len(c) - 2, len(c) - 3))
+    h = (TOL / big) ** (1.0 / (len(c) - 2)) if big > 0 else h_max
+    return min(h_max, h)
+
+
+def _step_functions(arc: _Arc, cq: list[arb], cp: list[arb], cn: list[arb]) -> dict:
+    """name -> (value coefficients, shifted for a known zero at tau = 0; full coefficients)."""
+    sp = [arc.s * c for c in cp]
+    sn = [arc.sigma * c for c in cn]
+    for k in range(arc.shift_p):
+        if not sp[k].is_zero():
+            raise CertificationFailed(f"arc start: p coefficient {k} is {sp[k]}, expected an exact 0")
+    if arc.shift_n and not sn[0].contains(0):
+        raise CertificationFailed(f"normal flip: N at the flip is {sn[0]}, which excludes 0")
+    pi = arb.pi()
+    return {
+        "stop": (sp[arc.shift_p:], sp),
+        "normal_flip": (sn[arc.shift_n:], sn),
+        "exit_left": (cq, cq),
+        "exit_right": ([pi - cq[0]] + [-c for c in cq[1:]], None),
+    }
+
+
+def _event_in_step(fns: dict, h: float) -> tuple[str, float, float] | None:
+    """The first proved event on [0, h] as (name, lo, hi), or None when every function stays positive."""
+    cands = []
+    for name, (cs, _) in fns.items():
+        r = roots.float_first_root(roots.poly_float(cs), 0.0, h)
+        if r is not None:
+            cands.append((r, name))
+    cands.sort()
+    if not cands:
+        for name, (cs, _) in fns.items():
+            if not roots.positive(lambda x, cs=cs: horner(cs, x), 0.0, h):
+                raise CertificationFailed(f"cannot prove the sign of {name} on a step of length {h:.3g}")
+        return None
+    r, name = cands[0]
+    cs, cfull = fns[name]
+    if cfull is None:
+        cfull = cs
+    dfull = derivative(cfull)
+    br = roots.first_root(lambda x: horner(cs, x), lambda x: horner(dfull, x), 0.0, h, r)
+    if br is None:
+        raise CertificationFailed(f"{name}: cannot prove a simple root near tau = {r:.17g} (grazing or tangency)")
+    for other, (co, _) in fns.items():
+        if other != name and not roots.positive(lambda x, co=co: horner(co, x), 0.0, br[1]):
+            raise CertificationFailed(f"{other} and {name} cannot be separated near tau = {r:.17g}")
+    return name, br[0], br[1]
+
+
+def _slip_step(m: ArbModel, arc: _Arc, t_end: arb, enc: Enclosure) -> str | None:
+    """One validated step of a slip arc; updates arc and enc; returns an event name or None."""
+    rem = upper(t_end - arc.t)
+    ser = series(m, arc.q, arc.p, arc.t, arc.s, arc.sigma, ORDER, arc.pin_p1)
+    h = min(_choose_h(ser.p, H_MAX), rem)
+    for _ in range(40):
+        box = apriori(m, arc.q, arc.p, arc.t, h, arc.s, arc.sigma)
+        if box is not None:
+            rs = series(m, box[0], box[1], arc.t + arb(h / 2, h / 2), arc.s, arc.sigma, ORDER)
+            cq, cp, cn = ser.q[:ORDER] + [rs.q[ORDER]], ser.p[:ORDER] + [rs.p[ORDER]], ser.n[:ORDER] + [rs.n[ORDER]]
+            if float(rs.p[ORDER].abs_upper()) * h ** ORDER < 1e3 * TOL + 1e-30 or h < 1e-6:
+                try:
+                    ev = _event_in_step(_step_functions(arc, cq, cp, cn), h)
+                    break
+                except roots.RootNearEnd:
+                    pass
+        h *= 0.5
+    else:
+        raise CertificationFailed(f"no validated step from t = {arc.t} (a-priori enclosure not found)")
+    enc.n_steps += 1
+    final = ev is None and h >= rem
+    if ev is not None:
+        tau = interval(ev[1], ev[2])
+    elif final:
+        tau = t_end - arc.t
+    else:
+        tau = arb(h)
+    _range(enc, cq, upper(tau))
+    arc.q, arc.p, arc.t = horner(cq, tau), horner(cp, tau), arc.t + tau
+    arc.shift_p = arc.shift_n = 0
+    arc.pin_p1 = False
+    if ev is None:
+        return "end" if final else None
+    return ev[0]
+
+
+def _range(enc: Enclosure, cq: list[arb], tau_hi: float, pieces: int = 8) -> None:
+    for i in range(pieces):
+        enc._widen(horner(cq, interval(tau_hi * i / pieces, tau_hi * (i + 1) / pieces)))
+
+
+def _float_margin(m: ArbModel, q: float):
+    l, g, mu = (float(x.mid()) for x in (m.l, m.g, m.mu))
+    modes = [(float(A.mid()), float(w.mid()), float(ph.mid())) for A, w, ph in m.modes]
+    off = float(m.offset.mid())
+
+    def f(t: float) -> float:
+        a = off + sum(A * math.sin(w * t + ph) for A, w, ph in modes)
+        return (mu * abs(a * math.cos(q) + g * math.sin(q)) - abs(a * math.sin(q) - g * math.cos(q))) / l
+
+    return f
+
+
+def _release(m: ArbModel, q: arb, t_stick: arb, t_end: arb) -> tuple[arb, int, int] | None:
+    """The proved release of a stick at frozen q from t_stick: (time ball, s, sigma), or None if the
+    margin is proved positive up to t_end (stuck throughout)."""
+    a, b = lower(t_stick), upper(t_end)
+    marg = lambda t: m.margin(q, t)  # noqa: E731
+    r = roots.float_first_root(_float_margin(m, float(q.mid())), float(t_stick.mid()), b, n=max(64, int((b - a) / 0.005)))
+    if r is None:
+        if roots.positive(marg, a, b):
+            return None
+        raise CertificationFailed(f"stick at q = {q}: cannot prove the margin positive up to t = {b:.17g}")
+    if r <= a:
+        raise CertificationFailed(f"stick at q = {q}: the margin is not positive at the stick time {t_stick}")
+    w = 1e-3
+    T0 = interval(r - w, r + w)
+    sigma, s_f = sign(m.n0(q, T0)), sign(m.ftan(q, T0))
+    if sigma == 0 or s_f == 0:
+        raise CertificationFailed(f"release near t = {r:.17g}: sign of N or F undecided at q = {q}")
+    # Near the release |N0| = sigma N0 and |F| = s_f F are analytic, hence so is the margin.
+    ma = lambda t: (m.mu * sigma * m.n0(q, t) - m.l * s_f * m.ftan(q, t)) / m.l  # noqa: E731
+    dma = lambda t: m.a_dot(t) * (m.mu * sigma * q.cos() - s_f * q.sin()) / m.l  # noqa: E731
+    try:
+        br = roots.first_root(ma, dma, r - w, r + w, r)
+    except roots.RootNearEnd:
+        br = None
+    if br is None or not roots.positive(marg, a, r - w):
+        raise CertificationFailed(f"stick at q = {q}: cannot prove a simple release near t = {r:.17g}")
+    if br[0] > b:
+        return None
+    if br[1] > b:
+        raise CertificationFailed(f"stick at q = {q}: the release near t = {r:.17g} straddles the end time")
+    return interval(br[0], br[1]), s_f, sigma
+
+
+def _at_rest(m: ArbModel, enc: Enclosure, q: arb, t: arb, t_end: arb, first: bool) -> _Arc | None:
+    """A state at p = 0: stick (recorded unless it is the start) then release, or a reversal."""
+    mg = m.margin(q, t)
+    if mg > 0:
+        if not first:
+            enc.events.append(("stick", t, q, arb(0)))
+        rel = _release(m, q, t, t_end)
+        if rel is None:
+            enc.q, enc.p, enc.t, enc.mode_end = q, arb(0), t_end, "stick"
+            return None
+        T, s, sigma = rel
+        enc.events.append(("release", T, q, arb(0)))
+        return _Arc(q, arb(0), T, s, sigma, shift_p=2, pin_p1=True)
+    if mg < 0:
+        s, sigma = sign(m.ftan(q, t)), sign(m.n0(q, t))
+        if s == 0 or sigma == 0:
+            raise CertificationFailed(f"reversal at q = {q}: the sign of F or N is undecided")
+        if not first:
+            enc.events.append(("cross", t, q, arb(0)))
+        return _Arc(q, arb(0), t, s, sigma, shift_p=1)
+    raise CertificationFailed(f"grazing stop at q = {q}, t = {t}: the stick margin ball {mg} contains 0")
+
+
+def _run(m: ArbModel, q0: arb, p0: arb, t0: arb, t1: arb) -> Enclosure:
+    enc = Enclosure(q0, p0, t0, q_range=(q0, q0))
+    if p0.is_zero():
+        arc = _at_rest(m, enc, q0, t0, t1, True)
+    else:
+        s, sigma = sign(p0), sign(m.n0(q0, t0) - m.l * p0 * p0)
+        if s == 0 or sigma == 0:
+            raise CertificationFailed(f"start: the sign of p0 = {p0} or of N is undecided")
+        arc = _Arc(q0, p0, t0, s, sigma)
+    while arc is not None:
+        if enc.n_steps > MAX_STEPS:
+            raise CertificationFailed(f"more than {MAX_STEPS} steps")
+        ev = _slip_step(m, arc, t1, enc)
+        if ev is None:
+            continue
+        if ev == "end":
+            enc.q, enc.p, enc.t, enc.mode_end = arc.q, arc.p, t1, "slip+" if arc.s > 0 else "slip-"
+            break
+        if ev == "stop":
+            arc = _at_rest(m, enc, arc.q, arc.t, t1, False)
+        elif ev == "normal_flip":
+            enc.events.append(("normal_flip", arc.t, arc.q, arc.p))
+            arc.sigma, arc.shift_n = -arc.sigma, 1
+        else:
+            qx = arb(0) if ev == "exit_left" else arb.pi()
+            enc.events.append((ev, arc.t, qx, arc.p))
+            enc.q, enc.p, enc.t, enc.status = qx, arc.p, arc.t, ev
+            enc.mode_end = "slip+" if arc.s > 0 else "slip-"
+            break
+    for _, _, q, _ in enc.events:
+        enc._widen(q)
+    enc._widen(enc.q)
+    return enc
+
+
+def enclose(pend: Pendulum | ArbModel, f: Forcing | None, q0, p0, t0, t1, prec: int = 128) -> Enclosure:
+    """Balls containing the exact solution from (q0, p0) at t0 up to t1 (or the first exit).
+
+    ``q0``, ``p0``, ``t0``, ``t1`` may be floats (read as the decimals they print as), decimal
+    strings or arb balls (a wide q0 encloses every solution starting in it). ``pend``/``f`` may be a
+    Pendulum and a Forcing, or an ArbModel (then ``f`` is None). Raises CertificationFailed where a
+    ball cannot decide an event, ValueError on bad input.
+    """
+    if isinstance(pend, ArbModel):
+        m = pend
+    else:
+        if not isinstance(pend, Pendulum) or not isinstance(f, Forcing):
+            raise ValueError(f"enclose needs a Pendulum and a Forcing, got {type(pend).__name__}, {type(f).__name__}")
+        m = ArbModel.from_objects(pend, f)
+    if not isinstance(prec, int) or prec < 53:
+        raise ValueError(f"prec must be an integer >= 53, got {prec!r}")
+    old = ctx.prec
+    ctx.prec = prec
+    try:
+        q0b, p0b, t0b, t1b = dec(q0), dec(p0), dec(t0), dec(t1)
+        if not t1b > t0b:
+            raise ValueError(f"t1 must be > t0, got t0={t0!r}, t1={t1!r}")
+        if not (q0b > 0 and q0b < arb.pi()):
+            raise ValueError(f"q0 must lie in (0, pi), got {q0!r}")
+        return _run(m, q0b, p0b, t0b, t1b)
+    finally:
+        ctx.prec = old

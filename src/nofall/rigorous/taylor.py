@@ -1,0 +1,120 @@
+"""Taylor coefficients of a smooth arc by automatic differentiation in arb, and Moore's a-priori enclosure.
+
+On an arc the signs s = sign p and sigma = sign N are fixed and the vector field is analytic:
+
+    q' = p,   p' = (a sin q - g cos q)/l - sigma s (mu/l)(a cos q + g sin q - l p^2),   a = a(t).
+
+``series`` computes the normalised derivatives x_k = x^(k)(t)/k! by the standard recurrences for
+products and for sin/cos of a series (Moore 1966; Nedialkov and Jackson 2001), so that at a thin
+base point they enclose the exact Taylor coefficients and over a box B and a time ball T they enclose
+x^(k)(xi)/k! for every solution staying in B and every xi in T: the Lagrange remainder's coefficient.
+``apriori`` finds such a box by the first-order Picard test x0 + [0, h] f(B, T) subset B (Moore's
+test; Lohner 1987; Tucker, *Validated Numerics*, 2011, ch. 6), which also proves that the solution
+exists and stays in B on the step.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from flint import arb
+
+from nofall.rigorous.balls import ArbModel, CertificationFailed
+
+
+@dataclass(frozen=True)
+class Series:
+    """Coefficients (index k = power of tau) of q, p and N along an arc."""
+
+    q: list[arb]
+    p: list[arb]
+    n: list[arb]
+
+
+def series(m: ArbModel, q0: arb, p0: arb, t: arb, s: int, sigma: int, order: int,
+           pin_p1_zero: bool = False) -> Series:
+    """Normalised Taylor coefficients of (q, p, N) to ``order`` at the base (q0, p0, t), all balls.
+
+    ``pin_p1_zero`` replaces p_1 by an exact 0 after checking that its ball contains 0: at a release
+    the exact solution has p = p' = 0 (the margin vanishes), so the pinned series still encloses it.
+    """
+    a = m.a_taylor(t, order)
+    ss = arb(s * sigma) * m.mu / m.l
+    q, p = [q0], [p0]
+    S, C, N = [], [], []
+    sq, cq = q0.sin_cos()
+    for k in range(order + 1):
+        if k == 0:
+            S.append(sq)
+            C.append(cq)
+        else:
+            sk, ck = arb(0), arb(0)
+            for j in range(1, k + 1):
+                jq = j * q[j]
+                sk += jq * C[k - j]
+                ck += jq * S[k - j]
+            S.append(sk / k)
+            C.append(-ck / k)
+        as_k, ac_k, pp_k = arb(0), arb(0), arb(0)
+        for j in range(k + 1):
+            as_k += a[j] * S[k - j]
+            ac_k += a[j] * C[k - j]
+            pp_k += p[j] * p[k - j]
+        N.append(ac_k + m.g * S[k] - m.l * pp_k)
+        if k == order:
+            break
+        dp = (as_k - m.g * C[k]) / m.l - ss * N[k]
+        q.append(p[k] / (k + 1))
+        nxt = dp / (k + 1)
+        if k == 0 and pin_p1_zero:
+            if not nxt.contains(0):
+                raise CertificationFailed(f"release: p'(t_r) ball {nxt} excludes 0, the release is not a margin root")
+            nxt = arb(0)
+        p.append(nxt)
+    return Series(q, p, N)
+
+
+def field(m: ArbModel, q: arb, p: arb, t: arb, s: int, sigma: int) -> tuple[arb, arb]:
+    """(q', p') of the arc's analytic branch on balls."""
+    a = m.a(t)
+    sq, cq = q.sin_cos()
+    n = a * cq + m.g * sq - m.l * p * p
+    return p, (a * sq - m.g * cq) / m.l - arb(s * sigma) * m.mu / m.l * n
+
+
+def _inflate(x: arb, amount: float) -> arb:
+    return x + arb(0, abs(float(x.rad())) * 0.5 + amount)
+
+
+def apriori(m: ArbModel, q0: arb, p0: arb, t: arb, h: float, s: int, sigma: int,
+            iterations: int = 12) -> tuple[arb, arb] | None:
+    """A box (Q, P) with q0 + [0, h] f(Q, P, t + [0, h]) inside it (Moore's test), or None if none found."""
+    tau = arb(h / 2, h / 2)
+    T = t + tau
+    dq, dp = field(m, q0, p0, t, s, sigma)
+    Q, P = _inflate(q0 + tau * dq, 1e-12 + 0.1 * h * abs(float(dq.mid()))), \
+        _inflate(p0 + tau * dp, 1e-12 + 0.1 * h * abs(float(dp.mid())))
+    for _ in range(iterations):
+        fq, fp = field(m, Q, P, T, s, sigma)
+        Yq, Yp = q0 + tau * fq, p0 + tau * fp
+        if Q.contains(Yq) and P.contains(Yp):
+            return Yq, Yp
+        Q = _inflate(Yq.union(Q), 1e-12)
+        P = _inflate(Yp.union(P), 1e-12)
+    return None
+
+
+def horner(c: list[arb], tau: arb) -> arb:
+    """sum_k c_k tau^k."""
+    out = c[-1]
+    for ck in reversed(c[:-1]):
+        out = out * tau + ck
+    return out
+
+
+def derivative(c: list[arb]) -> list[arb]:
+    """Coefficients of d/dtau of a value series whose last entry is a remainder coefficient.
+
+    With c_K the enclosure of g^(K)(xi)/K!, the derivative's remainder is K c_K tau^(K-1) (the
+    Lagrange form of g' to order K-1), so scaling every coefficient by its power stays valid."""
+    return [k * c[k] for k in range(1, len(c))] or [arb(0)]
