@@ -8,5 +8,6 @@ derivative on the root's ball) rather than located; see :mod:`nofall.rigorous.en
 
 from nofall.rigorous.balls import CertificationFailed
 from nofall.rigorous.enclose import Enclosure, enclose
+from nofall.rigorous.certify import Certificate, certify_periodic, check_certificate, refine_guess
 
-__all__ = ["CertificationFailed", "Enclosure", "enclose"]
+__all__ = ["Certificate", "CertificationFailed", "Enclosure", "certify_periodic", "check_certificate", "enclose", "refine_guess"]

@@ -256,17 +256,14 @@ def enclose(pend: Pendulum | ArbModel, f: Forcing | None, q0, p0, t0, t1, prec: 
     Pendulum and a Forcing, or an ArbModel (then ``f`` is None). Raises CertificationFailed where a
     ball cannot decide an event, ValueError on bad input.
     """
-    if isinstance(pend, ArbModel):
-        m = pend
-    else:
-        if not isinstance(pend, Pendulum) or not isinstance(f, Forcing):
-            raise ValueError(f"enclose needs a Pendulum and a Forcing, got {type(pend).__name__}, {type(f).__name__}")
-        m = ArbModel.from_objects(pend, f)
+    if not isinstance(pend, ArbModel) and not (isinstance(pend, Pendulum) and isinstance(f, Forcing)):
+        raise ValueError(f"enclose needs a Pendulum and a Forcing, got {type(pend).__name__}, {type(f).__name__}")
     if not isinstance(prec, int) or prec < 53:
         raise ValueError(f"prec must be an integer >= 53, got {prec!r}")
     old = ctx.prec
     ctx.prec = prec
     try:
+        m = pend if isinstance(pend, ArbModel) else ArbModel.from_objects(pend, f)
         q0b, p0b, t0b, t1b = dec(q0), dec(p0), dec(t0), dec(t1)
         if not t1b > t0b:
             raise ValueError(f"t1 must be > t0, got t0={t0!r}, t1={t1!r}")

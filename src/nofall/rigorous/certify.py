@@ -1,0 +1,281 @@
+"""Certificates that a stick-slip periodic solution exists and never falls, and their re-check.
+
+The proof (for a T-periodic forcing, T = n 2 pi / omega): J = [J_lo, J_hi] is a small interval of stick
+angles at the time t0, inside a stick phase. One enclosure started from all of J at rest proves that
+every solution from J sticks at t0 (margin > 0), follows the same sequence of proved, transversal
+events and is stuck again at t0 + T; so the return map R (the stuck angle at t0 + T) is defined and,
+by continuous dependence on initial data (the seed paper), continuous on J. Thin enclosures from J_lo
+and J_hi prove R(J_lo) - J_lo and R(J_hi) - J_hi of opposite signs, so R has a fixed point q* in J
+(intermediate value theorem). The solution from (q*, 0) at t0 returns to (q*, 0) at t0 + T; as a is
+T-periodic and solutions are right-unique (the seed paper), it is T-periodic for all time, and the
+wide enclosure bounds q over a period: q(t) in [q_lo, q_hi] for all t.
+
+The float refinement of the guess (``refine_guess``, the event solver and scipy's brentq) only chooses
+where to look; nothing it returns is trusted.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import flint
+from flint import arb, ctx
+from scipy.optimize import brentq
+
+import nofall
+from nofall.forcing import Forcing
+from nofall.io import atomic_write
+from nofall.model import Pendulum
+from nofall.rigorous.balls import (ArbModel, CertificationFailed, ball_str, decimal_forcing, decimal_pendulum,
+                                   parse_ball, sign)
+from nofall.rigorous.enclose import ORDER, Enclosure, enclose
+
+METHOD = ("validated Taylor integration in arb (order {order}, first-order Picard a-priori enclosure, "
+          "Lagrange remainder), proved events, intermediate value theorem on the stick-angle return map")
+
+
+@dataclass(frozen=True)
+class Certificate:
+    """A proof record: decimal parameters, the interval J of stick angles and the balls to re-check."""
+
+    statement: str
+    pendulum: dict
+    forcing: dict
+    t0: str
+    period: str
+    period_multiple: int
+    q0: str
+    p0: str
+    q_range: list
+    q_bounds: list
+    events: list
+    return_map: dict
+    method: str
+    precision_bits: int
+    nofall_version: str
+    python_flint_version: str
+    proof_seconds: float
+    kind: str = "periodic"
+
+    def to_json(self, path: str | Path) -> None:
+        """Write the certificate atomically (a crash leaves no partial file)."""
+        with atomic_write(path) as fh:
+            json.dump(asdict(self), fh, indent=2)
+            fh.write("\n")
+
+
+def forcing_period(m: ArbModel, multiple: int = 1) -> arb:
+    """multiple * 2 pi / omega for a single-mode forcing (a ball); ValueError otherwise."""
+    if not isinstance(multiple, int) or multiple < 1:
+        raise ValueError(f"period_multiple must be an integer >= 1, got {multiple!r}")
+    periods = m.periods()
+    if len(periods) != 1:
+        raise ValueError(f"forcing: a periodic certificate needs exactly one forcing mode, got {len(periods)}")
+    return multiple * periods[0]
+
+
+def refine_guess(pend: Pendulum, f: Forcing, q_guess: float, t0: float, period: float,
+                 width: float = 2e-3) -> float:
+    """A float fixed point of the stick-angle return map near ``q_guess`` (event solver + brentq).
+
+    Only chooses where the proof looks; raises CertificationFailed if R(q) - q has no sign change in
+    [q_guess - width, q_guess + width] or a start there is not stuck at t0 + period."""
+    def g(q: float) -> float:
+        tr = nofall.simulate(pend, f, q, 0.0, t0, t0 + period, rtol=1e-12, atol=1e-14)
+        if tr.status != "survived" or tr.mode_end != "stick":
+            raise CertificationFailed(f"start q0 = {q:.17g} is not stuck at t0 + T (status {tr.status}, "
+                                      f"mode {tr.mode_end}): no stick-slip orbit of period T here")
+        return tr.q_end - q
+
+    q = q_guess
+    for _ in range(3):  # secant steps: the return map is strongly expanding, so brackets must be narrow
+        d = 1e-7
+        slope = (g(q + d) - g(q - d)) / (2 * d)
+        if slope == 0.0 or not math.isfinite(slope):
+            break
+        q = q - g(q) / slope
+    w = 1e-8
+    while w <= width:
+        a, b = q - w, q + w
+        if g(a) * g(b) < 0:
+            return float(brentq(g, a, b, xtol=1e-15, rtol=8.9e-16, maxiter=200))
+        w *= 4
+    raise CertificationFailed(f"R(q) - q has no sign change within {width:g} of q = {q:.12g}: no periodic orbit near q0")
+
+
+def _endpoints(J: arb) -> tuple[arb, arb]:
+    """Two exact points inside J near its ends (the IVT is applied between them)."""
+    shrink = arb(1) - arb(2) ** -20
+    lo, hi = arb((J.mid() - J.rad() * shrink).mid()), arb((J.mid() + J.rad() * shrink).mid())
+    if not (J.contains(lo) and J.contains(hi) and lo < hi):
+        raise CertificationFailed(f"J = {J} is too thin to hold two distinct end points")
+    return lo, hi
+
+
+def _prove(m: ArbModel, J: arb, t0: arb, T: arb, prec: int) -> dict:
+    """The proof itself, in arb: returns the balls that a certificate records."""
+    enc = enclose(m, None, J, arb(0), t0, t0 + T, prec=prec)
+    kinds = [e[0] for e in enc.events]
+    if enc.status != "survived" or enc.mode_end != "stick":
+        raise CertificationFailed(f"from J the solutions do not return to a stick at t0 + T ({enc.status}, {enc.mode_end})")
+    if "stick" not in kinds or "release" not in kinds:
+        raise CertificationFailed(f"the event sequence {kinds} is not stick-slip")
+    lo, hi = _endpoints(J)
+    ends = []
+    for q in (lo, hi):
+        e = enclose(m, None, q, arb(0), t0, t0 + T, prec=prec)
+        if [x[0] for x in e.events] != kinds or e.mode_end != "stick":
+            raise CertificationFailed(f"the start {q} has another event sequence than J")
+        ends.append(e)
+    old = ctx.prec
+    ctx.prec = prec
+    try:
+        d_lo, d_hi = ends[0].q - lo, ends[1].q - hi
+        if sign(d_lo) * sign(d_hi) != -1:
+            raise CertificationFailed(f"R(J_lo) - J_lo = {d_lo} and R(J_hi) - J_hi = {d_hi} are not of proved opposite signs: "
+                                      "no fixed point proved in J")
+        if not (enc.q_range[0] > 0 and enc.q_range[1] < arb.pi()):
+            raise CertificationFailed(f"q range {enc.q_range} is not inside (0, pi)")
+        return {"enc": enc, "lo": lo, "hi": hi, "R_lo": ends[0].q, "R_hi": ends[1].q}
+    finally:
+        ctx.prec = old
+
+
+def _outward(x: arb, up: bool, digits: int = 6) -> str:
+    """A decimal string with ``digits`` decimals that is proved below (or above) every point of x."""
+    scale = 10 ** digits
+    v = float(x.upper() if up else x.lower())
+    k = math.ceil(v * scale) if up else math.floor(v * scale)
+    while True:
+        s = f"{k / scale:.{digits}f}"
+        if (arb(s) > x) if up else (arb(s) < x):
+            return s
+        k += 1 if up else -1
+
+
+def _statement(pend: dict, forcing: dict, T_text: str, qb: list) -> str:
+    law = (f"xi''(t) = {forcing['amplitude']} sin({forcing['omega']} t + {forcing.get('phase', '0.0')})"
+           if forcing["family"] == "harmonic" else f"the forcing {forcing}")
+    return (f"For l = {pend['l']}, g = {pend['g']}, mu = {pend['mu']} and {law} there is a {T_text}-periodic "
+            f"stick-slip solution of the inclusion with q(t) in [{qb[0]}, {qb[1]}] (a subset of (0, pi)) for all t.")
+
+
+def _record(model_pend: dict, model_forcing: dict, t0: str, n: int, J: str, proof: dict, T: arb,
+            prec: int, seconds: float) -> Certificate:
+    enc: Enclosure = proof["enc"]
+    with _prec(prec):
+        qb = [_outward(enc.q_range[0], False), _outward(enc.q_range[1], True)]
+        T_text = f"{n}*2pi/{model_forcing.get('omega', '?')}"
+        return Certificate(
+            statement=_statement(model_pend, model_forcing, T_text, qb),
+            pendulum=model_pend, forcing=model_forcing, t0=t0, period=ball_str(T), period_multiple=n,
+            q0=J, p0="0", q_range=[ball_str(enc.q_range[0]), ball_str(enc.q_range[1])], q_bounds=qb,
+            events=[{"kind": k, "t": ball_str(t), "q": ball_str(q)} for k, t, q, _ in enc.events],
+            return_map={"J_lo": ball_str(proof["lo"]), "R_lo": ball_str(proof["R_lo"]),
+                        "J_hi": ball_str(proof["hi"]), "R_hi": ball_str(proof["R_hi"])},
+            method=METHOD.format(order=ORDER), precision_bits=prec, nofall_version=nofall.__version__,
+            python_flint_version=flint.__version__, proof_seconds=round(seconds, 3),
+        )
+
+
+class _prec:
+    def __init__(self, bits: int):
+        self.bits = bits
+
+    def __enter__(self):
+        self.old = ctx.prec
+        ctx.prec = self.bits
+
+    def __exit__(self, *exc):
+        ctx.prec = self.old
+
+
+def certify_periodic(pend: Pendulum, f: Forcing, q0: float, p0: float = 0.0, t0: float = 0.0,
+                     period: int | None = None, radius: float = 1e-9, prec: int = 128,
+                     refine: bool = True) -> Certificate:
+    """Prove a stick-slip periodic solution near the stick angle ``q0`` [rad] at time ``t0`` [s].
+
+    ``period`` is the number n of forcing periods (None: 1), so T = n 2 pi / omega exactly. With
+    ``refine`` the float fixed point of the return map near q0 is found first (only to choose J);
+    J = [q* - radius, q* + radius]. Returns a Certificate or raises CertificationFailed with the reason.
+    """
+    if not isinstance(pend, Pendulum) or not isinstance(f, Forcing):
+        raise ValueError(f"certify_periodic needs a Pendulum and a Forcing, got {type(pend).__name__}, {type(f).__name__}")
+    for name, v in (("q0", q0), ("p0", p0), ("t0", t0), ("radius", radius)):
+        if not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise ValueError(f"{name} must be a finite number, got {v!r}")
+    if not (0.0 < radius < 1e-3):
+        raise ValueError(f"radius must lie in (0, 1e-3), got {radius!r}")
+    if p0 != 0.0:
+        raise CertificationFailed("slip-only orbits (p0 != 0) need the 2-D Krawczyk test on the stroboscopic map, "
+                                  "which is not implemented: only stick-slip orbits are certified")
+    n = 1 if period is None else period
+    t_start = time.perf_counter()
+    pd, fd, t0s = decimal_pendulum(pend), decimal_forcing(f), repr(float(t0))
+    with _prec(prec):
+        m = ArbModel.from_decimal(pd, fd)
+        T = forcing_period(m, n)
+        qs = refine_guess(pend, f, float(q0), float(t0), float(T.mid())) if refine else float(q0)
+        J_text = f"[{qs!r} +/- {radius:.3e}]"  # parsed the same way by the re-check
+        proof = _prove(m, arb(J_text), arb(t0s), T, prec)
+    return _record(pd, fd, t0s, n, J_text, proof, T, prec, time.perf_counter() - t_start)
+
+
+def _contains(stored: Any, fresh: arb, name: str) -> None:
+    if not parse_ball(stored, name).contains(fresh):
+        raise CertificationFailed(f"{name}: the stored ball {stored} does not contain the re-computed {ball_str(fresh, 20)}")
+
+
+def check_certificate(path: str | Path) -> bool:
+    """Redo the proof from the certificate's parameters and balls alone: True, or CertificationFailed."""
+    try:
+        d = json.loads(Path(path).read_text())
+    except (OSError, ValueError) as exc:
+        raise CertificationFailed(f"cannot read certificate {path}: {exc}") from None
+    if not isinstance(d, dict):
+        raise CertificationFailed(f"certificate {path} is not a JSON object")
+    try:
+        if d.get("kind") == "equilibria":
+            from nofall.rigorous.equilibria import check_equilibria
+
+            return check_equilibria(d)
+        return _check_periodic(d)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise CertificationFailed(f"malformed certificate {path}: {exc!r}") from None
+
+
+def _check_periodic(d: dict) -> bool:
+    prec = int(d["precision_bits"])
+    with _prec(prec):
+        m = ArbModel.from_decimal(d["pendulum"], d["forcing"])
+        T = forcing_period(m, int(d["period_multiple"]))
+        _contains(d["period"], T, "period")
+        if d["p0"] != "0":
+            raise CertificationFailed(f"p0 must be 0 for a stick-slip certificate, got {d['p0']!r}")
+        J = parse_ball(d["q0"], "q0")
+        proof = _prove(m, J, arb(d["t0"]), T, prec)
+        enc = proof["enc"]
+        if len(d["events"]) != len(enc.events):
+            raise CertificationFailed(f"events: the certificate lists {len(d['events'])}, the proof finds {len(enc.events)}")
+        for i, (ev, (k, t, q, _)) in enumerate(zip(d["events"], enc.events)):
+            if ev["kind"] != k:
+                raise CertificationFailed(f"events[{i}]: kind {ev['kind']!r}, the proof finds {k!r}")
+            _contains(ev["t"], t, f"events[{i}].t")
+            _contains(ev["q"], q, f"events[{i}].q")
+        for i in (0, 1):
+            _contains(d["q_range"][i], enc.q_range[i], f"q_range[{i}]")
+        for key, fresh in (("J_lo", proof["lo"]), ("R_lo", proof["R_lo"]), ("J_hi", proof["hi"]), ("R_hi", proof["R_hi"])):
+            _contains(d["return_map"][key], fresh, f"return_map.{key}")
+        lo_b, hi_b = arb(d["q_bounds"][0]), arb(d["q_bounds"][1])
+        if not (lo_b > 0 and hi_b < arb.pi() and lo_b < enc.q_range[0] and hi_b > enc.q_range[1]):
+            raise CertificationFailed(f"q_bounds {d['q_bounds']} do not enclose the proved range inside (0, pi)")
+        expected = _statement(d["pendulum"], d["forcing"], f"{int(d['period_multiple'])}*2pi/{d['forcing'].get('omega', '?')}",
+                              d["q_bounds"])
+        if d["statement"] != expected:
+            raise CertificationFailed("statement: does not match the parameters and bounds proved")
+    return True
