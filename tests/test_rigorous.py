@@ -206,3 +206,25 @@ def test_start_away_from_any_orbit_fails_with_a_reason():
 def test_slip_orbit_is_refused_with_a_reason():
     with pytest.raises(CertificationFailed, match="Krawczyk"):
         certify_periodic(Pendulum(l=1.0, g=9.81, mu=0.0), Forcing.harmonic(3.0, 3.0), q0=1.5, p0=0.3, t0=0.0)
+
+
+def test_equilibria_certificate_round_trip_and_tamper(tmp_path):
+    from nofall.analytic import permanent_stick_interval
+    from nofall.rigorous.equilibria import certify_equilibria, write
+
+    pend = Pendulum(l=1.0, g=9.81, mu=0.5)
+    cert = certify_equilibria(pend, Forcing.harmonic(3.0, 4.0))
+    lo, hi = (float(x) for x in cert["interval"])
+    closed = permanent_stick_interval(pend, -3.0, 3.0)
+    assert closed[0] < lo < closed[0] + 2e-6 and closed[1] - 2e-6 < hi < closed[1]
+    path = tmp_path / "eq.json"
+    write(cert, path)
+    assert check_certificate(path) is True
+    for edit in ({"interval": [f"{closed[0] - 1e-4:.6f}", cert["interval"][1]]}, {"pendulum": {**cert["pendulum"], "mu": "0.4"}}):
+        d = {**json.loads(path.read_text()), **edit}
+        bad = tmp_path / "bad.json"
+        bad.write_text(json.dumps(d))
+        with pytest.raises(CertificationFailed):
+            check_certificate(bad)
+    with pytest.raises(CertificationFailed, match="not below mu g"):
+        certify_equilibria(pend, Forcing.harmonic(8.0, 3.0))

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import json
 import math
-import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -59,7 +58,6 @@ class Certificate:
     precision_bits: int
     nofall_version: str
     python_flint_version: str
-    proof_seconds: float
     kind: str = "periodic"
 
     def to_json(self, path: str | Path) -> None:
@@ -166,7 +164,7 @@ def _statement(pend: dict, forcing: dict, T_text: str, qb: list) -> str:
 
 
 def _record(model_pend: dict, model_forcing: dict, t0: str, n: int, J: str, proof: dict, T: arb,
-            prec: int, seconds: float) -> Certificate:
+            prec: int) -> Certificate:
     enc: Enclosure = proof["enc"]
     with _prec(prec):
         qb = [_outward(enc.q_range[0], False), _outward(enc.q_range[1], True)]
@@ -179,7 +177,7 @@ def _record(model_pend: dict, model_forcing: dict, t0: str, n: int, J: str, proo
             return_map={"J_lo": ball_str(proof["lo"]), "R_lo": ball_str(proof["R_lo"]),
                         "J_hi": ball_str(proof["hi"]), "R_hi": ball_str(proof["R_hi"])},
             method=METHOD.format(order=ORDER), precision_bits=prec, nofall_version=nofall.__version__,
-            python_flint_version=flint.__version__, proof_seconds=round(seconds, 3),
+            python_flint_version=flint.__version__,
         )
 
 
@@ -215,7 +213,6 @@ def certify_periodic(pend: Pendulum, f: Forcing, q0: float, p0: float = 0.0, t0:
         raise CertificationFailed("slip-only orbits (p0 != 0) need the 2-D Krawczyk test on the stroboscopic map, "
                                   "which is not implemented: only stick-slip orbits are certified")
     n = 1 if period is None else period
-    t_start = time.perf_counter()
     pd, fd, t0s = decimal_pendulum(pend), decimal_forcing(f), repr(float(t0))
     with _prec(prec):
         m = ArbModel.from_decimal(pd, fd)
@@ -223,7 +220,7 @@ def certify_periodic(pend: Pendulum, f: Forcing, q0: float, p0: float = 0.0, t0:
         qs = refine_guess(pend, f, float(q0), float(t0), float(T.mid())) if refine else float(q0)
         J_text = f"[{qs!r} +/- {radius:.3e}]"  # parsed the same way by the re-check
         proof = _prove(m, arb(J_text), arb(t0s), T, prec)
-    return _record(pd, fd, t0s, n, J_text, proof, T, prec, time.perf_counter() - t_start)
+    return _record(pd, fd, t0s, n, J_text, proof, T, prec)
 
 
 def _contains(stored: Any, fresh: arb, name: str) -> None:
