@@ -230,6 +230,19 @@ equilibria:
     survivors: 4
 # <<< equilibria
 
+# >>> certificates (workflow/schemas/certificates.schema.yaml)
+certificates:
+  precision_bits: 128
+  radius: 1.0e-9        # J = [q* - radius, q* + radius] around the float fixed point of the return map
+  cases:
+    # the stick-slip orbit of period 2 pi/3 (sticks near q = 1.4435 and q = 1.6981 each period)
+    - {name: stick_slip, kind: periodic, mu: 0.5, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}, q0: 1.4435, p0: 0.0, t0: 0.1875, period: 1}
+    # a slip-only orbit (mu = 0) needs the 2-D Krawczyk test, not implemented: recorded as failed with the reason
+    - {name: slip_frictionless, kind: periodic, mu: 0.0, forcing: {family: harmonic, amplitude: 3.0, omega: 3.0}, q0: 1.5708, p0: 0.1, t0: 0.0, period: 1}
+    # |a| <= 3 < mu g: a band of permanent equilibria (the equilibria family's default case)
+    - {name: equilibria, kind: equilibria, mu: 0.5, forcing: {family: harmonic, amplitude: 3.0, omega: 4.0}}
+# <<< certificates
+
 # >>> paper (workflow/schemas/paper.schema.yaml)
 paper:
   repository_url: https://github.com/nofall-project/nofall   # \figsource links: <url>/blob/<commit>/<script>

@@ -91,6 +91,10 @@ equilibria:
   fan: {n_q: 12}
 # <<< equilibria
 
+# >>> certificates (workflow/schemas/certificates.schema.yaml)
+# (each proof takes seconds: the quick run attempts the same cases)
+# <<< certificates
+
 # >>> paper (workflow/schemas/paper.schema.yaml)
 # (the paper, notebooks and archive are the same for the quick run: nothing to shrink)
 # <<< paper

@@ -280,6 +280,11 @@ properties:
     type: object
     default: {}
 
+  certificates:
+    description: "computer-assisted proofs in ball arithmetic -> results/certificates/ (schema: workflow/schemas/certificates.schema.yaml)"
+    type: object
+    default: {}
+
   paper:
     description: "the paper, notebooks and archive -> results/paper/, results/notebooks/, results/archive/ (schema: workflow/schemas/paper.schema.yaml)"
     type: object

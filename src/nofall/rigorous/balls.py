@@ -187,3 +187,13 @@ def decimal_forcing(f: Forcing) -> dict:
     if f.family == "harmonic" and "phase" not in out:
         out["phase"] = "0.0"
     return out
+
+
+def law_text(forcing: dict) -> str:
+    """The forcing of a certificate's statement, from its decimal strings (independent of key order)."""
+    fam = forcing["family"]
+    if fam == "harmonic":
+        return f"xi''(t) = {forcing['amplitude']} sin({forcing['omega']} t + {forcing.get('phase', '0.0')})"
+    if fam == "constant":
+        return f"xi''(t) = {forcing['a']}"
+    return f"the {fam} forcing " + ", ".join(f"{k} = {forcing[k]}" for k in sorted(forcing) if k != "family")

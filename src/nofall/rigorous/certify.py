@@ -31,7 +31,7 @@ from nofall.forcing import Forcing
 from nofall.io import atomic_write
 from nofall.model import Pendulum
 from nofall.rigorous.balls import (ArbModel, CertificationFailed, ball_str, decimal_forcing, decimal_pendulum,
-                                   parse_ball, sign)
+                                   law_text, parse_ball, sign)
 from nofall.rigorous.enclose import ORDER, Enclosure, enclose
 
 METHOD = ("validated Taylor integration in arb (order {order}, first-order Picard a-priori enclosure, "
@@ -157,8 +157,7 @@ def _outward(x: arb, up: bool, digits: int = 6) -> str:
 
 
 def _statement(pend: dict, forcing: dict, T_text: str, qb: list) -> str:
-    law = (f"xi''(t) = {forcing['amplitude']} sin({forcing['omega']} t + {forcing.get('phase', '0.0')})"
-           if forcing["family"] == "harmonic" else f"the forcing {forcing}")
+    law = law_text(forcing)
     return (f"For l = {pend['l']}, g = {pend['g']}, mu = {pend['mu']} and {law} there is a {T_text}-periodic "
             f"stick-slip solution of the inclusion with q(t) in [{qb[0]}, {qb[1]}] (a subset of (0, pi)) for all t.")
 

@@ -23,7 +23,7 @@ from nofall.forcing import Forcing
 from nofall.io import atomic_write
 from nofall.model import Pendulum
 from nofall.rigorous import roots
-from nofall.rigorous.balls import ArbModel, CertificationFailed, decimal_forcing, decimal_pendulum
+from nofall.rigorous.balls import ArbModel, CertificationFailed, decimal_forcing, decimal_pendulum, law_text
 
 METHOD = "closed form of the permanent stick interval, margin > 0 proved in arb at a = -A and a = A (concavity in a)"
 
@@ -60,7 +60,7 @@ def _prove(m: ArbModel, lo: arb, hi: arb) -> None:
 
 
 def _statement(pd: dict, fd: dict, lo: str, hi: str) -> str:
-    return (f"For l = {pd['l']}, g = {pd['g']}, mu = {pd['mu']} and the forcing {fd}, every state (q, 0) with "
+    return (f"For l = {pd['l']}, g = {pd['g']}, mu = {pd['mu']} and {law_text(fd)}, every state (q, 0) with "
             f"q in [{lo}, {hi}] stays at rest for all t.")
 
 

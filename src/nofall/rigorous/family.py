@@ -1,0 +1,112 @@
+"""The ``certificates`` result family: attempt each configured proof, record what was proved or why not.
+
+A case's record (results/certificates/<name>.json) is the certificate itself when the proof succeeds,
+and ``{"kind": "failed", "reason": ...}`` when it does not (check_certificate rejects such a record).
+Wall times are returned separately, for the *_timing.csv tables only.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+from flint import arb
+
+from nofall.forcing import Forcing
+from nofall.io import write_json
+from nofall.model import Pendulum
+from nofall.rigorous.balls import CertificationFailed
+from nofall.rigorous.certify import certify_periodic, check_certificate
+from nofall.rigorous.equilibria import certify_equilibria
+
+KINDS = ("periodic", "equilibria")
+
+
+def check_section(sec: Mapping[str, Any]) -> None:
+    """Cross-key checks the schema cannot express: unique case names. ValueError naming the key."""
+    names = [c["name"] for c in sec.get("cases", [])]
+    for i, n in enumerate(names):
+        if names.index(n) != i:
+            raise ValueError(f"certificates.cases[{i}].name must be unique, got {n!r} twice")
+
+
+def run_case(case: Mapping[str, Any], pendulum: Mapping[str, Any], prec: int, radius: float) -> tuple[dict, float]:
+    """Attempt one proof: (record to write, wall seconds). Never raises CertificationFailed."""
+    pend = Pendulum(l=pendulum["l"], g=pendulum["g"], mu=case["mu"])
+    f = Forcing.from_dict(dict(case["forcing"]))
+    t_start = time.perf_counter()
+    try:
+        if case["kind"] == "equilibria":
+            rec = certify_equilibria(pend, f, prec=prec)
+            rec.pop("_seconds")
+        else:
+            cert = certify_periodic(pend, f, q0=case["q0"], p0=case.get("p0", 0.0), t0=case["t0"],
+                                    period=case.get("period", 1), radius=radius, prec=prec)
+            rec = asdict(cert)
+    except CertificationFailed as exc:
+        rec = {"kind": "failed", "attempted": case["kind"], "name": case["name"], "reason": exc.reason}
+    return rec, time.perf_counter() - t_start
+
+
+def write_record(rec: Mapping[str, Any], path: str | Path) -> None:
+    write_json(path, dict(rec))
+
+
+def _radius(s: str) -> float:
+    return float(arb(s).rad())
+
+
+def summary_row(name: str, rec: Mapping[str, Any], path: str | Path) -> dict:
+    """One row of summary.csv: what was proved (re-checked from the file) or why not."""
+    row = {"name": name, "kind": rec.get("attempted", rec["kind"]), "proved": rec["kind"] != "failed",
+           "rechecked": False, "reason": rec.get("reason", ""), "q_lo": "", "q_hi": "", "j_radius": math.nan,
+           "n_events": 0, "max_event_t_radius": math.nan, "r_lo_minus_j_lo": math.nan, "r_hi_minus_j_hi": math.nan}
+    if not row["proved"]:
+        return row
+    try:
+        row["rechecked"] = check_certificate(path)
+    except CertificationFailed as exc:
+        row["reason"] = f"re-check failed: {exc.reason}"
+    if rec["kind"] == "equilibria":
+        row["q_lo"], row["q_hi"] = rec["interval"]
+        return row
+    rm = rec["return_map"]
+    row.update(q_lo=rec["q_bounds"][0], q_hi=rec["q_bounds"][1], j_radius=_radius(rec["q0"]), n_events=len(rec["events"]),
+               max_event_t_radius=max(_radius(e["t"]) for e in rec["events"]),
+               r_lo_minus_j_lo=float((arb(rm["R_lo"]) - arb(rm["J_lo"])).mid()),
+               r_hi_minus_j_hi=float((arb(rm["R_hi"]) - arb(rm["J_hi"])).mid()))
+    return row
+
+
+def headline_numbers(rows: Sequence[Mapping[str, Any]], records: Mapping[str, Mapping[str, Any]],
+                     cases: Sequence[Mapping[str, Any]], prec: int, order: int) -> dict:
+    """numbers.json of the family: counts, and per proved case the bounds, radii and parameters."""
+    out: dict[str, Any] = {"n_cases": len(rows), "n_proved": sum(bool(r["proved"] and r["rechecked"]) for r in rows),
+                           "n_failed": sum(not r["proved"] for r in rows), "precision_bits": prec, "taylor_order": order}
+    by_name = {c["name"]: c for c in cases}
+    for r in rows:
+        n, c = r["name"], by_name[r["name"]]
+        out[f"{n}_proved"] = bool(r["proved"] and r["rechecked"])
+        out[f"{n}_mu"] = float(c["mu"])
+        for k, v in c["forcing"].items():
+            if k != "family" and isinstance(v, (int, float)):
+                out[f"{n}_{k}"] = float(v)
+        if not r["proved"]:
+            out[f"{n}_reason"] = r["reason"]
+            continue
+        out[f"{n}_q_lo"], out[f"{n}_q_hi"] = r["q_lo"], r["q_hi"]
+        if r["kind"] == "periodic":
+            rec = records[n]
+            out.update({f"{n}_t0": float(c["t0"]), f"{n}_j_mid": float(arb(rec["q0"]).mid()), f"{n}_j_radius": r["j_radius"],
+                        f"{n}_n_events": r["n_events"], f"{n}_max_event_t_radius": r["max_event_t_radius"],
+                        f"{n}_r_lo_minus_j_lo": r["r_lo_minus_j_lo"], f"{n}_r_hi_minus_j_hi": r["r_hi_minus_j_hi"],
+                        f"{n}_multiplier": (r["r_hi_minus_j_hi"] - r["r_lo_minus_j_lo"]) / (2 * r["j_radius"]) + 1.0})
+    return out
+
+
+def read_record(path: str | Path) -> dict:
+    return json.loads(Path(path).read_text())

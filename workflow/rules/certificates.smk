@@ -1,0 +1,79 @@
+# Computer-assisted proofs in ball arithmetic (issue 12): each configured case is attempted and written
+# to results/certificates/<name>.json (the certificate, or the reason it failed); a summary re-checks
+# every certificate from its file alone. Wall times go only to *_timing.csv.
+
+import sys
+
+config.setdefault("certificates", {})
+validate(config["certificates"], "../schemas/certificates.schema.yaml")
+
+try:
+    from nofall.rigorous import family as certificates_lib
+except ImportError:  # snakemake run outside the project venv: use the source tree
+    sys.path.insert(0, str(Path(workflow.basedir, "src")))
+    from nofall.rigorous import family as certificates_lib
+
+certificates_lib.check_section(config["certificates"])
+
+CERTIFICATES = f"{RESULTS}/certificates"
+CERTIFICATE_CASES = {c["name"]: c for c in config["certificates"]["cases"]}
+CERTIFICATES_OUTPUTS = (
+    [f"{CERTIFICATES}/{n}.json" for n in CERTIFICATE_CASES]
+    + [f"{CERTIFICATES}/timing/{n}_timing.csv" for n in CERTIFICATE_CASES]
+    + [f"{CERTIFICATES}/{n}" for n in ("summary.csv", "check_timing.csv", "numbers.json")]
+)
+
+
+rule certificates_case:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        record=f"{CERTIFICATES}/{{name}}.json",
+        timing=f"{CERTIFICATES}/timing/{{name}}_timing.csv",
+    wildcard_constraints:
+        name="|".join(CERTIFICATE_CASES) or "no-case",
+    log:
+        log_path("certificates_case_{name}"),
+    benchmark:
+        benchmark_path("certificates_case_{name}")
+    params:
+        case=lambda wc: CERTIFICATE_CASES[wc.name],
+        pendulum=config["pendulum"],
+        precision_bits=config["certificates"]["precision_bits"],
+        radius=config["certificates"]["radius"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/certificates_case.py"
+
+
+rule certificates_summary:
+    input:
+        lib=LIBRARY_SOURCES,
+        records=[f"{CERTIFICATES}/{n}.json" for n in CERTIFICATE_CASES],
+    output:
+        summary=report(
+            f"{CERTIFICATES}/summary.csv",
+            caption="../report/certificates_summary_table.rst",
+            category="Certificates",
+            subcategory="Tables",
+        ),
+        summary_meta=f"{CERTIFICATES}/summary.json",
+        timing=f"{CERTIFICATES}/check_timing.csv",
+        timing_meta=f"{CERTIFICATES}/check_timing.json",
+        numbers=f"{CERTIFICATES}/numbers.json",
+    log:
+        log_path("certificates_summary"),
+    benchmark:
+        benchmark_path("certificates_summary")
+    params:
+        pendulum=config["pendulum"],
+        section=config["certificates"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/certificates_summary.py"
+
+
+TARGETS["certificates"] = lambda: list(CERTIFICATES_OUTPUTS)
+NUMBERS["certificates"] = f"{CERTIFICATES}/numbers.json"

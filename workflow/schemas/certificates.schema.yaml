@@ -1,0 +1,44 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  Section `certificates` of the config: computer-assisted proofs in ball arithmetic (nofall.rigorous)
+  -> results/certificates/. Each case is a periodic stick-slip orbit (proved by the intermediate value
+  theorem on the stick-angle return map) or the permanent equilibria of a harmonic forcing (proved from
+  the closed form in arb). Units: SI; q [rad] from the horizontal, p [rad/s], a [m/s^2], t [s].
+  Unique case names are checked in workflow/rules/certificates.smk when it is parsed.
+type: object
+additionalProperties: false
+
+properties:
+  precision_bits:
+    type: integer
+    minimum: 53
+    maximum: 1024
+    default: 128
+    description: working precision of the arb balls [bits]
+  radius:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1.0e-4
+    default: 1.0e-9
+    description: half-width of the interval J of stick angles around the float fixed point [rad]
+  cases:
+    type: array
+    minItems: 1
+    default:
+      - {name: stick_slip, kind: periodic, mu: 0.5, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}, q0: 1.4435, p0: 0.0, t0: 0.1875, period: 1}
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, kind, mu, forcing]
+      properties:
+        name: {type: string, pattern: "^[a-z][a-z0-9_]*$", description: "file name and numbers.json prefix (lower-case letters and digits)"}
+        kind: {enum: [periodic, equilibria], description: "what is to be proved"}
+        mu: {$ref: "config.schema.yaml#/$defs/friction"}
+        forcing: {$ref: "config.schema.yaml#/$defs/forcing"}
+        q0: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 3.141592653589793, description: "periodic: approximate stick angle at t0 [rad]"}
+        p0: {type: number, default: 0.0, description: "periodic: p at t0 [rad/s]; non-zero asks for a slip-only orbit (not implemented: recorded as failed)"}
+        t0: {type: number, default: 0.0, description: "periodic: a time inside the stick phase [s]"}
+        period: {type: integer, minimum: 1, maximum: 10, default: 1, description: "periodic: number of forcing periods 2 pi / omega"}
+      allOf:
+        - if: {properties: {kind: {const: periodic}}}
+          then: {required: [q0, t0]}

@@ -1,0 +1,24 @@
+"""Snakemake script: re-check every certificate from its file; summary.csv, check_timing.csv, numbers.json."""
+import sys
+import time
+
+import nofall
+from nofall import io
+from nofall.rigorous import family
+from nofall.rigorous.enclose import ORDER
+from nofall.validation import provenance
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+p = snakemake.params  # noqa: F821
+rows, timing, records = [], [], {}
+for case, path in zip(p.section["cases"], snakemake.input.records):  # noqa: F821
+    records[case["name"]] = rec = family.read_record(path)
+    t = time.perf_counter()
+    rows.append(family.summary_row(case["name"], rec, path))
+    timing.append({"name": case["name"], "check_seconds": time.perf_counter() - t})
+meta = provenance({"pendulum": p.pendulum, "certificates": p.section}, 0)
+io.write_table(snakemake.output.summary, rows, meta)  # noqa: F821
+io.write_table(snakemake.output.timing, timing)  # noqa: F821
+numbers = family.headline_numbers(rows, records, p.section["cases"], p.section["precision_bits"], ORDER)
+io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": {**meta, "nofall_version": nofall.__version__}})  # noqa: F821
+print(rows, numbers)
