@@ -228,3 +228,22 @@ def test_equilibria_certificate_round_trip_and_tamper(tmp_path):
             check_certificate(bad)
     with pytest.raises(CertificationFailed, match="not below mu g"):
         certify_equilibria(pend, Forcing.harmonic(8.0, 3.0))
+
+
+def test_cli_certify_and_check(tmp_path, capsys):
+    from nofall.cli import main
+
+    out = tmp_path / "eq.json"
+    assert main(["certify", "--equilibria", "--mu", "0.5", "--forcing", "harmonic:amplitude=3,omega=4", "--out", str(out)]) == 0
+    assert main(["check-certificate", str(out)]) == 0
+    d = json.loads(out.read_text())
+    d["interval"][0] = "1.3"
+    out.write_text(json.dumps(d))
+    assert main(["check-certificate", str(out)]) == 1
+    assert "INVALID" in capsys.readouterr().out
+    bad = tmp_path / "none.json"
+    assert main(["certify", "--mu", "0.5", "--forcing", "harmonic:amplitude=8,omega=3", "--q0", "1.30", "--t0", "0.1875",
+                 "--out", str(bad)]) == 1
+    assert not bad.exists() and "not proved" in capsys.readouterr().out
+    assert main(["certify", "--mu", "0.5", "--forcing", "harmonic:amplitude=8,omega=3", "--out", str(bad)]) == 2
+    assert main(["check-certificate", str(tmp_path / "missing.json")]) == 2

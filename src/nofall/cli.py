@@ -289,6 +289,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True, parser_class=_Parser)
     _add_simulate(sub)
     _add_verify(sub)
+    from nofall import cli_certify
+
+    cli_certify.add_commands(sub, UsageError)
     return parser
 
 

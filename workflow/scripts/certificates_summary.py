@@ -19,6 +19,6 @@ for case, path in zip(p.section["cases"], snakemake.input.records):  # noqa: F82
 meta = provenance({"pendulum": p.pendulum, "certificates": p.section}, 0)
 io.write_table(snakemake.output.summary, rows, meta)  # noqa: F821
 io.write_table(snakemake.output.timing, timing)  # noqa: F821
-numbers = family.headline_numbers(rows, records, p.section["cases"], p.section["precision_bits"], ORDER)
+numbers = family.headline_numbers(rows, records, p.section["cases"], p.section["precision_bits"], ORDER, p.pendulum)
 io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": {**meta, "nofall_version": nofall.__version__}})  # noqa: F821
 print(rows, numbers)

@@ -83,9 +83,9 @@ def summary_row(name: str, rec: Mapping[str, Any], path: str | Path) -> dict:
 
 
 def headline_numbers(rows: Sequence[Mapping[str, Any]], records: Mapping[str, Mapping[str, Any]],
-                     cases: Sequence[Mapping[str, Any]], prec: int, order: int) -> dict:
+                     cases: Sequence[Mapping[str, Any]], prec: int, order: int, pendulum: Mapping[str, Any]) -> dict:
     """numbers.json of the family: counts, and per proved case the bounds, radii and parameters."""
-    out: dict[str, Any] = {"n_cases": len(rows), "n_proved": sum(bool(r["proved"] and r["rechecked"]) for r in rows),
+    out: dict[str, Any] = {"l": repr(float(pendulum["l"])), "g": repr(float(pendulum["g"])), "n_cases": len(rows), "n_proved": sum(bool(r["proved"] and r["rechecked"]) for r in rows),
                            "n_failed": sum(not r["proved"] for r in rows), "precision_bits": prec, "taylor_order": order}
     by_name = {c["name"]: c for c in cases}
     for r in rows:
@@ -101,7 +101,8 @@ def headline_numbers(rows: Sequence[Mapping[str, Any]], records: Mapping[str, Ma
         out[f"{n}_q_lo"], out[f"{n}_q_hi"] = r["q_lo"], r["q_hi"]
         if r["kind"] == "periodic":
             rec = records[n]
-            out.update({f"{n}_t0": float(c["t0"]), f"{n}_j_mid": float(arb(rec["q0"]).mid()), f"{n}_j_radius": r["j_radius"],
+            out.update({f"{n}_t0": repr(float(c["t0"])), f"{n}_j_mid": f"{float(arb(rec['q0']).mid()):.10f}",
+                        f"{n}_j_radius": r["j_radius"], f"{n}_period_multiple": int(rec["period_multiple"]),
                         f"{n}_n_events": r["n_events"], f"{n}_max_event_t_radius": r["max_event_t_radius"],
                         f"{n}_r_lo_minus_j_lo": r["r_lo_minus_j_lo"], f"{n}_r_hi_minus_j_hi": r["r_hi_minus_j_hi"],
                         f"{n}_multiplier": (r["r_hi_minus_j_hi"] - r["r_lo_minus_j_lo"]) / (2 * r["j_radius"]) + 1.0})

@@ -1,0 +1,96 @@
+"""``nofall certify`` and ``nofall check-certificate``: computer-assisted proofs from the command line.
+
+Exit codes: 0 proved (certify: certificate written) or valid (check); 1 the proof failed or the
+certificate did not re-check (the reason is printed, no file is written); 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import time
+from pathlib import Path
+from typing import Sequence
+
+_EPILOG = """\
+examples:
+  nofall certify --mu 0.5 --forcing harmonic:amplitude=8,omega=3 --q0 1.4435 --t0 0.1875 --out orbit.json
+  nofall certify --equilibria --mu 0.5 --forcing harmonic:amplitude=3,omega=4 --out equilibria.json
+  nofall check-certificate orbit.json
+"""
+
+
+def add_commands(sub: argparse._SubParsersAction, usage_error: type[Exception]) -> None:
+    """Register ``certify`` and ``check-certificate`` on the top-level subparsers."""
+    pc = sub.add_parser("certify", help="prove a stick-slip periodic orbit (or permanent equilibria) in ball arithmetic",
+                        description="Computer-assisted proof in arb: a periodic stick-slip solution that never falls, "
+                                    "or an interval of permanent equilibria. Units SI, q [rad], t [s].",
+                        epilog=_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    pc.add_argument("--l", type=float, default=1.0, help="rod length [m] (default: %(default)s)")
+    pc.add_argument("--g", type=float, default=9.81, help="gravity [m/s^2] (default: %(default)s)")
+    pc.add_argument("--mu", type=float, required=True, help="friction coefficient (>= 0)")
+    pc.add_argument("--forcing", required=True, metavar="SPEC", help="a(t) as FAMILY:key=value,... (see 'nofall simulate --help')")
+    pc.add_argument("--equilibria", action="store_true", help="certify the permanent equilibria instead of an orbit")
+    pc.add_argument("--q0", type=float, help="approximate stick angle at t0 [rad] (orbit)")
+    pc.add_argument("--p0", type=float, default=0.0, help="p at t0 [rad/s]; only 0 (stick-slip) is certified")
+    pc.add_argument("--t0", type=float, default=0.0, help="a time inside the stick phase [s] (default: %(default)s)")
+    pc.add_argument("--period", type=int, default=1, help="number of forcing periods (default: %(default)s)")
+    pc.add_argument("--radius", type=float, default=1e-9, help="half-width of J [rad] (default: %(default)s)")
+    pc.add_argument("--prec", type=int, default=128, help="arb precision [bits] (default: %(default)s)")
+    pc.add_argument("--out", required=True, help="certificate JSON to write")
+    pc.set_defaults(func=lambda a, argv: _certify(a, usage_error))
+    pk = sub.add_parser("check-certificate", help="redo a certificate's proof from the file alone",
+                        description="Re-prove a certificate from its parameters and balls; exit 0 if it holds.")
+    pk.add_argument("file", metavar="FILE")
+    pk.set_defaults(func=lambda a, argv: _check(a, usage_error))
+
+
+def _certify(args: argparse.Namespace, usage_error: type[Exception]) -> int:
+    from nofall import Forcing, Pendulum
+    from nofall.rigorous import CertificationFailed, certify_periodic
+    from nofall.rigorous import equilibria as req
+
+    if not args.equilibria and args.q0 is None:
+        raise usage_error("--q0 is required to certify an orbit (or give --equilibria)")
+    for name in ("q0", "p0", "t0", "radius"):
+        v = getattr(args, name)
+        if v is not None and not math.isfinite(v):
+            raise usage_error(f"--{name} must be finite, got {v!r}")
+    try:
+        pend, f = Pendulum(l=args.l, g=args.g, mu=args.mu), Forcing.from_spec(args.forcing)
+        t = time.perf_counter()
+        if args.equilibria:
+            cert = req.certify_equilibria(pend, f, prec=args.prec)
+            req.write(cert, args.out)
+            text = cert["statement"]
+        else:
+            c = certify_periodic(pend, f, q0=args.q0, p0=args.p0, t0=args.t0, period=args.period,
+                                 radius=args.radius, prec=args.prec)
+            c.to_json(args.out)
+            text = c.statement
+    except ValueError as exc:
+        raise usage_error(str(exc)) from None
+    except CertificationFailed as exc:
+        print(f"not proved: {exc.reason}")
+        return 1
+    print(f"proved in {time.perf_counter() - t:.2f} s: {text}\ncertificate: {args.out}")
+    return 0
+
+
+def _check(args: argparse.Namespace, usage_error: type[Exception]) -> int:
+    from nofall.rigorous import CertificationFailed, check_certificate
+
+    if not Path(args.file).is_file():
+        raise usage_error(f"FILE: not found: {args.file!r}")
+    t = time.perf_counter()
+    try:
+        check_certificate(args.file)
+    except CertificationFailed as exc:
+        print(f"INVALID: {exc.reason}")
+        return 1
+    print(f"valid (re-proved in {time.perf_counter() - t:.2f} s): {args.file}")
+    return 0
+
+
+def commands() -> Sequence[str]:
+    return ("certify", "check-certificate")
