@@ -247,3 +247,29 @@ def test_cli_certify_and_check(tmp_path, capsys):
     assert not bad.exists() and "not proved" in capsys.readouterr().out
     assert main(["certify", "--mu", "0.5", "--forcing", "harmonic:amplitude=8,omega=3", "--out", str(bad)]) == 2
     assert main(["check-certificate", str(tmp_path / "missing.json")]) == 2
+
+
+def test_verify_reproves_archived_certificates(tmp_path, monkeypatch):
+    from nofall import archive
+    from nofall.cli_certify import recheck_archived
+    from nofall.rigorous.equilibria import certify_equilibria, write
+
+    write(certify_equilibria(Pendulum(l=1.0, g=9.81, mu=0.5), Forcing.harmonic(3.0, 4.0)), tmp_path / "eq.json")
+    good = (tmp_path / "eq.json").read_bytes()
+    d = json.loads(good)
+    d["interval"][1] = "1.80"
+    members = {"results/certificates/equilibria.json": good, "results/certificates/moved.json": json.dumps(d).encode(),
+               "results/certificates/numbers.json": b'{"numbers": {}}', "results/other/x.json": good}
+    monkeypatch.setattr(archive, "read_archive", lambda path: archive.Archive("top", {}, {}, members))
+    got = recheck_archived("any.tar.gz")
+    assert [(n, v) for n, v, _ in got] == [("results/certificates/equilibria.json", True),
+                                           ("results/certificates/moved.json", False)]
+
+
+def test_reserved_case_names_are_rejected():
+    from nofall.rigorous.family import check_section
+
+    with pytest.raises(ValueError, match=r"certificates\.cases\[0\]\.name"):
+        check_section({"cases": [{"name": "summary"}]})
+    with pytest.raises(ValueError, match=r"certificates\.cases\[1\]\.name"):
+        check_section({"cases": [{"name": "a"}, {"name": "a"}]})

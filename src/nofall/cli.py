@@ -269,7 +269,12 @@ def _verify(args: argparse.Namespace, argv: Sequence[str]) -> int:
     except (archive.ArchiveError, ValueError) as exc:
         raise UsageError(str(exc)) from None
     print(archive.format_report(rep, max_rows=args.max_rows))
-    return 0 if rep.ok else 1
+    from nofall.cli_certify import recheck_archived
+
+    rechecks = recheck_archived(args.archive)  # the archived certificates are re-proved, not only compared
+    for name, valid, reason in rechecks:
+        print(f"certificate {name}: {'re-proved' if valid else 'INVALID: ' + reason}")
+    return 0 if rep.ok and all(v for _, v, _ in rechecks) else 1
 
 
 # -- entry point ---------------------------------------------------------------------------------

@@ -94,3 +94,35 @@ def _check(args: argparse.Namespace, usage_error: type[Exception]) -> int:
 
 def commands() -> Sequence[str]:
     return ("certify", "check-certificate")
+
+
+def recheck_archived(archive_path: str) -> list[tuple[str, bool, str]]:
+    """Re-prove every certificate stored under results/certificates/ in a results archive.
+
+    Returns (member, valid, reason) per certificate; records of failed proofs are skipped (they are
+    compared like any other file by verify)."""
+    import json
+    import tempfile
+
+    from nofall import archive
+    from nofall.rigorous import CertificationFailed, check_certificate
+
+    arc = archive.read_archive(archive_path)
+    out = []
+    for name, data in sorted(arc.members.items()):
+        if not (name.startswith("results/certificates/") and name.count("/") == 2 and name.endswith(".json")):
+            continue
+        try:
+            d = json.loads(data)
+        except ValueError:
+            continue
+        if not isinstance(d, dict) or d.get("kind") not in ("periodic", "equilibria"):
+            continue
+        with tempfile.TemporaryDirectory() as tmp:
+            p = Path(tmp) / "certificate.json"
+            p.write_bytes(data)
+            try:
+                out.append((name, check_certificate(p), ""))
+            except CertificationFailed as exc:
+                out.append((name, False, exc.reason))
+    return out

@@ -235,6 +235,8 @@ def check_certificate(path: str | Path) -> bool:
         raise CertificationFailed(f"cannot read certificate {path}: {exc}") from None
     if not isinstance(d, dict):
         raise CertificationFailed(f"certificate {path} is not a JSON object")
+    if d.get("kind") == "failed":
+        raise CertificationFailed(f"{path} records a failed proof: {d.get('reason', '(no reason)')}")
     try:
         if d.get("kind") == "equilibria":
             from nofall.rigorous.equilibria import check_equilibria

@@ -24,12 +24,16 @@ from nofall.rigorous.certify import certify_periodic, check_certificate
 from nofall.rigorous.equilibria import certify_equilibria
 
 KINDS = ("periodic", "equilibria")
+#: Names of the family's own files in results/certificates/ (a case may not take them).
+RESERVED = ("summary", "check_timing", "numbers")
 
 
 def check_section(sec: Mapping[str, Any]) -> None:
     """Cross-key checks the schema cannot express: unique case names. ValueError naming the key."""
     names = [c["name"] for c in sec.get("cases", [])]
     for i, n in enumerate(names):
+        if n in RESERVED:
+            raise ValueError(f"certificates.cases[{i}].name must not be one of {RESERVED}, got {n!r}")
         if names.index(n) != i:
             raise ValueError(f"certificates.cases[{i}].name must be unique, got {n!r} twice")
 

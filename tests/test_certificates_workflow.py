@@ -1,0 +1,37 @@
+"""The certificates family's quick DAG end to end: every certificate re-checks from its file, the failed
+case carries its reason, and numbers.json has what the paper quotes.
+
+Reads the shared quick -j2 run (conftest.quick_run); byte-identical reruns are checked by test_determinism.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+
+from conftest import needs_outputs
+
+TARGET = "results/certificates/numbers.json"
+CASES = ("stick_slip", "slip_frictionless", "equilibria")
+
+
+@pytest.mark.slow
+def test_quick_certificates_dag_is_complete(quick_run):
+    from nofall.rigorous import CertificationFailed, check_certificate
+
+    a = quick_run
+    files = [f"results/certificates/{n}.json" for n in CASES]
+    needs_outputs(a, TARGET, *files)
+    nums = json.loads((a / TARGET).read_text())["numbers"]
+    assert all(re.fullmatch(r"[a-z][a-z_]*", k) for k in nums)
+    assert nums["stick_slip_proved"] is True and nums["equilibria_proved"] is True
+    assert nums["slip_frictionless_proved"] is False and "Krawczyk" in nums["slip_frictionless_reason"]
+    assert 0.0 < float(nums["stick_slip_q_lo"]) < float(nums["stick_slip_q_hi"]) < 3.14159
+    assert nums["stick_slip_r_lo_minus_j_lo"] < 0.0 < nums["stick_slip_r_hi_minus_j_hi"]
+    assert check_certificate(a / files[0]) is True and check_certificate(a / files[2]) is True
+    with pytest.raises(CertificationFailed):
+        check_certificate(a / files[1])
+    summary = (a / "results/certificates/summary.csv").read_text().splitlines()
+    assert len(summary) == 1 + len(CASES)
