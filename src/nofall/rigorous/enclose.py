@@ -129,6 +129,8 @@ def _slip_step(m: ArbModel, arc: _Arc, t_end: arb, enc: Enclosure) -> str | None
         tau = interval(ev[1], ev[2])
     elif final:
         tau = t_end - arc.t
+        if not tau >= 0:  # the Taylor enclosure holds for tau in [0, h] only
+            raise CertificationFailed(f"the end time {t_end} falls inside the time ball {arc.t} of the last event")
     else:
         tau = arb(h)
     _range(enc, cq, upper(tau))
