@@ -77,3 +77,9 @@ rule certificates_summary:
 
 TARGETS["certificates"] = lambda: list(CERTIFICATES_OUTPUTS)
 NUMBERS["certificates"] = f"{CERTIFICATES}/numbers.json"
+if "stick_slip" in CERTIFICATE_CASES:  # the notebook re-proves this case's certificate live
+    NOTEBOOK_INPUTS["certificates"] = {
+        "numbers": f"{CERTIFICATES}/numbers.json",
+        "summary": f"{CERTIFICATES}/summary.csv",
+        "certificate": f"{CERTIFICATES}/stick_slip.json",
+    }
