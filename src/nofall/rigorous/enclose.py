@@ -142,7 +142,7 @@ def _slip_step(m: ArbModel, arc: _Arc, t_end: arb, enc: Enclosure) -> str | None
     return ev[0]
 
 
-def _range(enc: Enclosure, cq: list[arb], tau_hi: float, pieces: int = 8) -> None:
+def _range(enc: Enclosure, cq: list[arb], tau_hi: float, pieces: int = 32) -> None:
     for i in range(pieces):
         enc._widen(horner(cq, interval(tau_hi * i / pieces, tau_hi * (i + 1) / pieces)))
 

@@ -9,7 +9,6 @@ only says where to put T; if no T verifies, the caller is told and must fail or 
 
 from __future__ import annotations
 
-import math
 from typing import Callable
 
 import numpy as np
@@ -94,6 +93,3 @@ def poly_float(c: list[arb]) -> Callable[[float], float]:
 
     return f
 
-
-def ufloat(x: float) -> float:
-    return math.nextafter(x, math.inf)
