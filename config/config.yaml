@@ -237,8 +237,10 @@ certificates:
   cases:
     # the stick-slip orbit of period 2 pi/3 (sticks near q = 1.4435 and q = 1.6981 each period)
     - {name: stick_slip, kind: periodic, mu: 0.5, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}, q0: 1.4435, p0: 0.0, t0: 0.1875, period: 1}
-    # a slip-only orbit (mu = 0) needs the 2-D Krawczyk test, not implemented: recorded as failed with the reason
-    - {name: slip_frictionless, kind: periodic, mu: 0.0, forcing: {family: harmonic, amplitude: 3.0, omega: 3.0}, q0: 1.5708, p0: 0.1, t0: 0.0, period: 1}
+    # the frictionless slip orbit through q = pi/2 at t = 0, proved by time-reversal symmetry (no 2-D Krawczyk needed)
+    - {name: slip_frictionless, kind: symmetric, mu: 0.0, forcing: {family: harmonic, amplitude: 3.0, omega: 3.0}, p0: -0.4755}
+    # a start away from any stick-slip orbit: the attempt must fail, with the reason recorded
+    - {name: away_from_orbit, kind: periodic, mu: 0.5, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}, q0: 1.30, p0: 0.0, t0: 0.1875, period: 1}
     # |a| <= 3 < mu g: a band of permanent equilibria (the equilibria family's default case)
     - {name: equilibria, kind: equilibria, mu: 0.5, forcing: {family: harmonic, amplitude: 3.0, omega: 4.0}}
 # <<< certificates

@@ -14,7 +14,7 @@ import pytest
 from conftest import needs_outputs
 
 TARGET = "results/certificates/numbers.json"
-CASES = ("stick_slip", "slip_frictionless", "equilibria")
+CASES = ("stick_slip", "slip_frictionless", "away_from_orbit", "equilibria")
 
 
 @pytest.mark.slow
@@ -26,12 +26,14 @@ def test_quick_certificates_dag_is_complete(quick_run):
     needs_outputs(a, TARGET, *files)
     nums = json.loads((a / TARGET).read_text())["numbers"]
     assert all(re.fullmatch(r"[a-z][a-z_]*", k) for k in nums)
-    assert nums["stick_slip_proved"] is True and nums["equilibria_proved"] is True
-    assert nums["slip_frictionless_proved"] is False and "Krawczyk" in nums["slip_frictionless_reason"]
+    assert nums["stick_slip_proved"] is True and nums["equilibria_proved"] is True and nums["slip_frictionless_proved"] is True
+    assert nums["away_from_orbit_proved"] is False and "orbit" in nums["away_from_orbit_reason"]
+    assert nums["slip_frictionless_g_lo"] * nums["slip_frictionless_g_hi"] < 0
     assert 0.0 < float(nums["stick_slip_q_lo"]) < float(nums["stick_slip_q_hi"]) < 3.14159
     assert nums["stick_slip_r_lo_minus_j_lo"] < 0.0 < nums["stick_slip_r_hi_minus_j_hi"]
-    assert check_certificate(a / files[0]) is True and check_certificate(a / files[2]) is True
-    with pytest.raises(CertificationFailed):
-        check_certificate(a / files[1])
+    for f in (files[0], files[1], files[3]):
+        assert check_certificate(a / f) is True
+    with pytest.raises(CertificationFailed, match="failed proof"):
+        check_certificate(a / files[2])
     summary = (a / "results/certificates/summary.csv").read_text().splitlines()
     assert len(summary) == 1 + len(CASES)

@@ -273,3 +273,26 @@ def test_reserved_case_names_are_rejected():
         check_section({"cases": [{"name": "summary"}]})
     with pytest.raises(ValueError, match=r"certificates\.cases\[1\]\.name"):
         check_section({"cases": [{"name": "a"}, {"name": "a"}]})
+
+
+def test_symmetric_slip_orbit_round_trip_and_tamper(tmp_path):
+    from nofall.rigorous.reversible import certify_symmetric
+
+    pend0, f3 = Pendulum(l=1.0, g=9.81, mu=0.0), Forcing.harmonic(3.0, 3.0)
+    cert = certify_symmetric(pend0, f3, p0=-0.4755)
+    path = tmp_path / "sym.json"
+    cert.to_json(path)
+    assert check_certificate(path) is True
+    lo, hi = (float(x) for x in cert.q_bounds)
+    tr = simulate(pend0, f3, math.pi / 2, float(arb(cert.p0).mid()), 0.0, 2 * math.pi / 3, rtol=1e-12, atol=1e-12)
+    assert lo <= tr.q.min() and tr.q.max() <= hi and abs(tr.q_end - math.pi / 2) < 1e-5
+    for edit in (lambda d: d.__setitem__("p0", _shift_ball(d["p0"], 1e-6)),
+                 lambda d: d["pendulum"].__setitem__("mu", "0.1"),
+                 lambda d: d["forcing"].__setitem__("phase", "0.1"),
+                 lambda d: d["events"].pop()):
+        with pytest.raises(CertificationFailed):
+            check_certificate(_tampered(path, tmp_path, edit))
+    with pytest.raises(CertificationFailed, match="mu = 0"):
+        certify_symmetric(PEND, FORCING, p0=-0.4755)
+    with pytest.raises(CertificationFailed, match="no symmetric orbit|sign change"):
+        certify_symmetric(pend0, f3, p0=0.9)

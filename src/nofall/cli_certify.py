@@ -15,6 +15,7 @@ from typing import Sequence
 _EPILOG = """\
 examples:
   nofall certify --mu 0.5 --forcing harmonic:amplitude=8,omega=3 --q0 1.4435 --t0 0.1875 --out orbit.json
+  nofall certify --symmetric --mu 0 --forcing harmonic:amplitude=3,omega=3 --p0 -0.4755 --out slip.json
   nofall certify --equilibria --mu 0.5 --forcing harmonic:amplitude=3,omega=4 --out equilibria.json
   nofall check-certificate orbit.json
 """
@@ -31,6 +32,8 @@ def add_commands(sub: argparse._SubParsersAction, usage_error: type[Exception]) 
     pc.add_argument("--mu", type=float, required=True, help="friction coefficient (>= 0)")
     pc.add_argument("--forcing", required=True, metavar="SPEC", help="a(t) as FAMILY:key=value,... (see 'nofall simulate --help')")
     pc.add_argument("--equilibria", action="store_true", help="certify the permanent equilibria instead of an orbit")
+    pc.add_argument("--symmetric", action="store_true",
+                    help="certify a symmetric slip orbit of mu = 0 through (pi/2, ~p0) at t = 0 (time-reversal symmetry)")
     pc.add_argument("--q0", type=float, help="approximate stick angle at t0 [rad] (orbit)")
     pc.add_argument("--p0", type=float, default=0.0, help="p at t0 [rad/s]; only 0 (stick-slip) is certified")
     pc.add_argument("--t0", type=float, default=0.0, help="a time inside the stick phase [s] (default: %(default)s)")
@@ -50,7 +53,7 @@ def _certify(args: argparse.Namespace, usage_error: type[Exception]) -> int:
     from nofall.rigorous import CertificationFailed, certify_periodic
     from nofall.rigorous import equilibria as req
 
-    if not args.equilibria and args.q0 is None:
+    if not (args.equilibria or args.symmetric) and args.q0 is None:
         raise usage_error("--q0 is required to certify an orbit (or give --equilibria)")
     for name in ("q0", "p0", "t0", "radius"):
         v = getattr(args, name)
@@ -59,7 +62,13 @@ def _certify(args: argparse.Namespace, usage_error: type[Exception]) -> int:
     try:
         pend, f = Pendulum(l=args.l, g=args.g, mu=args.mu), Forcing.from_spec(args.forcing)
         t = time.perf_counter()
-        if args.equilibria:
+        if args.symmetric:
+            from nofall.rigorous.reversible import certify_symmetric
+
+            c = certify_symmetric(pend, f, p0=args.p0, radius=args.radius, prec=args.prec)
+            c.to_json(args.out)
+            text = c.statement
+        elif args.equilibria:
             cert = req.certify_equilibria(pend, f, prec=args.prec)
             req.write(cert, args.out)
             text = cert["statement"]

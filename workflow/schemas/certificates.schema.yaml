@@ -2,7 +2,8 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   Section `certificates` of the config: computer-assisted proofs in ball arithmetic (nofall.rigorous)
   -> results/certificates/. Each case is a periodic stick-slip orbit (proved by the intermediate value
-  theorem on the stick-angle return map) or the permanent equilibria of a harmonic forcing (proved from
+  theorem on the stick-angle return map), a symmetric slip orbit of the frictionless pendulum (by
+  time-reversal symmetry and the intermediate value theorem on q(T/2) - pi/2) or the permanent equilibria of a harmonic forcing (proved from
   the closed form in arb). Units: SI; q [rad] from the horizontal, p [rad/s], a [m/s^2], t [s].
   Unique case names are checked in workflow/rules/certificates.smk when it is parsed.
 type: object
@@ -32,13 +33,15 @@ properties:
       required: [name, kind, mu, forcing]
       properties:
         name: {type: string, pattern: "^[a-z][a-z0-9_]*$", description: "file name and numbers.json prefix (lower-case letters and digits)"}
-        kind: {enum: [periodic, equilibria], description: "what is to be proved"}
+        kind: {enum: [periodic, symmetric, equilibria], description: "what is to be proved (symmetric: a slip orbit of mu = 0 under A sin(omega t), by time-reversal symmetry)"}
         mu: {$ref: "config.schema.yaml#/$defs/friction"}
         forcing: {$ref: "config.schema.yaml#/$defs/forcing"}
         q0: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 3.141592653589793, description: "periodic: approximate stick angle at t0 [rad]"}
-        p0: {type: number, default: 0.0, description: "periodic: p at t0 [rad/s]; non-zero asks for a slip-only orbit (not implemented: recorded as failed)"}
+        p0: {type: number, description: "periodic: p at t0 [rad/s] (only 0, stick-slip, is certified; default 0); symmetric: approximate p at t = 0, q = pi/2 [rad/s]"}
         t0: {type: number, default: 0.0, description: "periodic: a time inside the stick phase [s]"}
         period: {type: integer, minimum: 1, maximum: 10, default: 1, description: "periodic: number of forcing periods 2 pi / omega"}
       allOf:
         - if: {properties: {kind: {const: periodic}}}
           then: {required: [q0, t0]}
+        - if: {properties: {kind: {const: symmetric}}}
+          then: {required: [p0]}

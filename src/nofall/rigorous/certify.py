@@ -238,6 +238,10 @@ def check_certificate(path: str | Path) -> bool:
     if d.get("kind") == "failed":
         raise CertificationFailed(f"{path} records a failed proof: {d.get('reason', '(no reason)')}")
     try:
+        if d.get("kind") == "symmetric":
+            from nofall.rigorous.reversible import check_symmetric
+
+            return check_symmetric(d)
         if d.get("kind") == "equilibria":
             from nofall.rigorous.equilibria import check_equilibria
 

@@ -22,8 +22,9 @@ from nofall.model import Pendulum
 from nofall.rigorous.balls import CertificationFailed
 from nofall.rigorous.certify import certify_periodic, check_certificate
 from nofall.rigorous.equilibria import certify_equilibria
+from nofall.rigorous.reversible import certify_symmetric
 
-KINDS = ("periodic", "equilibria")
+KINDS = ("periodic", "symmetric", "equilibria")
 #: Names of the family's own files in results/certificates/ (a case may not take them).
 RESERVED = ("summary", "check_timing", "numbers")
 
@@ -47,6 +48,8 @@ def run_case(case: Mapping[str, Any], pendulum: Mapping[str, Any], prec: int, ra
         if case["kind"] == "equilibria":
             rec = certify_equilibria(pend, f, prec=prec)
             rec.pop("_seconds")
+        elif case["kind"] == "symmetric":
+            rec = asdict(certify_symmetric(pend, f, p0=case["p0"], radius=radius, prec=prec))
         else:
             cert = certify_periodic(pend, f, q0=case["q0"], p0=case.get("p0", 0.0), t0=case["t0"],
                                     period=case.get("period", 1), radius=radius, prec=prec)
@@ -79,10 +82,12 @@ def summary_row(name: str, rec: Mapping[str, Any], path: str | Path) -> dict:
         row["q_lo"], row["q_hi"] = rec["interval"]
         return row
     rm = rec["return_map"]
-    row.update(q_lo=rec["q_bounds"][0], q_hi=rec["q_bounds"][1], j_radius=_radius(rec["q0"]), n_events=len(rec["events"]),
-               max_event_t_radius=max(_radius(e["t"]) for e in rec["events"]),
-               r_lo_minus_j_lo=float((arb(rm["R_lo"]) - arb(rm["J_lo"])).mid()),
-               r_hi_minus_j_hi=float((arb(rm["R_hi"]) - arb(rm["J_hi"])).mid()))
+    sym = rec["kind"] == "symmetric"
+    d_lo = arb(rm["G_lo"]) if sym else arb(rm["R_lo"]) - arb(rm["J_lo"])
+    d_hi = arb(rm["G_hi"]) if sym else arb(rm["R_hi"]) - arb(rm["J_hi"])
+    row.update(q_lo=rec["q_bounds"][0], q_hi=rec["q_bounds"][1], j_radius=_radius(rec["p0" if sym else "q0"]),
+               n_events=len(rec["events"]), max_event_t_radius=max((_radius(e["t"]) for e in rec["events"]), default=0.0),
+               r_lo_minus_j_lo=float(d_lo.mid()), r_hi_minus_j_hi=float(d_hi.mid()))
     return row
 
 
@@ -103,6 +108,10 @@ def headline_numbers(rows: Sequence[Mapping[str, Any]], records: Mapping[str, Ma
             out[f"{n}_reason"] = r["reason"]
             continue
         out[f"{n}_q_lo"], out[f"{n}_q_hi"] = r["q_lo"], r["q_hi"]
+        if r["kind"] == "symmetric":
+            rec = records[n]
+            out.update({f"{n}_p_mid": f"{float(arb(rec['p0']).mid()):.10f}", f"{n}_p_radius": r["j_radius"],
+                        f"{n}_n_events": r["n_events"], f"{n}_g_lo": r["r_lo_minus_j_lo"], f"{n}_g_hi": r["r_hi_minus_j_hi"]})
         if r["kind"] == "periodic":
             rec = records[n]
             out.update({f"{n}_t0": repr(float(c["t0"])), f"{n}_j_mid": f"{float(arb(rec['q0']).mid()):.10f}",
