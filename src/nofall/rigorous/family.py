@@ -104,6 +104,8 @@ def headline_numbers(rows: Sequence[Mapping[str, Any]], records: Mapping[str, Ma
         for k, v in c["forcing"].items():
             if k != "family" and isinstance(v, (int, float)):
                 out[f"{n}_{k}"] = float(v)
+        if "q0" in c:
+            out[f"{n}_q0"] = float(c["q0"])
         if not r["proved"]:
             out[f"{n}_reason"] = r["reason"]
             continue
