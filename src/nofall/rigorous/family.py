@@ -106,8 +106,8 @@ def headline_numbers(rows: Sequence[Mapping[str, Any]], records: Mapping[str, Ma
                 out[f"{n}_{k}"] = float(v)
         if "q0" in c:
             out[f"{n}_q0"] = float(c["q0"])
-        if not r["proved"]:
-            out[f"{n}_reason"] = r["reason"]
+        if not r["proved"]:  # the last clause of the reason (the whole one is in summary.csv)
+            out[f"{n}_reason"] = r["reason"].rsplit(": ", 1)[-1]
             continue
         out[f"{n}_q_lo"], out[f"{n}_q_hi"] = r["q_lo"], r["q_hi"]
         if r["kind"] == "symmetric":
