@@ -25,7 +25,7 @@ def test_quick_certificates_dag_is_complete(quick_run):
     files = [f"results/certificates/{n}.json" for n in CASES]
     needs_outputs(a, TARGET, *files)
     nums = json.loads((a / TARGET).read_text())["numbers"]
-    assert all(re.fullmatch(r"[a-z][a-z_]*", k) for k in nums)
+    assert all(re.fullmatch(r"[a-z][a-z0-9_]*", k) for k in nums)
     assert nums["stick_slip_proved"] is True and nums["equilibria_proved"] is True and nums["slip_frictionless_proved"] is True
     assert nums["away_from_orbit_proved"] is False and "orbit" in nums["away_from_orbit_reason"]
     assert nums["slip_frictionless_g_lo"] * nums["slip_frictionless_g_hi"] < 0
