@@ -260,7 +260,14 @@ def test_verify_reproves_archived_certificates(tmp_path, monkeypatch):
     d["interval"][1] = "1.80"
     members = {"results/certificates/equilibria.json": good, "results/certificates/moved.json": json.dumps(d).encode(),
                "results/certificates/numbers.json": b'{"numbers": {}}', "results/other/x.json": good}
-    monkeypatch.setattr(archive, "read_archive", lambda path: archive.Archive("top", {}, {}, members))
+
+    class Stored:  # what read_archive returns: member sizes, and bytes read on demand
+        sizes = {name: len(data) for name, data in members.items()}
+
+        def member(self, name):
+            return members[name]
+
+    monkeypatch.setattr(archive, "read_archive", lambda path: Stored())
     got = recheck_archived("any.tar.gz")
     assert [(n, v) for n, v, _ in got] == [("results/certificates/equilibria.json", True),
                                            ("results/certificates/moved.json", False)]

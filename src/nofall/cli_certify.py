@@ -118,8 +118,12 @@ def recheck_archived(archive_path: str) -> list[tuple[str, bool, str]]:
 
     arc = archive.read_archive(archive_path)
     out = []
-    for name, data in sorted(arc.members.items()):
+    for name in sorted(arc.sizes):
         if not (name.startswith("results/certificates/") and name.count("/") == 2 and name.endswith(".json")):
+            continue
+        data = arc.member(name)  # None if larger than the table cap: no certificate is that large
+        if data is None:
+            out.append((name, False, "member too large to be a certificate"))
             continue
         try:
             d = json.loads(data)
