@@ -101,6 +101,9 @@ def simulate_batch(
 
 def batch_from_trajectories(trajs: list[Trajectory], solver: str) -> BatchResult:
     """Summarise full trajectories as a ``BatchResult`` (for the loop-based solvers)."""
+    # decode table: the distinct messages of the failed runs, in order of first appearance
+    reasons = [""] + list(dict.fromkeys(tr.message or "failed" for tr in trajs if tr.status == "failed"))
+    code = {r: i for i, r in enumerate(reasons)}
     return BatchResult(
         status=np.array([tr.status for tr in trajs]),
         t_end=np.array([tr.t_end for tr in trajs]),
@@ -112,4 +115,7 @@ def batch_from_trajectories(trajs: list[Trajectory], solver: str) -> BatchResult
         exit_time=np.array([tr.exit_time for tr in trajs]),
         n_steps=np.array([tr.stats.get("n_steps", 0) for tr in trajs]),
         solver=solver,
+        n_rhs=np.array([tr.stats.get("n_rhs", 0) for tr in trajs], dtype=np.int64),
+        fail_code=np.array([code[tr.message or "failed"] if tr.status == "failed" else 0 for tr in trajs], dtype=np.int64),
+        fail_reasons=tuple(reasons),
     )

@@ -58,7 +58,7 @@ G_DIP = 16  # in a stick, look for minima of the margin between samples (short r
 G_ALL = 31
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def accel(t, off, amp, om, ph):
     """a(t) = off + sum_k amp_k sin(om_k t + ph_k) [m/s^2]."""
     a = off
@@ -67,7 +67,7 @@ def accel(t, off, amp, om, ph):
     return a
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph):
     """(q', p', N) on the slip branch (s, sigma)."""
     a = accel(t, off, amp, om, ph)
@@ -77,7 +77,7 @@ def slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph):
     return p, (a * sq - g * cq) / l - (mu / l) * sig * s * n, n
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def stick_margin(t, q, g, mu, off, amp, om, ph):
     """m = mu |a cos q + g sin q| - |a sin q - g cos q| [m/s^2]; >= 0 where p = 0 sticks."""
     a = accel(t, off, amp, om, ph)
@@ -86,7 +86,7 @@ def stick_margin(t, q, g, mu, off, amp, om, ph):
     return mu * abs(a * cq + g * sq) - abs(a * sq - g * cq)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def frozen_margin(t, sq, cq, g, mu, off, amp, om, ph):
     """(m, dm/dt) at a frozen angle with sin q = sq, cos q = cq [m/s^2, m/s^3].
 
@@ -106,7 +106,7 @@ def frozen_margin(t, sq, cq, g, mu, off, amp, om, ph):
     return mu * abs(n0) - abs(fl), (mu * sn * cq - sf * sq) * ad
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def release_time(ta, fa, tb, fb, sq, cq, g, mu, off, amp, om, ph):
     """First t in [ta, tb] with m(t) < 0, given m(ta) = fa >= 0 > fb = m(tb).
 
@@ -135,32 +135,32 @@ def release_time(ta, fa, tb, fb, sq, cq, g, mu, off, amp, om, ph):
     return tb
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def tangential_l(t, q, g, off, amp, om, ph):
     """l F = a sin q - g cos q (its sign is the direction a state at p = 0 leaves into)."""
     a = accel(t, off, amp, om, ph)
     return a * math.sin(q) - g * math.cos(q)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def normal0(t, q, g, off, amp, om, ph):
     a = accel(t, off, amp, om, ph)
     return a * math.cos(q) + g * math.sin(q)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def poly(y0, h, c0, c1, c2, c3, th):
     """Dense output y(theta) = y0 + h theta (c0 + theta (c1 + theta (c2 + theta c3)))."""
     return y0 + h * th * (c0 + th * (c1 + th * (c2 + th * c3)))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def dpoly(c0, c1, c2, c3, th):
     """d y / d theta divided by h."""
     return c0 + th * (2.0 * c1 + th * (3.0 * c2 + th * 4.0 * c3))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def bisect_poly_root(y0, h, c0, c1, c2, c3, sgn, lo, hi):
     """First theta in [lo, hi] where sgn*y(theta) <= 0, given sgn*y(lo) > 0 >= sgn*y(hi)."""
     for _ in range(BISECT_ITERS):
@@ -174,7 +174,7 @@ def bisect_poly_root(y0, h, c0, c1, c2, c3, sgn, lo, hi):
     return hi
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def bisect_dpoly_root(c0, c1, c2, c3, sgn, lo, hi):
     """theta in [lo, hi] where sgn*y' changes from < 0 to >= 0 (a minimum of sgn*y)."""
     for _ in range(BISECT_ITERS):
@@ -188,7 +188,7 @@ def bisect_dpoly_root(c0, c1, c2, c3, sgn, lo, hi):
     return 0.5 * (lo + hi)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def sig_normal_on_dense(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, sig, l, g, off, amp, om, ph, th):
     """sigma N at theta on the step's dense output."""
     qm = poly(q0, h, cq0, cq1, cq2, cq3, th)
@@ -197,7 +197,7 @@ def sig_normal_on_dense(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, si
     return sig * (a * math.cos(qm) + g * math.sin(qm) - l * pm * pm)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def normal_root(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, sig, l, g, off, amp, om, ph, a, fa, b, fb):
     """theta in [a, b] where sigma N on the dense output reaches 0 (fa = value at a > 0 >= fb at b).
 
@@ -227,7 +227,7 @@ def normal_root(t, h, q0, cq0, cq1, cq2, cq3, p0, cp0, cp1, cp2, cp3, sig, l, g,
     return b
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def normal_rate(t, q, p, dq, dp, l, g, off, amp, om, ph):
     """dN/dt [m/s^3] along the slip field (dq, dp) = (q', p'), N = a cos q + g sin q - l p^2."""
     a = off
@@ -241,7 +241,7 @@ def normal_rate(t, q, p, dq, dp, l, g, off, amp, om, ph):
     return ad * cq + (g * cq - a * sq) * dq - 2.0 * l * p * dp
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def put4(a, b, c, d, i, va, vb, vc, vd):
     """Write one record (a sample t, q, p, mode or an event t, kind, q, p) at index i."""
     a[i] = va
@@ -250,7 +250,7 @@ def put4(a, b, c, d, i, va, vb, vc, vd):
     d[i] = vd
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def err_norm(eq, ep, q, qn, p, pn, rtol, atol):
     """RMS norm of the error estimate, scaled by atol + rtol max(|y_old|, |y_new|)."""
     sq = atol + rtol * max(abs(q), abs(qn))
@@ -258,15 +258,21 @@ def err_norm(eq, ep, q, qn, p, pn, rtol, atol):
     return math.sqrt(0.5 * ((eq / sq) ** 2 + (ep / sp) ** 2))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def initial_step(t, q, p, dq, dp, s, sig, direction_h, rtol, atol, l, g, mu, off, amp, om, ph):
-    """Hairer-Wanner starting step (Solving ODEs I, §II.4): one extra RHS evaluation."""
+    """Hairer-Wanner starting step (Solving ODEs I, §II.4): one extra RHS evaluation.
+
+    Returns 0.0 when no positive step can be estimated (a field so large that |y'| overflows gives
+    d1 = inf, h0 = 0): the caller then fails the trajectory with "step size underflow".
+    """
     sq_ = atol + rtol * abs(q)
     sp_ = atol + rtol * abs(p)
     d0 = math.sqrt(0.5 * ((q / sq_) ** 2 + (p / sp_) ** 2))
     d1 = math.sqrt(0.5 * ((dq / sq_) ** 2 + (dp / sp_) ** 2))
     h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
     h0 = min(h0, direction_h)
+    if not (h0 > 0.0):  # 0 (d1 = inf) or NaN: dividing by it below would raise in compiled code
+        return 0.0
     dq1, dp1, _ = slip_field(t + h0, q + h0 * dq, p + h0 * dp, s, sig, l, g, mu, off, amp, om, ph)
     d2 = math.sqrt(0.5 * (((dq1 - dq) / sq_) ** 2 + ((dp1 - dp) / sp_) ** 2)) / h0
     if max(d1, d2) <= 1e-15:
@@ -276,433 +282,523 @@ def initial_step(t, q, p, dq, dp, s, sig, direction_h, rtol, atol, l, g, mu, off
     return min(100.0 * h0, h1, direction_h)
 
 
-@njit(cache=True)
+# ---------------------------------------------------------------- per-trajectory counters
+# One small int64 array per trajectory, updated in place by the parts of ``integrate``.
+C_REC, C_EV, C_STICK, C_STEPS, C_REJ, C_RHS, C_SCAN = 0, 1, 2, 3, 4, 5, 6
+N_COUNTERS = 7
+# What ``normal_event`` asks of the step loop.
+ACT_NONE, ACT_SHRINK, ACT_FLIP = 0, 1, 2
+EPS = 2.220446049250313e-16
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def work_done(cnt):
+    """Work counted against max_steps: accepted + rejected steps + stick-scan intervals."""
+    return cnt[C_STEPS] + cnt[C_REJ] + cnt[C_SCAN]
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def record_sample(record, tb, qb, pb, mb, cnt, t, q, p, mode):
+    """Append a sample (t, q, p, mode) when recording; False if the sample buffer is full."""
+    if not record:
+        return True
+    i = cnt[C_REC]
+    if i >= tb.shape[0]:
+        return False
+    put4(tb, qb, pb, mb, i, t, q, p, mode)
+    cnt[C_REC] = i + 1
+    return True
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def record_event(record, et, ek, eq_, ep_, cnt, t, kind, q, p):
+    """Write an event (t, kind, q, p) at index cnt[C_EV] when recording (room checked by the caller)."""
+    if record:
+        put4(et, ek, eq_, ep_, cnt[C_EV], t, kind, q, p)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def has_room(record, tb, et, cnt):
+    """Room for one more sample and one more event (always True without recording)."""
+    return (not record) or (cnt[C_REC] < tb.shape[0] and cnt[C_EV] < et.shape[0])
+
+
+@njit(cache=True, error_model="numpy")
+def margin_band(g, mu, off, amp):
+    """eta: the round-off band of the stick margin [m/s^2] (G_TANGENCY)."""
+    scale = g + abs(off)
+    for k in range(amp.shape[0]):
+        scale += abs(amp[k])
+    return 64.0 * EPS * scale * (1.0 + abs(mu))
+
+
+@njit(cache=True, error_model="numpy")
+def initial_mode(t, q, p, eta, g, mu, off, amp, om, ph):
+    """Mode at the start: sign(p), or at p = 0 stick if the margin allows it, else the way F pushes."""
+    if p > 0.0:
+        return 1
+    if p < 0.0:
+        return -1
+    if stick_margin(t, q, g, mu, off, amp, om, ph) >= -eta:
+        return 0
+    return 1 if tangential_l(t, q, g, off, amp, om, ph) > 0.0 else -1
+
+
+# ---------------------------------------------------------------- stick arcs
+@njit(cache=True, error_model="numpy")
+def dip_minimum(tc, tn, sq, cq, g, mu, off, amp, om, ph):
+    """(t_m, m(t_m)): the minimum of the margin in [tc, tn] where dm/dt goes from < 0 to >= 0."""
+    lo, hi = tc, tn
+    for _ in range(BISECT_ITERS):
+        mid = 0.5 * (lo + hi)
+        if mid <= lo or mid >= hi:
+            break
+        _, dmid = frozen_margin(mid, sq, cq, g, mu, off, amp, om, ph)
+        if dmid < 0.0:
+            lo = mid
+        else:
+            hi = mid
+    tm = 0.5 * (lo + hi)
+    fm, _ = frozen_margin(tm, sq, cq, g, mu, off, amp, om, ph)
+    return tm, fm
+
+
+@njit(cache=True, error_model="numpy")
+def stick_scan(t, t1, q, eta, lip_a, omega_max, g, mu, off, amp, om, ph, guards, budget):
+    """Scan a stick at frozen q from t for its release, the first time with m < -eta.
+
+    Returns (t_r, released, fail, n_scan): the release time (t1 if the stick lasts to t1; the time
+    reached if the scan fails), whether it released, FAIL_NONE / FAIL_MAX_STEPS (more than ``budget``
+    scan intervals) / FAIL_STEP_UNDERFLOW (an interval that no longer advances time: tc + dt == tc,
+    e.g. at t ~ 1e17), and the number of scan intervals used (they count against max_steps).
+    """
+    lm = (abs(mu) * abs(math.cos(q)) + abs(math.sin(q))) * lip_a  # |dm/dt| <= lm
+    dt_s = 2.0 * math.pi / (omega_max * STICK_SAMPLES_PER_PERIOD)
+    sq = math.sin(q)
+    cq = math.cos(q)
+    tc = t
+    mc, dc = frozen_margin(tc, sq, cq, g, mu, off, amp, om, ph)
+    n = 0
+    while tc < t1:
+        if n >= budget:
+            return tc, False, FAIL_MAX_STEPS, n
+        # Rigorous skip: m cannot fall below 0 within mc/lm. Otherwise sample on dt_s and look
+        # inside each sample interval for a minimum (a sign change of dm/dt from - to +).
+        dt = max(mc / lm if lm > 0.0 else math.inf, dt_s) if mc > 0.0 else dt_s
+        tn = min(tc + dt, t1)
+        if tn <= tc:
+            return tc, False, FAIL_STEP_UNDERFLOW, n
+        n += 1
+        mn, dn = frozen_margin(tn, sq, cq, g, mu, off, amp, om, ph)
+        # PITFALL: tangencies (m touching 0 within round-off, e.g. A = mu g at q = pi/2) would give
+        # stick/release cycles that move nothing; only m < -eta releases, and (at a start or a
+        # stop) m >= -eta sticks, so the two tests agree.
+        if mn < -eta:
+            return release_time(tc, mc, tn, mn, sq, cq, g, mu, off, amp, om, ph), True, FAIL_NONE, n
+        if (guards & G_DIP) and dt <= dt_s and dc < 0.0 and dn > 0.0:
+            # PITFALL: a release in a dip of m shorter than the sample spacing.
+            tm, fm = dip_minimum(tc, tn, sq, cq, g, mu, off, amp, om, ph)
+            if fm < -eta:
+                return release_time(tc, mc, tm, fm, sq, cq, g, mu, off, amp, om, ph), True, FAIL_NONE, n
+        tc, mc, dc = tn, mn, dn
+    return t1, False, FAIL_NONE, n
+
+
+# ---------------------------------------------------------------- one step and its events
+@njit(cache=True, error_model="numpy", inline="always")
+def dopri_step(t, h, q, p, k1q, k1p, s, sig, l, g, mu, off, amp, om, ph):
+    """One Dormand-Prince 5(4) step of size h from (q, p), k1 = (k1q, k1p) by FSAL (6 RHS evaluations).
+
+    Returns (qn, pn, k7q, k7p, N7, err_q, err_p, N2, N3, N4, N5, cq0..cq3, cp0..cp3): the new state,
+    its field and normal force, the error estimate, the normal force at stages 2-5, and the
+    coefficients of the quartic dense output of q and p.
+    """
+    k2q, k2p, n2 = slip_field(t + C2 * h, q + h * A21 * k1q, p + h * A21 * k1p, s, sig, l, g, mu, off, amp, om, ph)
+    k3q, k3p, n3 = slip_field(t + C3 * h, q + h * (A31 * k1q + A32 * k2q), p + h * (A31 * k1p + A32 * k2p),
+                             s, sig, l, g, mu, off, amp, om, ph)
+    k4q, k4p, n4 = slip_field(t + C4 * h, q + h * (A41 * k1q + A42 * k2q + A43 * k3q),
+                             p + h * (A41 * k1p + A42 * k2p + A43 * k3p), s, sig, l, g, mu, off, amp, om, ph)
+    k5q, k5p, n5 = slip_field(t + C5 * h, q + h * (A51 * k1q + A52 * k2q + A53 * k3q + A54 * k4q),
+                             p + h * (A51 * k1p + A52 * k2p + A53 * k3p + A54 * k4p),
+                             s, sig, l, g, mu, off, amp, om, ph)
+    k6q, k6p, _ = slip_field(t + h, q + h * (A61 * k1q + A62 * k2q + A63 * k3q + A64 * k4q + A65 * k5q),
+                             p + h * (A61 * k1p + A62 * k2p + A63 * k3p + A64 * k4p + A65 * k5p),
+                             s, sig, l, g, mu, off, amp, om, ph)
+    qn = q + h * (B1 * k1q + B3 * k3q + B4 * k4q + B5 * k5q + B6 * k6q)
+    pn = p + h * (B1 * k1p + B3 * k3p + B4 * k4p + B5 * k5p + B6 * k6p)
+    k7q, k7p, n7 = slip_field(t + h, qn, pn, s, sig, l, g, mu, off, amp, om, ph)
+    erq = h * (E1 * k1q + E3 * k3q + E4 * k4q + E5 * k5q + E6 * k6q + E7 * k7q)
+    erp = h * (E1 * k1p + E3 * k3p + E4 * k4p + E5 * k5p + E6 * k6p + E7 * k7p)
+    cq0 = P10 * k1q
+    cq1 = P11 * k1q + P31 * k3q + P41 * k4q + P51 * k5q + P61 * k6q + P71 * k7q
+    cq2 = P12 * k1q + P32 * k3q + P42 * k4q + P52 * k5q + P62 * k6q + P72 * k7q
+    cq3 = P13 * k1q + P33 * k3q + P43 * k4q + P53 * k5q + P63 * k6q + P73 * k7q
+    cp0 = P10 * k1p
+    cp1 = P11 * k1p + P31 * k3p + P41 * k4p + P51 * k5p + P61 * k6p + P71 * k7p
+    cp2 = P12 * k1p + P32 * k3p + P42 * k4p + P52 * k5p + P62 * k6p + P72 * k7p
+    cp3 = P13 * k1p + P33 * k3p + P43 * k4p + P53 * k5p + P63 * k6p + P73 * k7p
+    return qn, pn, k7q, k7p, n7, erq, erp, n2, n3, n4, n5, cq0, cq1, cq2, cq3, cp0, cp1, cp2, cp3
+
+
+@njit(cache=True, error_model="numpy")
+def stop_root(p, h, cp0, cp1, cp2, cp3, s, fresh, guards, can_shrink):
+    """First theta in (0, 1] where s p reaches 0 on the step's dense output; 2.0 if none.
+
+    Returns -1.0 when the step must shrink (an arc starting on p = 0 whose s p is not yet > 0 at any
+    sample). ``fresh``: the arc starts on p = 0; ``can_shrink``: the step is larger than 64 hmin.
+    """
+    k_start = 0
+    if fresh and (guards & G_FRESH):
+        # PITFALL: the arc starts on p = 0, so s p has a root at theta = 0; look for roots only
+        # after s p has become positive. If it never does in this step, the true reversal may lie
+        # inside it: shrink the step instead of returning the start.
+        for k in range(1, N_SAMPLES + 1):
+            if s * poly(p, h, cp0, cp1, cp2, cp3, k / N_SAMPLES) > 0.0:
+                k_start = k
+                break
+        if k_start == 0:
+            # a departure too short to resolve: treat the step end as a new stop
+            return -1.0 if can_shrink else 1.0
+    prev = k_start / N_SAMPLES
+    dprev = s * dpoly(cp0, cp1, cp2, cp3, prev)
+    for k in range(k_start + 1, N_SAMPLES + 1):
+        th = k / N_SAMPLES
+        if s * poly(p, h, cp0, cp1, cp2, cp3, th) <= 0.0:
+            return bisect_poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, th)
+        dth = s * dpoly(cp0, cp1, cp2, cp3, th)
+        # PITFALL: p may touch 0 inside a step and be of sign s at both ends.
+        if (guards & G_TOUCH) and dprev < 0.0 and dth >= 0.0:
+            thm = bisect_dpoly_root(cp0, cp1, cp2, cp3, s, prev, th)
+            if s * poly(p, h, cp0, cp1, cp2, cp3, thm) <= 0.0:
+                return bisect_poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, thm)
+        prev = th
+        dprev = dth
+    return 2.0
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def exit_root(watch, s, q, qn, h, cq0, cq1, cq2, cq3):
+    """(theta, kind) of an exit through q = 0 or pi in the step, (2.0, -1) if none.
+
+    q is monotone on a slip arc (q' = p has the sign s), so the end values decide.
+    """
+    if watch:
+        if s < 0.0 and qn < 0.0:
+            return (0.0 if q <= 0.0 else bisect_poly_root(q, h, cq0, cq1, cq2, cq3, 1.0, 0.0, 1.0)), EV_EXIT_LEFT
+        if s > 0.0 and qn > math.pi:
+            th = 0.0 if q >= math.pi else bisect_poly_root(q - math.pi, h, cq0, cq1, cq2, cq3, -1.0, 0.0, 1.0)
+            return th, EV_EXIT_RIGHT
+    return 2.0, -1
+
+
+@njit(cache=True, error_model="numpy")
+def normal_event(t, h, q, p, dq, dp, cq0, cq1, cq2, cq3, cp0, cp1, cp2, cp3, sig, nn, nn7, n2, n3, n4, n5,
+                 th_o, hmin, can_flip, l, g, off, amp, om, ph, cnt):
+    """First theta in [0, th_o] where sigma N reaches 0 on the step (2.0 if none), and an action.
+
+    sigma N must stay > 0 on the arc (|N| = sigma N there), up to th_o, the first other event (the
+    step is used only that far). The action is ACT_SHRINK (sigma N > 0 too briefly to see: shrink the
+    step), ACT_FLIP (the branch was guessed wrong or N only touched 0: take the other sigma) or ACT_NONE.
+    """
+    # PITFALL: sigma N can cross 0 twice in one step and have the same sign at both ends, e.g.
+    # N = g sin q - l p^2 near q = 0 turns > 0 before a stop and < 0 after it: test sigma N at th_o,
+    # not only at the step's end (one extra evaluation per event).
+    # PITFALL: the same pair can lie inside a step with no other event (a rotation whose l p^2 grazes
+    # a cos q + g sin q). The stages' N values come free with the step, so a stage with sigma N < 0
+    # before th_o gives an earlier bracket end th_e, confirmed on the dense output (an extra
+    # evaluation only then: stage states are not on it). A window of sigma N < 0 inside the stage gap
+    # theta in (0.3, 0.8) is still missed.
+    th_e = th_o
+    fo = 1.0
+    if min(sig * n2, sig * n3, sig * n4, sig * n5) < 0.0:
+        for k in range(4):
+            if k == 0:
+                ck, fk = C2, sig * n2
+            elif k == 1:
+                ck, fk = C3, sig * n3
+            elif k == 2:
+                ck, fk = C4, sig * n4
+            else:
+                ck, fk = C5, sig * n5
+            if ck >= th_o:
+                break
+            if fk < 0.0:
+                fo = sig_normal_on_dense(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
+                                         sig, l, g, off, amp, om, ph, ck)
+                cnt[C_RHS] += 1
+                if fo < 0.0:
+                    th_e = ck
+                    break
+    if th_e < th_o:
+        pass  # fo = sigma N < 0 at th_e
+    elif th_o == 1.0:
+        fo = sig * nn7
+    else:
+        fo = sig_normal_on_dense(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3, sig, l, g, off, amp, om, ph, th_o)
+        cnt[C_RHS] += 1
+    if fo >= 0.0:
+        return 2.0, ACT_NONE
+    lo_n = -1.0
+    f_lo = 0.0
+    if sig * nn > 0.0:
+        lo_n = 0.0
+        f_lo = sig * nn
+    else:
+        # N ~ 0 at the step start (after a flip, or started at N = 0). PITFALL: the root near th_e
+        # may be a second one; look for sigma N > 0 in between first.
+        for k in range(1, N_SAMPLES):
+            thk = th_e * k / N_SAMPLES
+            fk = sig_normal_on_dense(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3, sig, l, g, off, amp, om, ph, thk)
+            cnt[C_RHS] += 1
+            if fk > 0.0:
+                lo_n = thk
+                f_lo = fk
+                break
+        if lo_n < 0.0:
+            if sig * normal_rate(t, q, p, dq, dp, l, g, off, amp, om, ph) > 0.0 and h > 64.0 * hmin:
+                return 2.0, ACT_SHRINK
+            return 2.0, (ACT_FLIP if can_flip else ACT_NONE)
+    th_n = normal_root(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3, sig, l, g, off, amp, om, ph,
+                       lo_n, f_lo, th_e, fo)
+    return th_n, ACT_NONE
+
+
+@njit(cache=True, error_model="numpy")
+def locate_event(th_ev, th_p, th_x, x_kind, t, h, q, p, cq0, cq1, cq2, cq3, cp0, cp1, cp2, cp3,
+                 s, mode, eta, g, mu, off, amp, om, ph):
+    """The event at theta = th_ev: (kind, new_mode, te, qe, pe); kind -1 is a touch and go at p = 0."""
+    te = t + th_ev * h
+    qe = poly(q, h, cq0, cq1, cq2, cq3, th_ev)
+    pe = poly(p, h, cp0, cp1, cp2, cp3, th_ev)
+    # q is monotone on a slip arc; keep the interpolant's round-off from moving it backwards (which
+    # could put a stop at q = 0 just outside [0, pi]).
+    qe = max(qe, q) if s > 0.0 else min(qe, q)
+    new_mode = mode
+    if th_ev == th_x:
+        kind = x_kind
+        qe = 0.0 if kind == EV_EXIT_LEFT else math.pi
+    elif th_ev == th_p:
+        pe = 0.0
+        if stick_margin(te, qe, g, mu, off, amp, om, ph) >= -eta:
+            kind = EV_STICK
+            new_mode = 0
+        else:
+            new_mode = 1 if tangential_l(te, qe, g, off, amp, om, ph) > 0.0 else -1
+            kind = EV_CROSS if new_mode != mode else -1  # touch and go: no mode change
+    else:
+        kind = EV_FLIP
+    return kind, new_mode, te, qe, pe
+
+
+# ---------------------------------------------------------------- slip arcs and the trajectory
+@njit(cache=True, error_model="numpy")
+def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, mu, off, amp, om, ph,
+             rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, record, cnt,
+             tb, qb, pb, mb, et, ek, eq_, ep_):
+    """Integrate a slip arc (s = mode) to its end: a stop at p = 0, t1, an exit (if it stops the run) or
+    a failure; normal flips and non-stopping exits are handled inside it.
+
+    Returns the updated (t, q, p, h, mode, fresh, watch, status, exit_time, t1, fail).
+    """
+    s = float(mode)
+    n0 = normal0(t, q, g, off, amp, om, ph) - l * p * p
+    sig = 1.0 if n0 >= 0.0 else -1.0
+    dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
+    cnt[C_RHS] += 1
+    if h <= 0.0:
+        h = initial_step(t, q, p, dq, dp, s, sig, min(max_step, t1 - t), rtol, atol, l, g, mu, off, amp, om, ph)
+        cnt[C_RHS] += 1
+    redo = 0
+    while True:
+        if work_done(cnt) >= max_steps:
+            return t, q, p, h, mode, fresh, watch, status, exit_time, t1, FAIL_MAX_STEPS
+        # Relative to t only: events can lie ~1e-15 s after a start (e.g. p0 = 1e-14 under gravity).
+        hmin = 16.0 * EPS * abs(t) + 1e-300
+        h = min(h, max_step, t1 - t)
+        last = h == t1 - t  # this step lands on t1 exactly
+        if not (h >= hmin):  # (not h < hmin: a NaN step size fails too)
+            if t1 - t < hmin:  # round-off short of t1
+                return t1, q, p, h, mode, fresh, watch, status, exit_time, t1, FAIL_NONE
+            return t, q, p, h, mode, fresh, watch, status, exit_time, t1, FAIL_STEP_UNDERFLOW
+        (qn, pn, k7q, k7p, nn7, erq, erp, n2, n3, n4, n5,
+         cq0, cq1, cq2, cq3, cp0, cp1, cp2, cp3) = dopri_step(t, h, q, p, dq, dp, s, sig, l, g, mu, off, amp, om, ph)
+        cnt[C_RHS] += 6
+        err = err_norm(erq, erp, q, qn, p, pn, rtol, atol)
+        if not (math.isfinite(err) and math.isfinite(qn) and math.isfinite(pn)):
+            cnt[C_REJ] += 1
+            h *= 0.1
+            if h < hmin:
+                return t, q, p, h, mode, fresh, watch, status, exit_time, t1, FAIL_NONFINITE
+            continue
+        if err > 1.0:
+            cnt[C_REJ] += 1
+            h *= max(FAC_MIN, SAFETY * err ** -0.2)
+            continue
+        th_p = stop_root(p, h, cp0, cp1, cp2, cp3, s, fresh, guards, h > 64.0 * hmin)
+        if th_p < 0.0:
+            cnt[C_REJ] += 1
+            h *= 0.125
+            continue
+        th_x, x_kind = exit_root(watch, s, q, qn, h, cq0, cq1, cq2, cq3)
+        th_n = 2.0
+        th_o = min(th_p, th_x, 1.0)
+        # the common case inline: sigma N > 0 at stages 2-5 and at the step's end, no other event
+        quiet = th_o == 1.0 and sig * nn7 >= 0.0 and min(sig * n2, sig * n3, sig * n4, sig * n5) >= 0.0
+        if (guards & G_NORMAL) and th_o > 0.0 and not quiet:
+            th_n, action = normal_event(t, h, q, p, dq, dp, cq0, cq1, cq2, cq3, cp0, cp1, cp2, cp3, sig, nn, nn7,
+                                        n2, n3, n4, n5, th_o, hmin, redo < 3, l, g, off, amp, om, ph, cnt)
+            if action == ACT_SHRINK:
+                cnt[C_REJ] += 1
+                h *= 0.125
+                continue
+            if action == ACT_FLIP:
+                sig = -sig
+                redo += 1
+                dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
+                cnt[C_RHS] += 1
+                continue
+        cnt[C_STEPS] += 1
+        redo = 0
+        # next step size from the controller (applies after an event too)
+        fac = FAC_MAX if err == 0.0 else min(FAC_MAX, max(FAC_MIN, SAFETY * err ** -0.2))
+        th_ev = min(th_n, th_p, th_x)
+        if th_ev > 1.0:  # no event: move to the step's end
+            t = t1 if last else t + h
+            q, p = qn, pn
+            dq, dp, nn = k7q, k7p, nn7
+            fresh = False
+            if not record_sample(record, tb, qb, pb, mb, cnt, t, q, p, mode):
+                return t, q, p, h, mode, fresh, watch, status, exit_time, t1, FAIL_BUFFER
+            h = h * fac
+            continue
+        kind, new_mode, te, qe, pe = locate_event(th_ev, th_p, th_x, x_kind, t, h, q, p, cq0, cq1, cq2, cq3,
+                                                  cp0, cp1, cp2, cp3, s, mode, eta, g, mu, off, amp, om, ph)
+        if not has_room(record, tb, et, cnt):
+            return t, q, p, h, mode, fresh, watch, status, exit_time, t1, FAIL_BUFFER
+        record_sample(record, tb, qb, pb, mb, cnt, te, qe, pe, mode)
+        if kind >= 0:
+            record_event(record, et, ek, eq_, ep_, cnt, te, kind, qe, pe)
+            cnt[C_EV] += 1
+        t, q, p = te, qe, pe
+        if kind == EV_EXIT_LEFT or kind == EV_EXIT_RIGHT:
+            if status == ST_SURVIVED:
+                status = ST_EXIT_LEFT if kind == EV_EXIT_LEFT else ST_EXIT_RIGHT
+                exit_time = te
+            watch = False
+            if stop_on_exit:
+                return t, q, p, h, mode, fresh, watch, status, exit_time, te, FAIL_NONE  # stop here
+            fresh = False
+        elif kind == EV_FLIP:
+            sig = -sig
+            fresh = False
+        else:  # s p = 0: the arc ends
+            if kind == EV_STICK:
+                cnt[C_STICK] += 1
+            fail = FAIL_MAX_EVENTS if cnt[C_EV] >= max_events else FAIL_NONE
+            return t, q, p, h, new_mode, True, watch, status, exit_time, t1, fail
+        dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
+        cnt[C_RHS] += 1
+        if cnt[C_EV] >= max_events:
+            return t, q, p, h, mode, fresh, watch, status, exit_time, t1, FAIL_MAX_EVENTS
+
+
+@njit(cache=True, error_model="numpy")
 def integrate(
     q0, p0, t0, t1, l, g, mu, off, amp, om, ph, lip_a, omega_max,
     rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, record,
     tb, qb, pb, mb, et, ek, eq_, ep_,
 ):
-    """Integrate one trajectory from (q0, p0) at t0 to t1.
+    """Integrate one trajectory from (q0, p0) at t0 to t1: alternate stick and slip arcs.
 
-    Returns (status, t, q, p, mode, n_rec, n_ev, n_stick, n_steps, n_rejected, n_rhs, exit_time, fail).
-    With ``record`` the samples go to (tb, qb, pb, mb) and the events to (et, ek, eq_, ep_); when a
-    buffer fills, the run stops with fail = FAIL_BUFFER and the caller retries with larger buffers.
+    Returns (status, t, q, p, mode, n_rec, n_ev, n_stick, n_steps, n_rejected, n_rhs, exit_time, fail,
+    n_scan). With ``record`` the samples go to (tb, qb, pb, mb) and the events to (et, ek, eq_, ep_);
+    when a buffer fills, the run stops with fail = FAIL_BUFFER and the caller retries with larger
+    buffers. n_scan counts the stick-scan intervals (charged to max_steps with the steps).
     """
-    cap = tb.shape[0] if record else 0
-    ecap = et.shape[0] if record else 0
-    n_rec = 0
-    n_ev = 0
-    n_stick = 0
-    n_steps = 0
-    n_rej = 0
-    n_rhs = 0
+    cnt = np.zeros(N_COUNTERS, dtype=np.int64)
     status = ST_SURVIVED
     exit_time = np.nan
     fail = FAIL_NONE
     watch = (q0 >= 0.0) and (q0 <= math.pi)  # boundary events only while the solution is in [0, pi]
-    pi = math.pi
-    scale = g + abs(off)
-    for k in range(amp.shape[0]):
-        scale += abs(amp[k])
-    eta = 64.0 * 2.220446049250313e-16 * scale * (1.0 + abs(mu))  # round-off band of the margin
-    if not (guards & G_TANGENCY):
-        eta = 0.0
-    t = t0
-    q = q0
-    p = p0
-
-    # ---- initial mode
-    if p > 0.0:
-        mode = 1
-    elif p < 0.0:
-        mode = -1
-    else:
-        if stick_margin(t, q, g, mu, off, amp, om, ph) >= -eta:
-            mode = 0
-        else:
-            mode = 1 if tangential_l(t, q, g, off, amp, om, ph) > 0.0 else -1
+    eta = margin_band(g, mu, off, amp) if (guards & G_TANGENCY) else 0.0
+    t, q, p = t0, q0, p0
+    mode = initial_mode(t, q, p, eta, g, mu, off, amp, om, ph)
     fresh = p == 0.0  # arc starts on p = 0: s p has a root at the arc's start
-    sig = 1.0
     h = -1.0  # no step size yet
-    if record:
-        put4(tb, qb, pb, mb, 0, t, q, p, mode)
-        n_rec = 1
-
+    record_sample(record, tb, qb, pb, mb, cnt, t, q, p, mode)
     while t < t1:
         if mode == 0:
-            # ---------------- stick arc: q frozen, p = 0, find the release time
             if lip_a == 0.0:
                 t = t1  # constant forcing: the margin is constant, the stick is permanent
                 break
-            lm = (abs(mu) * abs(math.cos(q)) + abs(math.sin(q))) * lip_a  # |dm/dt| <= lm
-            dt_s = 2.0 * pi / (omega_max * STICK_SAMPLES_PER_PERIOD)
-            released = False
-            sq0 = math.sin(q)
-            cq0_ = math.cos(q)
-            tc = t
-            mc, dc = frozen_margin(tc, sq0, cq0_, g, mu, off, amp, om, ph)
-            while tc < t1:
-                # Rigorous skip: m cannot fall below 0 within mc/lm. Otherwise sample on dt_s and
-                # look inside each sample interval for a minimum (a sign change of dm/dt from - to +).
-                dt = max(mc / lm, dt_s) if mc > 0.0 else dt_s
-                tn = min(tc + dt, t1)
-                mn, dn = frozen_margin(tn, sq0, cq0_, g, mu, off, amp, om, ph)
-                # PITFALL: tangencies (m touching 0 within round-off, e.g. A = mu g at q = pi/2)
-                # would give stick/release cycles that move nothing; only m < -eta releases, and
-                # (at a start or a stop) m >= -eta sticks, so the two tests agree.
-                if mn < -eta:
-                    t = release_time(tc, mc, tn, mn, sq0, cq0_, g, mu, off, amp, om, ph)
-                    released = True
-                    break
-                if (guards & G_DIP) and dt <= dt_s and dc < 0.0 and dn > 0.0:
-                    # PITFALL: a release in a dip of m shorter than the sample spacing.
-                    lo, hi = tc, tn
-                    for _ in range(BISECT_ITERS):
-                        mid = 0.5 * (lo + hi)
-                        if mid <= lo or mid >= hi:
-                            break
-                        _, dmid = frozen_margin(mid, sq0, cq0_, g, mu, off, amp, om, ph)
-                        if dmid < 0.0:
-                            lo = mid
-                        else:
-                            hi = mid
-                    tm = 0.5 * (lo + hi)
-                    fm, _ = frozen_margin(tm, sq0, cq0_, g, mu, off, amp, om, ph)
-                    if fm < -eta:
-                        t = release_time(tc, mc, tm, fm, sq0, cq0_, g, mu, off, amp, om, ph)
-                        released = True
-                        break
-                tc, mc, dc = tn, mn, dn
-            if not released:
-                t = t1
+            t, released, fail, n_scan = stick_scan(t, t1, q, eta, lip_a, omega_max, g, mu, off, amp, om, ph,
+                                                   guards, max_steps - work_done(cnt))
+            cnt[C_SCAN] += n_scan
+            if fail != FAIL_NONE or not released:
                 break
             mode = 1 if tangential_l(t, q, g, off, amp, om, ph) > 0.0 else -1
             fresh = True
-            if record:
-                if n_rec >= cap or n_ev >= ecap:
-                    fail = FAIL_BUFFER
-                    break
-                put4(tb, qb, pb, mb, n_rec, t, q, 0.0, 0)
-                n_rec += 1
-                put4(et, ek, eq_, ep_, n_ev, t, EV_RELEASE, q, 0.0)
-            n_ev += 1
-            if n_ev >= max_events:
+            if not has_room(record, tb, et, cnt):
+                fail = FAIL_BUFFER
+                break
+            record_sample(record, tb, qb, pb, mb, cnt, t, q, 0.0, 0)
+            record_event(record, et, ek, eq_, ep_, cnt, t, EV_RELEASE, q, 0.0)
+            cnt[C_EV] += 1
+            if cnt[C_EV] >= max_events:
                 fail = FAIL_MAX_EVENTS
                 break
             continue
-
-        # ---------------- slip arc with s = mode
-        s = float(mode)
-        n0 = normal0(t, q, g, off, amp, om, ph) - l * p * p
-        sig = 1.0 if n0 >= 0.0 else -1.0
-        dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
-        n_rhs += 1
-        if h <= 0.0:
-            h = initial_step(t, q, p, dq, dp, s, sig, min(max_step, t1 - t), rtol, atol, l, g, mu, off, amp, om, ph)
-            n_rhs += 1
-        arc_done = False
-        redo = 0
-        while not arc_done:
-            if n_steps + n_rej >= max_steps:
-                fail = FAIL_MAX_STEPS
-                break
-            # Relative to t only: events can lie ~1e-15 s after a start (e.g. p0 = 1e-14 under gravity).
-            hmin = 16.0 * 2.220446049250313e-16 * abs(t) + 1e-300
-            h = min(h, max_step, t1 - t)
-            last = h == t1 - t  # this step lands on t1 exactly
-            if h < hmin:
-                if t1 - t < hmin:  # round-off short of t1
-                    t = t1
-                    arc_done = True
-                    break
-                fail = FAIL_STEP_UNDERFLOW
-                break
-            # -- one Dormand-Prince step (k1 = dq, dp by FSAL)
-            k1q, k1p = dq, dp
-            k2q, k2p, n2 = slip_field(t + C2 * h, q + h * A21 * k1q, p + h * A21 * k1p, s, sig, l, g, mu, off, amp, om, ph)
-            k3q, k3p, n3 = slip_field(t + C3 * h, q + h * (A31 * k1q + A32 * k2q), p + h * (A31 * k1p + A32 * k2p),
-                                     s, sig, l, g, mu, off, amp, om, ph)
-            k4q, k4p, n4 = slip_field(t + C4 * h, q + h * (A41 * k1q + A42 * k2q + A43 * k3q),
-                                     p + h * (A41 * k1p + A42 * k2p + A43 * k3p), s, sig, l, g, mu, off, amp, om, ph)
-            k5q, k5p, n5 = slip_field(t + C5 * h, q + h * (A51 * k1q + A52 * k2q + A53 * k3q + A54 * k4q),
-                                     p + h * (A51 * k1p + A52 * k2p + A53 * k3p + A54 * k4p),
-                                     s, sig, l, g, mu, off, amp, om, ph)
-            k6q, k6p, _ = slip_field(t + h, q + h * (A61 * k1q + A62 * k2q + A63 * k3q + A64 * k4q + A65 * k5q),
-                                     p + h * (A61 * k1p + A62 * k2p + A63 * k3p + A64 * k4p + A65 * k5p),
-                                     s, sig, l, g, mu, off, amp, om, ph)
-            qn = q + h * (B1 * k1q + B3 * k3q + B4 * k4q + B5 * k5q + B6 * k6q)
-            pn = p + h * (B1 * k1p + B3 * k3p + B4 * k4p + B5 * k5p + B6 * k6p)
-            k7q, k7p, nn7 = slip_field(t + h, qn, pn, s, sig, l, g, mu, off, amp, om, ph)
-            n_rhs += 6
-            erq = h * (E1 * k1q + E3 * k3q + E4 * k4q + E5 * k5q + E6 * k6q + E7 * k7q)
-            erp = h * (E1 * k1p + E3 * k3p + E4 * k4p + E5 * k5p + E6 * k6p + E7 * k7p)
-            err = err_norm(erq, erp, q, qn, p, pn, rtol, atol)
-            if not (math.isfinite(err) and math.isfinite(qn) and math.isfinite(pn)):
-                n_rej += 1
-                h *= 0.1
-                if h < hmin:
-                    fail = FAIL_NONFINITE
-                    break
-                continue
-            if err > 1.0:
-                n_rej += 1
-                h *= max(FAC_MIN, SAFETY * err ** -0.2)
-                continue
-            # -- accepted (for now): dense-output coefficients
-            cq0 = P10 * k1q
-            cq1 = P11 * k1q + P31 * k3q + P41 * k4q + P51 * k5q + P61 * k6q + P71 * k7q
-            cq2 = P12 * k1q + P32 * k3q + P42 * k4q + P52 * k5q + P62 * k6q + P72 * k7q
-            cq3 = P13 * k1q + P33 * k3q + P43 * k4q + P53 * k5q + P63 * k6q + P73 * k7q
-            cp0 = P10 * k1p
-            cp1 = P11 * k1p + P31 * k3p + P41 * k4p + P51 * k5p + P61 * k6p + P71 * k7p
-            cp2 = P12 * k1p + P32 * k3p + P42 * k4p + P52 * k5p + P62 * k6p + P72 * k7p
-            cp3 = P13 * k1p + P33 * k3p + P43 * k4p + P53 * k5p + P63 * k6p + P73 * k7p
-
-            # -- s p = 0: sign changes and interior minima on the dense output
-            th_p = 2.0
-            k_start = 0
-            if fresh and (guards & G_FRESH):
-                # PITFALL: the arc starts on p = 0, so s p has a root at theta = 0; look for roots
-                # only after s p has become positive. If it never does in this step, the true
-                # reversal may lie inside it: shrink the step instead of returning the start.
-                for k in range(1, N_SAMPLES + 1):
-                    if s * poly(p, h, cp0, cp1, cp2, cp3, k / N_SAMPLES) > 0.0:
-                        k_start = k
-                        break
-                if k_start == 0:
-                    if h > 64.0 * hmin:
-                        n_rej += 1
-                        h *= 0.125
-                        continue
-                    th_p = 1.0  # a departure too short to resolve: treat the step end as a new stop
-            if th_p > 1.0:
-                prev = k_start / N_SAMPLES
-                dprev = s * dpoly(cp0, cp1, cp2, cp3, prev)
-                for k in range(k_start + 1, N_SAMPLES + 1):
-                    th = k / N_SAMPLES
-                    if s * poly(p, h, cp0, cp1, cp2, cp3, th) <= 0.0:
-                        th_p = bisect_poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, th)
-                        break
-                    dth = s * dpoly(cp0, cp1, cp2, cp3, th)
-                    # PITFALL: p may touch 0 inside a step and be of sign s at both ends.
-                    if (guards & G_TOUCH) and dprev < 0.0 and dth >= 0.0:
-                        thm = bisect_dpoly_root(cp0, cp1, cp2, cp3, s, prev, th)
-                        if s * poly(p, h, cp0, cp1, cp2, cp3, thm) <= 0.0:
-                            th_p = bisect_poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, thm)
-                            break
-                    prev = th
-                    dprev = dth
-
-            # -- exits: q is monotone on a slip arc (q' = p has the sign s), so end values decide
-            th_x = 2.0
-            x_kind = -1
-            if watch:
-                if s < 0.0 and qn < 0.0:
-                    th_x = 0.0 if q <= 0.0 else bisect_poly_root(q, h, cq0, cq1, cq2, cq3, 1.0, 0.0, 1.0)
-                    x_kind = EV_EXIT_LEFT
-                elif s > 0.0 and qn > pi:
-                    th_x = 0.0 if q >= pi else bisect_poly_root(q - pi, h, cq0, cq1, cq2, cq3, -1.0, 0.0, 1.0)
-                    x_kind = EV_EXIT_RIGHT
-
-            # -- normal force sign: sigma N must stay > 0 on the arc (|N| = sigma N there), up to
-            # th_o, the first other event (the step is used only that far).
-            th_n = 2.0
-            th_o = min(th_p, th_x, 1.0)
-            if (guards & G_NORMAL) and th_o > 0.0:
-                # PITFALL: sigma N can cross 0 twice in one step and have the same sign at both ends,
-                # e.g. N = g sin q - l p^2 near q = 0 turns > 0 before a stop and < 0 after it: test
-                # sigma N at th_o, not only at the step's end (one extra evaluation per event).
-                # PITFALL: the same pair can lie inside a step with no other event (a rotation whose
-                # l p^2 grazes a cos q + g sin q). The stages' N values come free with the step, so a
-                # stage with sigma N < 0 before th_o gives an earlier bracket end th_e, confirmed on
-                # the dense output (an extra evaluation only then: stage states are not on it).
-                # A window of sigma N < 0 inside the stage gap theta in (0.3, 0.8) is still missed.
-                th_e = th_o
-                fo = 1.0
-                if min(sig * n2, sig * n3, sig * n4, sig * n5) < 0.0:
-                    for k in range(4):
-                        if k == 0:
-                            ck, fk = C2, sig * n2
-                        elif k == 1:
-                            ck, fk = C3, sig * n3
-                        elif k == 2:
-                            ck, fk = C4, sig * n4
-                        else:
-                            ck, fk = C5, sig * n5
-                        if ck >= th_o:
-                            break
-                        if fk < 0.0:
-                            fo = sig_normal_on_dense(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
-                                                     sig, l, g, off, amp, om, ph, ck)
-                            n_rhs += 1
-                            if fo < 0.0:
-                                th_e = ck
-                                break
-                if th_e < th_o:
-                    pass  # fo = sigma N < 0 at th_e
-                elif th_o == 1.0:
-                    fo = sig * nn7
-                else:
-                    fo = sig_normal_on_dense(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
-                                             sig, l, g, off, amp, om, ph, th_o)
-                    n_rhs += 1
-                if fo < 0.0:
-                    lo_n = -1.0
-                    f_lo = 0.0
-                    if sig * nn > 0.0:
-                        lo_n = 0.0
-                        f_lo = sig * nn
-                    else:
-                        # N ~ 0 at the step start (after a flip, or started at N = 0). PITFALL: the
-                        # root near th_e may be a second one; look for sigma N > 0 in between first.
-                        for k in range(1, N_SAMPLES):
-                            thk = th_e * k / N_SAMPLES
-                            fk = sig_normal_on_dense(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
-                                                     sig, l, g, off, amp, om, ph, thk)
-                            n_rhs += 1
-                            if fk > 0.0:
-                                lo_n = thk
-                                f_lo = fk
-                                break
-                        if lo_n < 0.0:
-                            if sig * normal_rate(t, q, p, dq, dp, l, g, off, amp, om, ph) > 0.0 and h > 64.0 * hmin:
-                                # right branch, but sigma N > 0 too briefly to see: shrink the step
-                                n_rej += 1
-                                h *= 0.125
-                                continue
-                            if redo < 3:
-                                # the branch was guessed wrong or N only touched 0: take the other one
-                                sig = -sig
-                                redo += 1
-                                dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
-                                n_rhs += 1
-                                continue
-                    if lo_n >= 0.0:
-                        th_n = normal_root(t, h, q, cq0, cq1, cq2, cq3, p, cp0, cp1, cp2, cp3,
-                                           sig, l, g, off, amp, om, ph, lo_n, f_lo, th_e, fo)
-
-            n_steps += 1
-            redo = 0
-            # next step size from the controller (applies after an event too)
-            fac = FAC_MAX if err == 0.0 else min(FAC_MAX, max(FAC_MIN, SAFETY * err ** -0.2))
-            th_ev = min(th_n, th_p, th_x)
-            if th_ev > 1.0:
-                # no event: move to the step's end
-                t = t1 if last else t + h
-                q = qn
-                p = pn
-                dq, dp, nn = k7q, k7p, nn7
-                fresh = False
-                if record:
-                    if n_rec >= cap:
-                        fail = FAIL_BUFFER
-                        break
-                    put4(tb, qb, pb, mb, n_rec, t, q, p, mode)
-                    n_rec += 1
-                h = h * fac
-                continue
-
-            # -- an event at theta = th_ev
-            te = t + th_ev * h
-            qe = poly(q, h, cq0, cq1, cq2, cq3, th_ev)
-            pe = poly(p, h, cp0, cp1, cp2, cp3, th_ev)
-            # q is monotone on a slip arc; keep the interpolant's round-off from moving it backwards
-            # (which could put a stop at q = 0 just outside [0, pi]).
-            qe = max(qe, q) if s > 0.0 else min(qe, q)
-            if th_ev == th_x:
-                kind = x_kind
-                qe = 0.0 if kind == EV_EXIT_LEFT else pi
-            elif th_ev == th_p:
-                pe = 0.0
-                if stick_margin(te, qe, g, mu, off, amp, om, ph) >= -eta:
-                    kind = EV_STICK
-                    new_mode = 0
-                else:
-                    new_mode = 1 if tangential_l(te, qe, g, off, amp, om, ph) > 0.0 else -1
-                    kind = EV_CROSS if new_mode != mode else -1  # touch and go: no mode change
-            else:
-                kind = EV_FLIP
-            if record:
-                if n_rec >= cap or n_ev >= ecap:
-                    fail = FAIL_BUFFER
-                    break
-                put4(tb, qb, pb, mb, n_rec, te, qe, pe, mode)
-                n_rec += 1
-                if kind >= 0:
-                    put4(et, ek, eq_, ep_, n_ev, te, kind, qe, pe)
-            if kind >= 0:
-                n_ev += 1
-            t = te
-            q = qe
-            p = pe
-            # the step size carries over to what follows the event: the controller's h was fine here
-            if kind == EV_EXIT_LEFT or kind == EV_EXIT_RIGHT:
-                if status == ST_SURVIVED:
-                    status = ST_EXIT_LEFT if kind == EV_EXIT_LEFT else ST_EXIT_RIGHT
-                    exit_time = te
-                watch = False
-                if stop_on_exit:
-                    arc_done = True
-                    t1 = te  # stop here
-                    break
-                dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
-                n_rhs += 1
-                fresh = False
-            elif kind == EV_FLIP:
-                sig = -sig
-                dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
-                n_rhs += 1
-                fresh = False
-            else:  # s p = 0
-                if kind == EV_STICK:
-                    n_stick += 1
-                    mode = 0
-                else:
-                    mode = new_mode
-                fresh = True
-                arc_done = True
-            if n_ev >= max_events:
-                fail = FAIL_MAX_EVENTS
-                break
+        t, q, p, h, mode, fresh, watch, status, exit_time, t1, fail = slip_arc(
+            t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, mu, off, amp, om, ph,
+            rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, record, cnt,
+            tb, qb, pb, mb, et, ek, eq_, ep_)
         if fail != FAIL_NONE:
             break
         if stop_on_exit and status != ST_SURVIVED:
             break
-
     if fail != FAIL_NONE:
         status = ST_FAILED
-    elif record and (n_rec == 0 or tb[n_rec - 1] < t):
-        if n_rec >= cap:
+    elif record and (cnt[C_REC] == 0 or tb[cnt[C_REC] - 1] < t):
+        if not record_sample(record, tb, qb, pb, mb, cnt, t, q, p, mode):
             fail = FAIL_BUFFER
             status = ST_FAILED
-        else:
-            put4(tb, qb, pb, mb, n_rec, t, q, p, mode)
-            n_rec += 1
-    return status, t, q, p, mode, n_rec, n_ev, n_stick, n_steps, n_rej, n_rhs, exit_time, fail
+    return (status, t, q, p, mode, cnt[C_REC], cnt[C_EV], cnt[C_STICK], cnt[C_STEPS], cnt[C_REJ], cnt[C_RHS],
+            exit_time, fail, cnt[C_SCAN])
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def integrate_batch(
     q0s, p0s, t0, t1, l, g, mu, off, amp, om, ph, lip_a, omega_max,
     rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards,
-    status, t_end, q_end, p_end, mode_end, n_stick, n_events, exit_time, n_steps, fail,
+    status, t_end, q_end, p_end, mode_end, n_stick, n_events, exit_time, n_steps, n_rhs, fail, strands,
 ):
-    """``integrate`` without recording for every start; results written to the output arrays."""
+    """``integrate`` without recording for every start; results written to the output arrays.
+
+    Load balance: neighbouring starts cost about the same, while the cost varies strongly along the
+    batch (long-lived trajectories cluster). prange splits its range statically into one block per
+    thread, so it runs over ``strands`` (the caller passes the thread count) interleaved strands
+    i = c, c + strands, ... instead of contiguous blocks. Each trajectory is computed independently:
+    results do not depend on the split.
+    """
+    n = q0s.shape[0]
+    strands = max(1, min(strands, n))
     dummy = np.empty(1)
     dummyi = np.empty(1, dtype=np.int64)
-    for i in prange(q0s.shape[0]):
-        r = integrate(
-            q0s[i], p0s[i], t0, t1, l, g, mu, off, amp, om, ph, lip_a, omega_max,
-            rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, False,
-            dummy, dummy, dummy, dummyi, dummy, dummyi, dummy, dummy,
-        )
-        status[i] = r[0]
-        t_end[i] = r[1]
-        q_end[i] = r[2]
-        p_end[i] = r[3]
-        mode_end[i] = r[4]
-        n_events[i] = r[6]
-        n_stick[i] = r[7]
-        n_steps[i] = r[8]
-        exit_time[i] = r[11]
-        fail[i] = r[12]
+    for c in prange(strands):
+        for i in range(c, n, strands):
+            r = integrate(
+                q0s[i], p0s[i], t0, t1, l, g, mu, off, amp, om, ph, lip_a, omega_max,
+                rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, False,
+                dummy, dummy, dummy, dummyi, dummy, dummyi, dummy, dummy,
+            )
+            status[i] = r[0]
+            t_end[i] = r[1]
+            q_end[i] = r[2]
+            p_end[i] = r[3]
+            mode_end[i] = r[4]
+            n_events[i] = r[6]
+            n_stick[i] = r[7]
+            n_steps[i] = r[8]
+            n_rhs[i] = r[10]
+            exit_time[i] = r[11]
+            fail[i] = r[12]

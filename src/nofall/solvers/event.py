@@ -7,8 +7,8 @@ snapped exactly (p = 0 at a stop, q = 0 or pi at an exit). Stick arcs end at the
 margin m(t) < -eta (eta: a round-off band, see _event_kernel), located by a Lipschitz-safe scan of a(t)
 and bisection. See ``_event_kernel`` for the algorithm and the pitfalls it guards against.
 
-Options: ``max_step`` (default inf), ``max_steps`` (accepted + rejected, default 10**6 per
-trajectory), ``max_events`` (default 10**5). A run that hits a cap returns status "failed" with a
+Options: ``max_step`` (default inf), ``max_steps`` (accepted + rejected steps + stick-scan intervals,
+default 10**6 per trajectory), ``max_events`` (default 10**5). A run that hits a cap returns status "failed" with a
 message; it never loops forever or returns NaN silently.
 """
 
@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 
+import numba
 import numpy as np
 
 from nofall import _validate
@@ -33,6 +34,8 @@ FAIL_MESSAGES = {
     K.FAIL_NONFINITE: "non-finite state or error estimate",
     K.FAIL_BUFFER: "internal: recording buffer too small",
 }
+#: The decode table of ``BatchResult.fail_code`` for this solver: FAIL_REASONS[code].
+FAIL_REASONS = tuple(FAIL_MESSAGES[k] for k in range(len(FAIL_MESSAGES)))
 
 
 def _options(
@@ -75,7 +78,7 @@ def solve(
             rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, True,
             tb, qb, pb, mb, et, ek, eq, ep,
         )
-        status, _, _, _, _, n_rec, n_ev, n_stick, n_steps, n_rej, n_rhs, _, fail = r
+        status, _, _, _, _, n_rec, n_ev, n_stick, n_steps, n_rej, n_rhs, _, fail, n_scan = r
         if fail != K.FAIL_BUFFER:
             break
         cap, ecap = cap * 8, ecap * 8  # deterministic retry with room for the whole run
@@ -83,7 +86,8 @@ def solve(
     return Trajectory(
         t=tb[:n_rec].copy(), q=qb[:n_rec].copy(), p=pb[:n_rec].copy(), mode=mb[:n_rec].copy(),
         events=events, status=STATUSES[status], solver="event",
-        stats={"n_rhs": int(n_rhs), "n_steps": int(n_steps), "n_rejected": int(n_rej), "n_stick": int(n_stick)},
+        stats={"n_rhs": int(n_rhs), "n_steps": int(n_steps), "n_rejected": int(n_rej), "n_stick": int(n_stick),
+               "n_stick_scan": int(n_scan)},
         message=FAIL_MESSAGES[fail],
     )
 
@@ -98,16 +102,18 @@ def solve_batch(
     n = q0s.shape[0]
     status = np.empty(n, dtype=np.int64)
     t_end, q_end, p_end, exit_time = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
-    mode_end, n_stick, n_events, n_steps, fail = (np.empty(n, dtype=np.int64) for _ in range(5))
+    mode_end, n_stick, n_events, n_steps, n_rhs, fail = (np.empty(n, dtype=np.int64) for _ in range(6))
     K.integrate_batch(
         np.ascontiguousarray(q0s, dtype=np.float64), np.ascontiguousarray(p0s, dtype=np.float64),
         t0, t1, pend.l, pend.g, pend.mu, off, amp, om, ph, lip, wmax,
         rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards,
-        status, t_end, q_end, p_end, mode_end, n_stick, n_events, exit_time, n_steps, fail,
+        status, t_end, q_end, p_end, mode_end, n_stick, n_events, exit_time, n_steps, n_rhs, fail,
+        numba.get_num_threads(),
     )
     return BatchResult(
         status=np.array(STATUSES, dtype=object)[status].astype(str),
         t_end=t_end, q_end=q_end, p_end=p_end,
         mode_end=np.array([MODE_NAMES[int(m)] for m in mode_end]) if n else np.array([], dtype=str),
         n_stick=n_stick, n_events=n_events, exit_time=exit_time, n_steps=n_steps, solver="event",
+        n_rhs=n_rhs, fail_code=fail, fail_reasons=FAIL_REASONS,
     )

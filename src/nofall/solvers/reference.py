@@ -56,7 +56,7 @@ _X_UNIFORM = np.arange(1, 9) / 8.0
 _X_GEOM = 10.0 ** (-np.arange(60, 0, -1) / 4.0)
 #: Consecutive zero-length arcs (events at the same instant) tolerated before the run is "failed".
 _MAX_STALLED = 20
-_OPTIONS = ("max_events", "max_step", "first_step", "scan_fraction", "eta")
+_OPTIONS = ("max_events", "max_steps", "max_step", "first_step", "scan_fraction", "eta")
 
 
 class _Failed(Exception):
@@ -89,6 +89,7 @@ class _Run:
     n_steps: int = 0
     n_arcs: int = 0
     n_start_roots: int = 0
+    n_scan: int = 0  # release-scan grid intervals (charged to max_steps with the accepted steps)
 
     def sample(self, t: float, q: float, p: float, mode: int) -> None:
         self.t.append(float(t))
@@ -265,8 +266,13 @@ def _slip_arc(m: _Model, t_s: float, q_s: float, p_s: float, s: int, sigma: int,
                 np.append(res.y[1, inner], y_ev[1]), name, nfev, nsteps, start_root)
 
 
-def _release_time(m: _Model, q: float, t_s: float, t1: float, eta: float, dt: float) -> float | None:
-    """First t in (t_s, t1] with h(q, t) < -eta, or None if the stick lasts to t1."""
+def _release_time(m: _Model, q: float, t_s: float, t1: float, eta: float, dt: float, run: _Run,
+                  budget: int) -> float | None:
+    """First t in (t_s, t1] with h(q, t) < -eta, or None if the stick lasts to t1.
+
+    Every grid interval scanned is added to ``run.n_scan``; more than ``budget`` of them, or a grid
+    that no longer advances time (t + dt == t, e.g. at t ~ 1e17), fails the run.
+    """
     if m.forcing.is_constant or not m.terms:
         return None
 
@@ -276,10 +282,17 @@ def _release_time(m: _Model, q: float, t_s: float, t1: float, eta: float, dt: fl
     # |dh/dt| <= (mu + 1)/l sup|a'| at frozen q (both |.| terms are 1-Lipschitz in a); 1% margin
     lip = 1.01 * (abs(m.mu) + 1.0) / m.l * m.forcing.lipschitz()
     start, chunk = t_s, 4096
+    n_used = 0
     while start < t1:
-        T = start + dt * np.arange(chunk + 1)
+        if n_used >= budget:
+            raise _Failed(f"step cap max_steps reached in the release scan of a stick at t={start!r}")
+        T = start + dt * np.arange(min(chunk, budget - n_used) + 1)
         if T[-1] >= t1:
             T = np.append(T[T < t1], t1)
+        if np.any(T[1:] <= T[:-1]):
+            raise _Failed(f"step size underflow: the release scan step dt={dt!r} s does not advance t={start!r}")
+        n_used += T.size - 1
+        run.n_scan += T.size - 1
         H = m.h(q, T) + eta
         below = np.flatnonzero(H < 0.0)
         k_end = below[0] if below.size else T.size
@@ -324,11 +337,13 @@ def solve(
     """Solve the Filippov inclusion from (q0 [rad], p0 [rad/s]) at t0 to t1 [s] arc by arc.
 
     Options: ``max_events`` (int >= 1, default 100000: cap on events and on slip arcs; reaching it
-    gives status "failed"), ``max_step`` [s] (solve_ivp's step cap, default inf), ``first_step`` [s]
+    gives status "failed"), ``max_steps`` (int >= 1, default 10**6: cap on accepted solve_ivp steps
+    plus release-scan grid intervals; reaching it gives status "failed"), ``max_step`` [s] (solve_ivp's step cap, default inf), ``first_step`` [s]
     (solve_ivp's initial step on every arc, default automatic; tests use it to force an arc's first
     step over a reversal), ``scan_fraction`` (release-search grid step as a fraction of the shortest
     forcing period, default 1/200), ``eta`` [1/s^2] (stick/release hysteresis, default
-    1e-12 (g + sup|a|)(1 + mu)/l). Stats: n_rhs, n_steps, n_arcs, n_events, n_start_roots, eta.
+    1e-12 (g + sup|a|)(1 + mu)/l). Stats: n_rhs, n_steps, n_arcs, n_events, n_start_roots,
+    n_stick_scan, eta.
     A run that stalls (more than 20 zero-length arcs in a row) is "failed" with a message.
     """
     from nofall.simulation import check_run  # late: simulation imports the solver registry
@@ -338,6 +353,7 @@ def solve(
     if unknown:
         raise ValueError(f"unknown option(s) {unknown} for the reference solver; allowed: {list(_OPTIONS)}")
     max_events = _validate.integer("max_events", options.get("max_events", 100000), minimum=1)
+    max_steps = _validate.integer("max_steps", options.get("max_steps", 1_000_000), minimum=1)
     max_step = options.get("max_step")
     max_step = math.inf if max_step is None else _validate.positive("max_step", max_step)
     first_step = options.get("first_step")
@@ -388,8 +404,10 @@ def solve(
         while t < t1:
             if len(run.events) >= max_events or run.n_arcs >= max_events:
                 raise _Failed(f"max_events={max_events} reached at t={t!r} (events: {len(run.events)}, arcs: {run.n_arcs})")
+            if run.n_steps + run.n_scan >= max_steps:
+                raise _Failed(f"step cap max_steps={max_steps} reached at t={t!r}")
             if mode == STICK:
-                t_r = _release_time(m, q, t, t1, eta, dt_scan)
+                t_r = _release_time(m, q, t, t1, eta, dt_scan, run, max_steps - run.n_steps - run.n_scan)
                 if t_r is None:
                     run.sample(t1, q, 0.0, STICK)
                     t = t1
@@ -440,7 +458,8 @@ def solve(
         "n_steps": run.n_steps,  # accepted steps; solve_ivp does not expose rejected ones (no n_rejected)
         "n_arcs": run.n_arcs,
         "n_events": len(run.events),
-        "n_start_roots": int(run.n_start_roots),  # arcs whose event solve_ivp put at the arc start (resolved)
+        "n_start_roots": int(run.n_start_roots),
+        "n_stick_scan": int(run.n_scan),  # arcs whose event solve_ivp put at the arc start (resolved)
         "eta": eta,
     }
     return Trajectory(

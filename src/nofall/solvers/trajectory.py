@@ -108,6 +108,25 @@ class BatchResult:
     exit_time: np.ndarray  # NaN where the trajectory did not exit
     n_steps: np.ndarray
     solver: str = "event"
+    #: RHS evaluations per trajectory (None where the solver does not count them per start)
+    n_rhs: np.ndarray | None = None
+    #: Why each failed trajectory failed: an index into ``fail_reasons`` (0, "", where it did not fail)
+    fail_code: np.ndarray | None = None
+    fail_reasons: tuple[str, ...] = ("",)
+
+    def __post_init__(self) -> None:
+        if self.fail_code is None:
+            object.__setattr__(self, "fail_code", np.zeros(len(self.status), dtype=np.int64))
+        if not self.fail_reasons or self.fail_reasons[0] != "":
+            raise ValueError(f"fail_reasons must start with '' (code 0: no failure), got {self.fail_reasons!r}")
+        codes = np.asarray(self.fail_code)
+        if codes.shape != (len(self.status),) or (codes.size and not (0 <= codes.min() <= codes.max() < len(self.fail_reasons))):
+            raise ValueError(f"fail_code must hold one index into fail_reasons per start, got {codes!r}")
 
     def __len__(self) -> int:
         return len(self.status)
+
+    @property
+    def reason(self) -> np.ndarray:
+        """Per trajectory: why it failed ("" where it did not), decoded from ``fail_code``."""
+        return np.array(self.fail_reasons, dtype=object)[self.fail_code].astype(str)
