@@ -74,7 +74,10 @@ def slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph):
     sq = math.sin(q)
     cq = math.cos(q)
     n = a * cq + g * sq - l * p * p
-    return p, (a * sq - g * cq) / l - (mu / l) * sig * s * n, n
+    # 1/l is loop-invariant once this is inlined into the step loop: one division hoisted out of
+    # every stage instead of two per stage (bit-identical for l = 1)
+    il = 1.0 / l
+    return p, (a * sq - g * cq) * il - (mu * il) * sig * s * n, n
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -250,7 +253,7 @@ def put4(a, b, c, d, i, va, vb, vc, vd):
     d[i] = vd
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def err_norm(eq, ep, q, qn, p, pn, rtol, atol):
     """RMS norm of the error estimate, scaled by atol + rtol max(|y_old|, |y_new|)."""
     sq = atol + rtol * max(abs(q), abs(qn))
@@ -395,8 +398,11 @@ def stick_scan(t, t1, q, eta, lip_a, omega_max, g, mu, off, amp, om, ph, guards,
         # stop) m >= -eta sticks, so the two tests agree.
         if mn < -eta:
             return release_time(tc, mc, tn, mn, sq, cq, g, mu, off, amp, om, ph), True, FAIL_NONE, n
-        if (guards & G_DIP) and dt <= dt_s and dc < 0.0 and dn > 0.0:
-            # PITFALL: a release in a dip of m shorter than the sample spacing.
+        # PITFALL: a release in a dip of m shorter than the sample spacing. |dm/dt| <= lm bounds m
+        # on [tc, tn] from below by (mc + mn - lm (tn - tc)) / 2 (1 % margin for round-off): only an
+        # interval where that bound is below -eta can hide a release, and only those are bisected.
+        if ((guards & G_DIP) and dt <= dt_s and dc < 0.0 and dn > 0.0
+                and 0.5 * (mc + mn - 1.01 * lm * (tn - tc)) < -eta):
             tm, fm = dip_minimum(tc, tn, sq, cq, g, mu, off, amp, om, ph)
             if fm < -eta:
                 return release_time(tc, mc, tm, fm, sq, cq, g, mu, off, amp, om, ph), True, FAIL_NONE, n
@@ -440,7 +446,7 @@ def dopri_step(t, h, q, p, k1q, k1p, s, sig, l, g, mu, off, amp, om, ph):
     return qn, pn, k7q, k7p, n7, erq, erp, n2, n3, n4, n5, cq0, cq1, cq2, cq3, cp0, cp1, cp2, cp3
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def stop_root(p, h, cp0, cp1, cp2, cp3, s, fresh, guards, can_shrink):
     """First theta in (0, 1] where s p reaches 0 on the step's dense output; 2.0 if none.
 
@@ -592,15 +598,8 @@ def locate_event(th_ev, th_p, th_x, x_kind, t, h, q, p, cq0, cq1, cq2, cq3, cp0,
 
 # ---------------------------------------------------------------- slip arcs and the trajectory
 @njit(cache=True, error_model="numpy")
-def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, mu, off, amp, om, ph,
-             rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, record, cnt,
-             tb, qb, pb, mb, et, ek, eq_, ep_):
-    """Integrate a slip arc (s = mode) to its end: a stop at p = 0, t1, an exit (if it stops the run) or
-    a failure; normal flips and non-stopping exits are handled inside it.
-
-    Returns the updated (t, q, p, h, mode, fresh, watch, status, exit_time, t1, fail).
-    """
-    s = float(mode)
+def arc_start(t, q, p, h, s, t1, l, g, mu, off, amp, om, ph, rtol, atol, max_step, cnt):
+    """(sigma, q', p', N, h) at the start of a slip arc: sigma = sign(N), and a first step if none yet."""
     n0 = normal0(t, q, g, off, amp, om, ph) - l * p * p
     sig = 1.0 if n0 >= 0.0 else -1.0
     dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
@@ -608,6 +607,18 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
     if h <= 0.0:
         h = initial_step(t, q, p, dq, dp, s, sig, min(max_step, t1 - t), rtol, atol, l, g, mu, off, amp, om, ph)
         cnt[C_RHS] += 1
+    return sig, dq, dp, nn, h
+
+
+@njit(cache=True, error_model="numpy")
+def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, mu, off, amp, om, ph,
+             rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, record, cnt,
+             tb, qb, pb, mb, et, ek, eq_, ep_):
+    """Integrate a slip arc (s = mode) to its end: a stop at p = 0, t1, an exit that stops the run, or a
+    failure; normal flips and other exits are handled inside. Returns the updated
+    (t, q, p, h, mode, fresh, watch, status, exit_time, t1, fail)."""
+    s = float(mode)
+    sig, dq, dp, nn, h = arc_start(t, q, p, h, s, t1, l, g, mu, off, amp, om, ph, rtol, atol, max_step, cnt)
     redo = 0
     while True:
         if work_done(cnt) >= max_steps:
@@ -634,29 +645,29 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
             cnt[C_REJ] += 1
             h *= max(FAC_MIN, SAFETY * err ** -0.2)
             continue
-        th_p = stop_root(p, h, cp0, cp1, cp2, cp3, s, fresh, guards, h > 64.0 * hmin)
-        if th_p < 0.0:
-            cnt[C_REJ] += 1
-            h *= 0.125
-            continue
+        # s p(theta) >= s p - h (|cp0| + |cp1| + |cp2| + |cp3|) on [0, 1]: where that bound is > 0 (with
+        # a margin for round-off) s p can neither reach nor touch 0, and the dense scan is skipped
+        far = s * p > 1.001 * h * (abs(cp0) + abs(cp1) + abs(cp2) + abs(cp3))
+        th_p = 2.0 if far else stop_root(p, h, cp0, cp1, cp2, cp3, s, fresh, guards, h > 64.0 * hmin)
         th_x, x_kind = exit_root(watch, s, q, qn, h, cq0, cq1, cq2, cq3)
         th_n = 2.0
         th_o = min(th_p, th_x, 1.0)
+        action = ACT_SHRINK if th_p < 0.0 else ACT_NONE
         # the common case inline: sigma N > 0 at stages 2-5 and at the step's end, no other event
         quiet = th_o == 1.0 and sig * nn7 >= 0.0 and min(sig * n2, sig * n3, sig * n4, sig * n5) >= 0.0
         if (guards & G_NORMAL) and th_o > 0.0 and not quiet:
             th_n, action = normal_event(t, h, q, p, dq, dp, cq0, cq1, cq2, cq3, cp0, cp1, cp2, cp3, sig, nn, nn7,
                                         n2, n3, n4, n5, th_o, hmin, redo < 3, l, g, off, amp, om, ph, cnt)
-            if action == ACT_SHRINK:
-                cnt[C_REJ] += 1
-                h *= 0.125
-                continue
-            if action == ACT_FLIP:
-                sig = -sig
-                redo += 1
-                dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
-                cnt[C_RHS] += 1
-                continue
+        if action == ACT_SHRINK:
+            cnt[C_REJ] += 1
+            h *= 0.125
+            continue
+        if action == ACT_FLIP:
+            sig = -sig
+            redo += 1
+            dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
+            cnt[C_RHS] += 1
+            continue
         cnt[C_STEPS] += 1
         redo = 0
         # next step size from the controller (applies after an event too)
@@ -681,9 +692,8 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
             cnt[C_EV] += 1
         t, q, p = te, qe, pe
         if kind == EV_EXIT_LEFT or kind == EV_EXIT_RIGHT:
-            if status == ST_SURVIVED:
-                status = ST_EXIT_LEFT if kind == EV_EXIT_LEFT else ST_EXIT_RIGHT
-                exit_time = te
+            if status == ST_SURVIVED:  # the first exit decides the status
+                status, exit_time = (ST_EXIT_LEFT if kind == EV_EXIT_LEFT else ST_EXIT_RIGHT), te
             watch = False
             if stop_on_exit:
                 return t, q, p, h, mode, fresh, watch, status, exit_time, te, FAIL_NONE  # stop here
