@@ -56,7 +56,7 @@ WARM_TARGET_S = 1.0
 
 _FRESH_CODE = r"""
 import json, sys, time
-t_start = time.perf_counter()
+t_start, c_start = time.perf_counter(), time.process_time()
 import numpy as np
 import nofall
 t_import = time.perf_counter()
@@ -64,8 +64,9 @@ pend = nofall.Pendulum(l={l!r}, g={g!r}, mu={mu!r})
 forcing = nofall.Forcing.harmonic(amplitude={A!r}, omega={omega!r})
 res = nofall.simulate_batch(pend, forcing, np.linspace({qa!r}, {qb!r}, {n!r}), {p0!r}, 0.0, {t1!r},
                             rtol={rtol!r}, atol={atol!r})
-t_call = time.perf_counter()
-print(json.dumps({{"import_s": t_import - t_start, "first_call_s": t_call - t_import, "total_s": t_call - t_start}}))
+t_call, c_call = time.perf_counter(), time.process_time()
+print(json.dumps({{"import_s": t_import - t_start, "first_call_s": t_call - t_import, "total_s": t_call - t_start,
+                  "total_cpu_s": c_call - c_start}}))
 """
 
 
@@ -218,7 +219,8 @@ def fresh_process(runs: int) -> dict:
     total = [r["total_s"] for r in warm]
     return {
         "runs": runs, "n": FRESH_N,
-        "cold_total_s": cold["total_s"], "cold_first_call_s": cold["first_call_s"],
+        "cold_total_s": cold["total_s"], "cold_first_call_s": cold["first_call_s"], "cold_total_cpu_s": cold["total_cpu_s"],
+        "import_plus_first_call_cpu_s": statistics.median(r["total_cpu_s"] for r in warm),
         "import_s": statistics.median(r["import_s"] for r in warm),
         "first_call_s": statistics.median(r["first_call_s"] for r in warm),
         "import_plus_first_call_s": statistics.median(total), "import_plus_first_call_s_max": max(total),
@@ -281,8 +283,9 @@ def print_report(rows: list[dict], refs: list[dict | None], fresh: dict | None, 
                   f"reference {d['reference']} (exit {d['reference_exit_time']!r})")
     if fresh is not None:
         print(f"first call, fresh process ({fresh['n']}-start batch): compile (empty cache) "
-              f"{fresh['cold_first_call_s']:.2f} s; warm cache: import {fresh['import_s']:.3f} s + first call "
-              f"{fresh['first_call_s']:.3f} s = {fresh['import_plus_first_call_s']:.3f} s (median of {fresh['runs']}, "
+              f"{fresh['cold_first_call_s']:.2f} s (CPU of the process {fresh['cold_total_cpu_s']:.1f} s); warm cache: import {fresh['import_s']:.3f} s + first call "
+              f"{fresh['first_call_s']:.3f} s = {fresh['import_plus_first_call_s']:.3f} s, CPU "
+              f"{fresh['import_plus_first_call_cpu_s']:.3f} s (median of {fresh['runs']}, "
               f"max {fresh['import_plus_first_call_s_max']:.3f} s; target <= {fresh['target_s']:g} s -> "
               f"{'OK' if fresh['ok'] else 'SLOW'})")
 

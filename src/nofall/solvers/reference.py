@@ -90,6 +90,9 @@ class _Run:
     n_arcs: int = 0
     n_start_roots: int = 0
     n_scan: int = 0  # release-scan grid intervals (charged to max_steps with the accepted steps)
+    n_stalled: int = 0  # consecutive zero-length arcs
+    status: str = "survived"
+    watch: bool = True  # boundary events only until the first exit
 
     def sample(self, t: float, q: float, p: float, mode: int) -> None:
         self.t.append(float(t))
@@ -321,6 +324,116 @@ def _release_time(m: _Model, q: float, t_s: float, t1: float, eta: float, dt: fl
     return None
 
 
+@dataclass(frozen=True)
+class _Opts:
+    """Validated options of one reference solve (see ``solve``)."""
+
+    max_events: int
+    max_steps: int
+    max_step: float
+    first_step: float | None
+    eta: float
+    dt_scan: float
+
+
+def _parse_options(m: "_Model", forcing: Forcing, options: dict) -> _Opts:
+    unknown = sorted(set(options) - set(_OPTIONS))
+    if unknown:
+        raise ValueError(f"unknown option(s) {unknown} for the reference solver; allowed: {list(_OPTIONS)}")
+    max_events = _validate.integer("max_events", options.get("max_events", 100000), minimum=1)
+    max_steps = _validate.integer("max_steps", options.get("max_steps", 1_000_000), minimum=1)
+    max_step = options.get("max_step")
+    max_step = math.inf if max_step is None else _validate.positive("max_step", max_step)
+    first_step = options.get("first_step")
+    first_step = None if first_step is None else _validate.positive("first_step", first_step)
+    scan_fraction = _validate.positive("scan_fraction", options.get("scan_fraction", 1.0 / 200.0))
+    scale = (m.g + forcing.bound()) * (1.0 + abs(m.mu)) / m.l
+    eta = _validate.nonnegative("eta", options.get("eta", 1e-12 * scale))
+    w_max = forcing.max_omega()
+    dt_scan = 2.0 * math.pi / w_max * scan_fraction if w_max > 0.0 else math.inf
+    return _Opts(max_events, max_steps, max_step, first_step, eta, dt_scan)
+
+
+def _exit_event(run: _Run, kind: str, t_e: float, q_e: float, p_e: float) -> None:
+    """Log an exit; the first one decides the status, and boundaries are no longer watched."""
+    run.events.append(Event(float(t_e), kind, float(q_e), float(p_e)))
+    if run.status == "survived":
+        run.status = kind
+    run.watch = False
+
+
+def _at_rest(m: "_Model", run: _Run, eta: float, q_r: float, t_r: float, prev: int | None) -> int:
+    """Mode after arriving at p = 0 (prev: the slip direction that arrived, None at the start)."""
+    if float(m.h(q_r, t_r)) >= -eta:
+        if prev is not None:  # a start at rest logs no event (the convention of every solver)
+            run.events.append(Event(float(t_r), "stick", float(q_r), 0.0))
+        return STICK
+    s_new = _sign(m.F(q_r, t_r))
+    if prev is not None and s_new != prev:
+        run.events.append(Event(float(t_r), "cross", float(q_r), 0.0))
+    return s_new
+
+
+def _slip(m: "_Model", run: _Run, o: _Opts, t: float, q: float, p: float, mode: int, sigma: int, t1: float,
+          rtol: float, atol: float) -> tuple[float, float, float, int, int | None, str | None]:
+    """One slip arc from (t, q, p): returns (t, q, p, mode, sigma, end) after its end event (None at t1)."""
+    arc = _slip_arc(m, t, q, p, mode, sigma, t1, run.watch, rtol, atol, o.max_step,
+                    None if o.first_step is None else min(o.first_step, t1 - t))
+    run.n_arcs += 1
+    run.n_rhs += arc.nfev
+    run.n_steps += arc.nsteps
+    run.n_start_roots += arc.start_root
+    started_at_rest = p == 0.0
+    for ti, qi, pi_ in zip(arc.t, arc.q, arc.p):
+        if ti > run.t[-1]:  # an event at the arc's very start is already its start sample
+            run.sample(ti, qi, pi_, mode)
+    t_prev, t, q, p = t, float(arc.t[-1]), float(arc.q[-1]), float(arc.p[-1])
+    run.n_stalled = run.n_stalled + 1 if t <= t_prev else 0
+    if run.n_stalled > _MAX_STALLED:
+        raise _Failed(f"{run.n_stalled} consecutive zero-length arcs at t={t!r}, q={q!r}, p={p!r}: no progress")
+    if arc.end == "p":
+        if t <= t_prev and started_at_rest:
+            raise _Failed(f"p cannot leave 0 in direction {mode:+d} at t={t!r}, q={q!r} although the stick test fails")
+        run.p[-1] = 0.0  # the state is on p = 0; the located root is ~1e-16 off
+        return t, q, 0.0, _at_rest(m, run, o.eta, q, t, mode), None, arc.end
+    if arc.end == "N":
+        run.events.append(Event(t, "normal_flip", q, p))
+        return t, q, p, mode, -sigma, arc.end
+    if arc.end is not None:
+        _exit_event(run, arc.end, t, q, p)
+    return t, q, p, mode, sigma, arc.end
+
+
+def _integrate(m: "_Model", run: _Run, o: _Opts, q0: float, p0: float, t0: float, t1: float, rtol: float,
+               atol: float, stop_on_exit: bool) -> None:
+    """Arc by arc from (q0, p0) at t0 to t1 (or the first exit), into ``run``; raises _Failed."""
+    mode = SLIP_POS if p0 > 0.0 else (SLIP_NEG if p0 < 0.0 else _at_rest(m, run, o.eta, q0, t0, None))
+    run.sample(t0, q0, p0, mode)
+    if not 0.0 <= q0 <= math.pi:  # only possible with stop_on_exit=False: outside from the start
+        _exit_event(run, "exit_left" if q0 < 0.0 else "exit_right", t0, q0, p0)
+    sigma: int | None = None  # carried over a normal flip or an exit, else taken from sign(N)
+    t, q, p = t0, q0, p0
+    while t < t1:
+        if len(run.events) >= o.max_events or run.n_arcs >= o.max_events:
+            raise _Failed(f"max_events={o.max_events} reached at t={t!r} (events: {len(run.events)}, arcs: {run.n_arcs})")
+        if run.n_steps + run.n_scan >= o.max_steps:
+            raise _Failed(f"step cap max_steps={o.max_steps} reached at t={t!r}")
+        if mode == STICK:
+            t_r = _release_time(m, q, t, t1, o.eta, o.dt_scan, run, o.max_steps - run.n_steps - run.n_scan)
+            if t_r is None:
+                run.sample(t1, q, 0.0, STICK)
+                return
+            run.sample(t_r, q, 0.0, STICK)
+            run.events.append(Event(t_r, "release", float(q), 0.0))
+            t, p, mode, sigma = t_r, 0.0, _sign(m.F(q, t_r)), None
+            continue
+        if sigma is None:
+            sigma = _initial_sigma(m, q, p, t, mode)
+        t, q, p, mode, sigma, end = _slip(m, run, o, t, q, p, mode, sigma, t1, rtol, atol)
+        if end is None or (end.startswith("exit") and stop_on_exit):
+            return
+
+
 def solve(
     pend: Pendulum,
     forcing: Forcing,
@@ -338,131 +451,35 @@ def solve(
 
     Options: ``max_events`` (int >= 1, default 100000: cap on events and on slip arcs; reaching it
     gives status "failed"), ``max_steps`` (int >= 1, default 10**6: cap on accepted solve_ivp steps
-    plus release-scan grid intervals; reaching it gives status "failed"), ``max_step`` [s] (solve_ivp's step cap, default inf), ``first_step`` [s]
-    (solve_ivp's initial step on every arc, default automatic; tests use it to force an arc's first
-    step over a reversal), ``scan_fraction`` (release-search grid step as a fraction of the shortest
-    forcing period, default 1/200), ``eta`` [1/s^2] (stick/release hysteresis, default
-    1e-12 (g + sup|a|)(1 + mu)/l). Stats: n_rhs, n_steps, n_arcs, n_events, n_start_roots,
-    n_stick_scan, eta.
-    A run that stalls (more than 20 zero-length arcs in a row) is "failed" with a message.
+    plus release-scan grid intervals; reaching it gives status "failed"), ``max_step`` [s] (solve_ivp's
+    step cap, default inf), ``first_step`` [s] (solve_ivp's initial step on every arc, default
+    automatic; tests use it to force an arc's first step over a reversal), ``scan_fraction``
+    (release-search grid step as a fraction of the shortest forcing period, default 1/200), ``eta``
+    [1/s^2] (stick/release hysteresis, default 1e-12 (g + sup|a|)(1 + mu)/l). Stats: n_rhs, n_steps,
+    n_arcs, n_events, n_start_roots, n_stick_scan, eta. A run that stalls (more than 20 zero-length arcs
+    in a row) is "failed" with a message.
     """
     from nofall.simulation import check_run  # late: simulation imports the solver registry
 
     q0, p0, t0, t1, rtol, atol = check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit)
-    unknown = sorted(set(options) - set(_OPTIONS))
-    if unknown:
-        raise ValueError(f"unknown option(s) {unknown} for the reference solver; allowed: {list(_OPTIONS)}")
-    max_events = _validate.integer("max_events", options.get("max_events", 100000), minimum=1)
-    max_steps = _validate.integer("max_steps", options.get("max_steps", 1_000_000), minimum=1)
-    max_step = options.get("max_step")
-    max_step = math.inf if max_step is None else _validate.positive("max_step", max_step)
-    first_step = options.get("first_step")
-    first_step = None if first_step is None else _validate.positive("first_step", first_step)
-    scan_fraction = _validate.positive("scan_fraction", options.get("scan_fraction", 1.0 / 200.0))
     m = _Model(pend, forcing)
-    scale = (m.g + forcing.bound()) * (1.0 + abs(m.mu)) / m.l
-    eta = _validate.nonnegative("eta", options.get("eta", 1e-12 * scale))
-    w_max = forcing.max_omega()
-    dt_scan = 2.0 * math.pi / w_max * scan_fraction if w_max > 0.0 else math.inf
-
+    o = _parse_options(m, forcing, options)
     run = _Run()
-    status, message = "survived", ""
-    watch = True
-    t, q, p = t0, q0, p0
-
-    def exit_event(kind: str, t_e: float, q_e: float, p_e: float) -> None:
-        nonlocal status, watch
-        run.events.append(Event(float(t_e), kind, float(q_e), float(p_e)))
-        if status == "survived":
-            status = kind
-        watch = False
-
-    def at_rest(q_r: float, t_r: float, prev: int | None) -> int:
-        """Mode after arriving at p = 0 (prev: the slip direction that arrived, None at the start)."""
-        if float(m.h(q_r, t_r)) >= -eta:
-            if prev is not None:  # a start at rest logs no event (the convention of every solver)
-                run.events.append(Event(float(t_r), "stick", float(q_r), 0.0))
-            return STICK
-        s_new = _sign(m.F(q_r, t_r))
-        if prev is not None and s_new != prev:
-            run.events.append(Event(float(t_r), "cross", float(q_r), 0.0))
-        return s_new
-
+    message = ""
     try:
-        if p0 > 0.0:
-            mode = SLIP_POS
-        elif p0 < 0.0:
-            mode = SLIP_NEG
-        else:
-            mode = at_rest(q0, t0, None)
-        run.sample(t0, q0, p0, mode)
-        if not 0.0 <= q0 <= math.pi:  # only possible with stop_on_exit=False: outside from the start
-            exit_event("exit_left" if q0 < 0.0 else "exit_right", t0, q0, p0)
-        sigma: int | None = None  # carried over a normal flip or an exit, else taken from sign(N)
-        n_stalled = 0
-
-        while t < t1:
-            if len(run.events) >= max_events or run.n_arcs >= max_events:
-                raise _Failed(f"max_events={max_events} reached at t={t!r} (events: {len(run.events)}, arcs: {run.n_arcs})")
-            if run.n_steps + run.n_scan >= max_steps:
-                raise _Failed(f"step cap max_steps={max_steps} reached at t={t!r}")
-            if mode == STICK:
-                t_r = _release_time(m, q, t, t1, eta, dt_scan, run, max_steps - run.n_steps - run.n_scan)
-                if t_r is None:
-                    run.sample(t1, q, 0.0, STICK)
-                    t = t1
-                    break
-                run.sample(t_r, q, 0.0, STICK)
-                run.events.append(Event(t_r, "release", float(q), 0.0))
-                t, p, mode, sigma = t_r, 0.0, _sign(m.F(q, t_r)), None
-                continue
-
-            if sigma is None:
-                sigma = _initial_sigma(m, q, p, t, mode)
-            arc = _slip_arc(m, t, q, p, mode, sigma, t1, watch, rtol, atol, max_step,
-                            None if first_step is None else min(first_step, t1 - t))
-            run.n_arcs += 1
-            run.n_rhs += arc.nfev
-            run.n_steps += arc.nsteps
-            run.n_start_roots += arc.start_root
-            started_at_rest = p == 0.0
-            for ti, qi, pi_ in zip(arc.t, arc.q, arc.p):
-                if ti > run.t[-1]:  # an event at the arc's very start is already its start sample
-                    run.sample(ti, qi, pi_, mode)
-            t_prev, t, q, p = t, float(arc.t[-1]), float(arc.q[-1]), float(arc.p[-1])
-            n_stalled = n_stalled + 1 if t <= t_prev else 0
-            if n_stalled > _MAX_STALLED:
-                raise _Failed(f"{n_stalled} consecutive zero-length arcs at t={t!r}, q={q!r}, p={p!r}: no progress")
-            if arc.end is None:
-                break
-            if arc.end == "p":
-                if t <= t_prev and started_at_rest:
-                    raise _Failed(
-                        f"p cannot leave 0 in direction {mode:+d} at t={t!r}, q={q!r} although the stick test fails"
-                    )
-                p = 0.0
-                run.p[-1] = 0.0  # the state is on p = 0; the located root is ~1e-16 off
-                mode, sigma = at_rest(q, t, mode), None
-            elif arc.end == "N":
-                run.events.append(Event(t, "normal_flip", q, p))
-                sigma = -sigma
-            else:
-                exit_event(arc.end, t, q, p)
-                if stop_on_exit:
-                    break
+        _integrate(m, run, o, q0, p0, t0, t1, rtol, atol, stop_on_exit)
     except _Failed as exc:
-        status, message = "failed", str(exc)
-
+        run.status, message = "failed", str(exc)
     stats = {
         "n_rhs": run.n_rhs,  # sum of solve_ivp's nfev (event and scan evaluations are not counted)
         "n_steps": run.n_steps,  # accepted steps; solve_ivp does not expose rejected ones (no n_rejected)
         "n_arcs": run.n_arcs,
         "n_events": len(run.events),
-        "n_start_roots": int(run.n_start_roots),
-        "n_stick_scan": int(run.n_scan),  # arcs whose event solve_ivp put at the arc start (resolved)
-        "eta": eta,
+        "n_start_roots": int(run.n_start_roots),  # arcs whose event solve_ivp put at the arc start (resolved)
+        "n_stick_scan": int(run.n_scan),
+        "eta": o.eta,
     }
     return Trajectory(
         t=np.array(run.t), q=np.array(run.q), p=np.array(run.p), mode=np.array(run.mode, dtype=np.int64),
-        events=run.events, status=status, solver="reference", stats=stats, message=message,
+        events=run.events, status=run.status, solver="reference", stats=stats, message=message,
     )

@@ -131,33 +131,13 @@ def vector_field(pend: Pendulum, forcing: Forcing, eps: float):
     return fun, jac
 
 
-def solve(
-    pend: Pendulum,
-    forcing: Forcing,
-    q0: float,
-    p0: float,
-    t0: float,
-    t1: float,
-    *,
-    rtol: float,
-    atol: float,
-    stop_on_exit: bool,
-    **options,
-) -> Trajectory:
-    """Integrate the tanh-regularised system from (q0 [rad], p0 [rad/s]) at t0 to t1 [s] with Radau.
+def _radau(fun, jac, q0: float, p0: float, t0: float, t1: float, rtol: float, atol: float, max_step: float,
+           stop_on_exit: bool, cap: _StepCap):
+    """solve_ivp (Radau) with the exit events and the step cap.
 
-    Options: ``eps`` regularisation width [rad/s] (default 1e-4; error vs the Filippov solution O(eps));
-    ``max_steps`` cap on accepted steps (default 1e6), beyond which the run stops with status "failed";
-    ``max_step`` largest step [s] passed to solve_ivp (default unbounded). ``rtol``/``atol`` go to Radau.
-    ``stats``: n_rhs, n_steps (accepted), n_jac, n_lu; solve_ivp does not report rejected steps.
+    Returns (t, q, p, dense, stats, ok, solver_msg, t_exits, p_exits); an overflow to inf/NaN ends the
+    arrays at the last good step with ok = False.
     """
-    from nofall.simulation import check_run
-
-    q0, p0, t0, t1, rtol, atol = check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit)
-    eps, max_steps, max_step = _options(options)
-    l, g, mu = pend.as_tuple()
-    fun, jac = vector_field(pend, forcing, eps)
-
     def ev_left(t: float, y: np.ndarray) -> float:
         return y[0]
 
@@ -166,66 +146,34 @@ def solve(
 
     ev_left.terminal = ev_right.terminal = bool(stop_on_exit)
     ev_left.direction, ev_right.direction = -1.0, 1.0
-    cap = _StepCap(max_steps)
+    if t1 <= t0:
+        return np.array([t0]), np.array([q0]), np.array([p0]), None, {"n_rhs": 0, "n_steps": 0}, True, "", [], {}
+    try:
+        with np.errstate(all="ignore"):
+            sol = solve_ivp(
+                fun, (t0, t1), [q0, p0], method="Radau", jac=jac, rtol=rtol, atol=atol, max_step=max_step,
+                events=[ev_left, ev_right, cap], dense_output=True,
+            )
+    except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
+        # Overflow to inf/NaN (math.sin(inf), lu_factor of a non-finite matrix): end at the last good step.
+        tl = [t0] + ([cap.t_last] if cap.t_last > t0 else [])
+        yl = [(q0, p0)] + ([cap.y_last] if cap.t_last > t0 else [])
+        t, q, p = np.array(tl), np.array([y[0] for y in yl]), np.array([y[1] for y in yl])
+        return t, q, p, None, {"n_steps": max(cap.calls - 1, 0)}, False, f"{type(exc).__name__}: {exc}", [], {}
+    stats = {"n_rhs": int(sol.nfev), "n_steps": int(len(sol.t) - 1), "n_jac": int(sol.njev), "n_lu": int(sol.nlu)}
+    t_exits = [(float(te), "exit_left", 0.0) for te in sol.t_events[0]]
+    t_exits += [(float(te), "exit_right", math.pi) for te in sol.t_events[1]]
+    p_exits = {float(te): float(ye[1]) for te, ye in zip(sol.t_events[0], sol.y_events[0])}
+    p_exits.update({float(te): float(ye[1]) for te, ye in zip(sol.t_events[1], sol.y_events[1])})
+    return sol.t.copy(), sol.y[0].copy(), sol.y[1].copy(), sol.sol, stats, sol.status >= 0, sol.message, t_exits, p_exits
 
-    sol = None
-    if t1 > t0:
-        try:
-            with np.errstate(all="ignore"):
-                sol = solve_ivp(
-                    fun, (t0, t1), [q0, p0], method="Radau", jac=jac, rtol=rtol, atol=atol, max_step=max_step,
-                    events=[ev_left, ev_right, cap], dense_output=True,
-                )
-        except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
-            # Overflow to inf/NaN (math.sin(inf), lu_factor of a non-finite matrix): end at the last good step.
-            tl = [t0] + ([cap.t_last] if cap.t_last > t0 else [])
-            yl = [(q0, p0)] + ([cap.y_last] if cap.t_last > t0 else [])
-            t, q, p = np.array(tl), np.array([y[0] for y in yl]), np.array([y[1] for y in yl])
-            dense, stats, ok, t_exits, p_exits = None, {"n_steps": max(cap.calls - 1, 0)}, False, [], {}
-            solver_msg = f"{type(exc).__name__}: {exc}"
-    if sol is not None:
-        t, q, p = sol.t.copy(), sol.y[0].copy(), sol.y[1].copy()
-        dense = sol.sol
-        stats = {"n_rhs": int(sol.nfev), "n_steps": int(len(sol.t) - 1), "n_jac": int(sol.njev), "n_lu": int(sol.nlu)}
-        ok, solver_msg = sol.status >= 0, sol.message
-        t_exits = [(float(te), "exit_left", 0.0) for te in sol.t_events[0]]
-        t_exits += [(float(te), "exit_right", math.pi) for te in sol.t_events[1]]
-        p_exits = {float(te): float(ye[1]) for te, ye in zip(sol.t_events[0], sol.y_events[0])}
-        p_exits.update({float(te): float(ye[1]) for te, ye in zip(sol.t_events[1], sol.y_events[1])})
-    elif t1 <= t0:
-        t, q, p = np.array([t0]), np.array([q0]), np.array([p0])
-        dense, stats, ok, solver_msg, t_exits, p_exits = None, {"n_rhs": 0, "n_steps": 0}, True, "", [], {}
 
-    status, message = "survived", ""
-    all_finite = bool(np.all(np.isfinite(q)) and np.all(np.isfinite(p)))
-    if not ok:
-        status, message = "failed", f"Radau failed at t={float(t[-1])!r}: {solver_msg}"
-    elif not all_finite:
-        status, message = "failed", f"non-finite state at t={float(t[np.argmax(~(np.isfinite(q) & np.isfinite(p)))])!r}"
-    elif cap.t_stop is not None and t[-1] < t1:
-        status = "failed"
-        message = f"max_steps={max_steps} reached at t={float(t[-1])!r} before t1={t1!r} (eps={eps!r})"
-
-    mode = _classify(pend, forcing, t, q, p, eps)
-    a_s = np.asarray(forcing(t), dtype=float)
-    n_s = a_s * np.cos(q) + g * np.sin(q) - l * p * p
-
-    def mode_at(ts: float, qs: float, ps: float) -> int:
-        return int(_classify(pend, forcing, np.array([ts]), np.array([qs]), np.array([ps]), eps)[0])
-
-    # Extra points (event locations) inserted into the samples: (t, q, p, mode).
+def _mode_events(pend: Pendulum, forcing: Forcing, t, q, p, mode, n_s, dense, eps: float, n: int) -> tuple[list, list]:
+    """Stick, release, cross and normal-flip events between consecutive samples (n_s: N at the samples),
+    located on the dense output; returns (events, extra points (t, q, p, mode) to insert into the samples)."""
+    l, g, _ = pend.as_tuple()
     events: list[Event] = []
     extra: list[tuple[float, float, float, int]] = []
-    if not (q0 >= 0.0 and q0 <= math.pi):
-        events.append(Event(t0, "exit_left" if q0 < 0.0 else "exit_right", q0, p0))
-    for te, kind, qx in t_exits:
-        events.append(Event(te, kind, qx, p_exits[te]))
-        if not (stop_on_exit and te == t[-1]):
-            extra.append((te, qx, p_exits[te], mode_at(te, qx, p_exits[te])))
-    if stop_on_exit and t_exits and status != "failed":
-        q[-1] = t_exits[0][2]  # the terminal point lies on the boundary (to root-finder accuracy)
-
-    n = len(t) if (all_finite and dense is not None) else 0
 
     def stuck_at(s: float) -> bool:
         qs, ps = dense(s)
@@ -273,7 +221,67 @@ def solve(
             tf = brentq(nf, t[i - 1], t[i], xtol=1e-14, rtol=4 * np.finfo(float).eps)
             qf, pf = (float(v) for v in dense(tf))
             events.append(Event(tf, "normal_flip", qf, pf))
-            extra.append((tf, qf, pf, mode_at(tf, qf, pf)))
+            extra.append((tf, qf, pf, int(_classify(pend, forcing, np.array([tf]), np.array([qf]), np.array([pf]), eps)[0])))
+    return events, extra
+
+
+def solve(
+    pend: Pendulum,
+    forcing: Forcing,
+    q0: float,
+    p0: float,
+    t0: float,
+    t1: float,
+    *,
+    rtol: float,
+    atol: float,
+    stop_on_exit: bool,
+    **options,
+) -> Trajectory:
+    """Integrate the tanh-regularised system from (q0 [rad], p0 [rad/s]) at t0 to t1 [s] with Radau.
+
+    Options: ``eps`` regularisation width [rad/s] (default 1e-4; error vs the Filippov solution O(eps));
+    ``max_steps`` cap on accepted steps (default 1e6), beyond which the run stops with status "failed";
+    ``max_step`` largest step [s] passed to solve_ivp (default unbounded). ``rtol``/``atol`` go to Radau.
+    ``stats``: n_rhs, n_steps (accepted), n_jac, n_lu; solve_ivp does not report rejected steps.
+    """
+    from nofall.simulation import check_run
+
+    q0, p0, t0, t1, rtol, atol = check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit)
+    eps, max_steps, max_step = _options(options)
+    fun, jac = vector_field(pend, forcing, eps)
+    cap = _StepCap(max_steps)
+    t, q, p, dense, stats, ok, solver_msg, t_exits, p_exits = _radau(
+        fun, jac, q0, p0, t0, t1, rtol, atol, max_step, stop_on_exit, cap)
+
+    status, message = "survived", ""
+    all_finite = bool(np.all(np.isfinite(q)) and np.all(np.isfinite(p)))
+    if not ok:
+        status, message = "failed", f"Radau failed at t={float(t[-1])!r}: {solver_msg}"
+    elif not all_finite:
+        status, message = "failed", f"non-finite state at t={float(t[np.argmax(~(np.isfinite(q) & np.isfinite(p)))])!r}"
+    elif cap.t_stop is not None and t[-1] < t1:
+        status = "failed"
+        message = f"max_steps={max_steps} reached at t={float(t[-1])!r} before t1={t1!r} (eps={eps!r})"
+
+    mode = _classify(pend, forcing, t, q, p, eps)
+    l, g, _ = pend.as_tuple()
+    n_s = np.asarray(forcing(t), dtype=float) * np.cos(q) + g * np.sin(q) - l * p * p
+    # Extra points (event locations) inserted into the samples: (t, q, p, mode).
+    events, extra = [], []
+    if not (q0 >= 0.0 and q0 <= math.pi):
+        events.append(Event(t0, "exit_left" if q0 < 0.0 else "exit_right", q0, p0))
+    for te, kind, qx in t_exits:
+        events.append(Event(te, kind, qx, p_exits[te]))
+        if not (stop_on_exit and te == t[-1]):
+            m_e = int(_classify(pend, forcing, np.array([te]), np.array([qx]), np.array([p_exits[te]]), eps)[0])
+            extra.append((te, qx, p_exits[te], m_e))
+    if stop_on_exit and t_exits and status != "failed":
+        q[-1] = t_exits[0][2]  # the terminal point lies on the boundary (to root-finder accuracy)
+    n = len(t) if (all_finite and dense is not None) else 0
+    ev_mode, ex_mode = _mode_events(pend, forcing, t, q, p, mode, n_s, dense, eps, n)
+    events += ev_mode
+    extra += ex_mode
     events.sort(key=lambda e: e.t)
 
     if extra:

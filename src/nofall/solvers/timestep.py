@@ -80,65 +80,126 @@ def _grow(buf):
 
 
 @njit(cache=True)
+def _put(arr, i, va, vb, vc, vd):
+    """Write one row (t, q, p, mode) or (t, kind, q, p) at index i."""
+    arr[i, 0] = va
+    arr[i, 1] = vb
+    arr[i, 2] = vc
+    arr[i, 3] = vd
+
+
+@njit(cache=True)
+def _start_mode(q, p, a0, l, g, mu):
+    """sign(p), or at p = 0 stick if 0 lies in the Filippov set, else the slip it leaves into."""
+    if p > 0.0:
+        return 1.0
+    if p < 0.0:
+        return -1.0
+    sq = math.sin(q)
+    cq = math.cos(q)
+    f0 = a0 * sq - g * cq
+    if mu * abs(a0 * cq + g * sq) >= abs(f0):
+        return 0.0
+    return 1.0 if f0 > 0.0 else -1.0
+
+
+@njit(cache=True)
+def _scheme_step(q, p, sq, cq, a, hs, l, g, mu):
+    """One step of the implicit-friction scheme (module docstring): (q_new, p_new)."""
+    fq = (a * sq - g * cq) / l
+    nn = a * cq + g * sq - l * p * p
+    w = p + hs * fq
+    r = hs * mu * abs(nn) / l
+    if abs(w) <= r:
+        p_new = 0.0
+    elif w > 0.0:
+        p_new = w - r
+    else:
+        p_new = w + r
+    return q + hs * p_new, p_new
+
+
+@njit(cache=True)
+def _sort_events(nint, it, ik, iq, ip, im):
+    """Insertion sort of the step's (at most 3) interpolated events by time."""
+    for j in range(1, nint):
+        k = j
+        while k > 0 and it[k - 1] > it[k]:
+            for arr in (it, ik, iq, ip, im):
+                tmp = arr[k - 1]
+                arr[k - 1] = arr[k]
+                arr[k] = tmp
+            k -= 1
+
+
+@njit(cache=True)
+def _step_events(t, t_new, hs, q, p, q_new, p_new, m, m_new, n_samp, n_new, nsign, inside, status, it, ik, iq, ip, im):
+    """Crossing, normal flip and exit inside one step, linearly interpolated, into (it, ik, iq, ip, im).
+
+    Returns (nint, t_cross, exit_here, t_exit, status, nsign).
+    """
+    pi = math.pi
+    nint = 0
+    t_cross = 2.0 * t_new  # later than anything in the step unless a cross is found
+    if m * m_new < 0.0:
+        fr = p / (p - p_new) if p != p_new else 0.0
+        t_cross = t + fr * hs
+        it[nint], ik[nint], iq[nint], ip[nint] = t_cross, EV_CROSS, q + fr * (q_new - q), 0.0
+        nint += 1
+    if n_new != 0.0:
+        s_new = 1.0 if n_new > 0.0 else -1.0
+        if nsign != 0.0 and s_new != nsign:
+            fr = min(max(n_samp / (n_samp - n_new), 0.0), 1.0)
+            it[nint], ik[nint], iq[nint], ip[nint] = t + fr * hs, EV_FLIP, q + fr * (q_new - q), p + fr * (p_new - p)
+            nint += 1
+        nsign = s_new
+    exit_here = False
+    t_exit = 0.0
+    if inside and not (0.0 <= q_new <= pi):
+        exit_here = True
+        if q_new < 0.0:
+            fr, qx, kx = q / (q - q_new), 0.0, EV_EXIT_LEFT
+            if status == ST_SURVIVED:
+                status = ST_EXIT_LEFT
+        else:
+            fr, qx, kx = (pi - q) / (q_new - q), pi, EV_EXIT_RIGHT
+            if status == ST_SURVIVED:
+                status = ST_EXIT_RIGHT
+        fr = min(max(fr, 0.0), 1.0)
+        t_exit = t + fr * hs
+        it[nint], ik[nint], iq[nint], ip[nint] = t_exit, kx, qx, p + fr * (p_new - p)
+        nint += 1
+    for j in range(nint):
+        # Mode of the motion ending at the point: the old slip up to a cross, the step's mode after it.
+        im[j] = m if (ik[j] == EV_CROSS or it[j] < t_cross) else m_new
+    _sort_events(nint, it, ik, iq, ip, im)
+    return nint, t_cross, exit_here, t_exit, status, nsign
+
+
+@njit(cache=True)
 def _kernel(l, g, mu, off, amps, oms, phs, q0, p0, t0, t1, h, n_total, max_steps, record_every, stop_on_exit):
     """The stepping loop. Returns (samples[:, t q p mode], events[:, t kind q p], status, fail, n_done, t_fail)."""
-    pi = math.pi
-    cap = n_total // record_every + 64
-    smp = np.empty((cap, 4))
+    smp = np.empty((n_total // record_every + 64, 4))
     evs = np.empty((64, 4))
-    ns = 0
     ne = 0
     status = ST_SURVIVED
     fail = _FAIL_NONE
-
-    t = t0
-    q = q0
-    p = p0
-    sq = math.sin(q)
-    cq = math.cos(q)
+    t, q, p = t0, q0, p0
+    sq, cq = math.sin(q), math.cos(q)
     a0 = _accel(t0, off, amps, oms, phs)
     n_samp = a0 * cq + g * sq - l * p * p
-    nsign = 0.0
-    if n_samp > 0.0:
-        nsign = 1.0
-    elif n_samp < 0.0:
-        nsign = -1.0
-    # Start mode: sign(p), or at p = 0 stick if 0 lies in the Filippov set, else the slip it leaves into.
-    if p > 0.0:
-        m = 1.0
-    elif p < 0.0:
-        m = -1.0
-    else:
-        f0 = a0 * sq - g * cq
-        if mu * abs(a0 * cq + g * sq) >= abs(f0):
-            m = 0.0
-        elif f0 > 0.0:
-            m = 1.0
-        else:
-            m = -1.0
-    inside = 0.0 <= q <= pi
+    nsign = 1.0 if n_samp > 0.0 else (-1.0 if n_samp < 0.0 else 0.0)
+    m = _start_mode(q, p, a0, l, g, mu)
+    inside = 0.0 <= q <= math.pi
     if not inside:
-        kind0 = EV_EXIT_LEFT if q < 0.0 else EV_EXIT_RIGHT
         status = ST_EXIT_LEFT if q < 0.0 else ST_EXIT_RIGHT
-        evs[0, 0] = t0
-        evs[0, 1] = kind0
-        evs[0, 2] = q
-        evs[0, 3] = p
+        _put(evs, 0, t0, EV_EXIT_LEFT if q < 0.0 else EV_EXIT_RIGHT, q, p)
         ne = 1
-    smp[0, 0] = t
-    smp[0, 1] = q
-    smp[0, 2] = p
-    smp[0, 3] = m
+    _put(smp, 0, t, q, p, m)
     ns = 1
     last_stored = 0
-
     # Per-step scratch for the interpolated events (cross, flip, exit), sorted by time.
-    it = np.empty(3)
-    ik = np.empty(3)
-    iq = np.empty(3)
-    ip = np.empty(3)
-    im = np.empty(3)
-
+    it, ik, iq, ip, im = np.empty(3), np.empty(3), np.empty(3), np.empty(3), np.empty(3)
     n_done = 0
     stopped = False
     stick_ev = -1  # event index, sample index and step of the latest stick, and the slip before it
@@ -152,31 +213,14 @@ def _kernel(l, g, mu, off, amps, oms, phs, q0, p0, t0, t1, h, n_total, max_steps
         t_new = t0 + (i + 1) * h if i + 1 < n_total else t1
         hs = t_new - t
         a = _accel(t_new, off, amps, oms, phs)
-        fq = (a * sq - g * cq) / l
-        nn = a * cq + g * sq - l * p * p
-        w = p + hs * fq
-        r = hs * mu * abs(nn) / l
-        if abs(w) <= r:
-            p_new = 0.0
-        elif w > 0.0:
-            p_new = w - r
-        else:
-            p_new = w + r
-        q_new = q + hs * p_new
+        q_new, p_new = _scheme_step(q, p, sq, cq, a, hs, l, g, mu)
         if not (math.isfinite(q_new) and math.isfinite(p_new)):
             fail = _FAIL_NONFINITE
             break
         n_done += 1
-        sq_new = math.sin(q_new)
-        cq_new = math.cos(q_new)
+        sq_new, cq_new = math.sin(q_new), math.cos(q_new)
         n_new = a * cq_new + g * sq_new - l * p_new * p_new
-        if p_new > 0.0:
-            m_new = 1.0
-        elif p_new < 0.0:
-            m_new = -1.0
-        else:
-            m_new = 0.0
-
+        m_new = 1.0 if p_new > 0.0 else (-1.0 if p_new < 0.0 else 0.0)
         release = m == 0.0 and m_new != 0.0
         stick = m != 0.0 and m_new == 0.0
         if release and stick_step == i and m_new == -m_before_stick:
@@ -185,76 +229,18 @@ def _kernel(l, g, mu, off, amps, oms, phs, q0, p0, t0, t1, h, n_total, max_steps
             evs[stick_ev, 1] = EV_CROSS
             smp[stick_smp, 3] = m_before_stick
             release = False
-        nint = 0
-        t_cross = 2.0 * t_new  # later than anything in the step unless a cross is found
-        if m * m_new < 0.0:
-            fr = p / (p - p_new) if p != p_new else 0.0
-            t_cross = t + fr * hs
-            it[nint] = t_cross
-            ik[nint] = EV_CROSS
-            iq[nint] = q + fr * (q_new - q)
-            ip[nint] = 0.0
-            nint += 1
-        if n_new != 0.0:
-            s_new = 1.0 if n_new > 0.0 else -1.0
-            if nsign != 0.0 and s_new != nsign:
-                fr = n_samp / (n_samp - n_new)
-                fr = min(max(fr, 0.0), 1.0)
-                it[nint] = t + fr * hs
-                ik[nint] = EV_FLIP
-                iq[nint] = q + fr * (q_new - q)
-                ip[nint] = p + fr * (p_new - p)
-                nint += 1
-            nsign = s_new
-        inside_new = 0.0 <= q_new <= pi
-        exit_here = False
-        t_exit = 0.0
-        if inside and not inside_new:
-            exit_here = True
-            if q_new < 0.0:
-                fr = q / (q - q_new)
-                qx = 0.0
-                kx = EV_EXIT_LEFT
-                if status == ST_SURVIVED:
-                    status = ST_EXIT_LEFT
-            else:
-                fr = (pi - q) / (q_new - q)
-                qx = pi
-                kx = EV_EXIT_RIGHT
-                if status == ST_SURVIVED:
-                    status = ST_EXIT_RIGHT
-            fr = min(max(fr, 0.0), 1.0)
-            t_exit = t + fr * hs
-            it[nint] = t_exit
-            ik[nint] = kx
-            iq[nint] = qx
-            ip[nint] = p + fr * (p_new - p)
-            nint += 1
-        inside = inside_new
-        for j in range(nint):
-            # Mode of the motion ending at the point: the old slip up to a cross, the step's mode after it.
-            im[j] = m if (ik[j] == EV_CROSS or it[j] < t_cross) else m_new
-        for j in range(1, nint):  # insertion sort of at most 3 entries
-            k = j
-            while k > 0 and it[k - 1] > it[k]:
-                for arr in (it, ik, iq, ip, im):
-                    tmp = arr[k - 1]
-                    arr[k - 1] = arr[k]
-                    arr[k] = tmp
-                k -= 1
+        nint, t_cross, exit_here, t_exit, status, nsign = _step_events(
+            t, t_new, hs, q, p, q_new, p_new, m, m_new, n_samp, n_new, nsign, inside, status, it, ik, iq, ip, im)
+        inside = 0.0 <= q_new <= math.pi
         if stop_on_exit and exit_here:
             while nint > 0 and it[nint - 1] > t_exit:
                 nint -= 1
             stick = False
-
         any_event = release or stick or nint > 0
         if any_event and last_stored != i:
             if ns + 1 > smp.shape[0]:
                 smp = _grow(smp)
-            smp[ns, 0] = t
-            smp[ns, 1] = q
-            smp[ns, 2] = p
-            smp[ns, 3] = m
+            _put(smp, ns, t, q, p, m)
             ns += 1
             last_stored = i
         if ne + 5 > evs.shape[0]:
@@ -262,58 +248,30 @@ def _kernel(l, g, mu, off, amps, oms, phs, q0, p0, t0, t1, h, n_total, max_steps
         if ns + 5 > smp.shape[0]:
             smp = _grow(smp)
         if release:
-            evs[ne, 0] = t
-            evs[ne, 1] = EV_RELEASE
-            evs[ne, 2] = q
-            evs[ne, 3] = p
+            _put(evs, ne, t, EV_RELEASE, q, p)
             ne += 1
         for j in range(nint):
-            evs[ne, 0] = it[j]
-            evs[ne, 1] = ik[j]
-            evs[ne, 2] = iq[j]
-            evs[ne, 3] = ip[j]
+            _put(evs, ne, it[j], ik[j], iq[j], ip[j])
             ne += 1
-            smp[ns, 0] = it[j]
-            smp[ns, 1] = iq[j]
-            smp[ns, 2] = ip[j]
-            smp[ns, 3] = im[j]
+            _put(smp, ns, it[j], iq[j], ip[j], im[j])
             ns += 1
         if stop_on_exit and exit_here:
             stopped = True
             break
         if stick:
-            stick_ev = ne
-            stick_smp = ns
-            stick_step = i + 1
-            m_before_stick = m
-            evs[ne, 0] = t_new
-            evs[ne, 1] = EV_STICK
-            evs[ne, 2] = q_new
-            evs[ne, 3] = p_new
+            stick_ev, stick_smp, stick_step, m_before_stick = ne, ns, i + 1, m
+            _put(evs, ne, t_new, EV_STICK, q_new, p_new)
             ne += 1
         if any_event or (i + 1) % record_every == 0 or i + 1 == n_total:
-            smp[ns, 0] = t_new
-            smp[ns, 1] = q_new
-            smp[ns, 2] = p_new
-            smp[ns, 3] = m_new
+            _put(smp, ns, t_new, q_new, p_new, m_new)
             ns += 1
             last_stored = i + 1
-        t = t_new
-        q = q_new
-        p = p_new
-        sq = sq_new
-        cq = cq_new
-        n_samp = n_new
-        m = m_new
-
+        t, q, p, sq, cq, n_samp, m = t_new, q_new, p_new, sq_new, cq_new, n_new, m_new
     if not stopped and last_stored != n_done:
         # The run failed: end the samples at the last finite state.
         if ns + 1 > smp.shape[0]:
             smp = _grow(smp)
-        smp[ns, 0] = t
-        smp[ns, 1] = q
-        smp[ns, 2] = p
-        smp[ns, 3] = m
+        _put(smp, ns, t, q, p, m)
         ns += 1
     return smp[:ns], evs[:ne], status, fail, n_done, t
 
