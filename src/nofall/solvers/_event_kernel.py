@@ -447,6 +447,22 @@ def dopri_step(t, h, q, p, k1q, k1p, s, sig, l, g, mu, off, amp, om, ph):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def positive_on_step(a0, a1, a2, a3, a4):
+    """True if y = a0 + a1 th + a2 th^2 + a3 th^3 + a4 th^4 is certainly > 0 on [0, 1].
+
+    y lies in the convex hull of its Bernstein coefficients; all of them above a round-off margin
+    means s p can neither reach nor touch 0 in the step, and the dense scan of ``stop_root`` (which
+    could only find nothing) is skipped.
+    """
+    margin = 1e-12 * (abs(a0) + abs(a1) + abs(a2) + abs(a3) + abs(a4))
+    b1 = a0 + 0.25 * a1
+    b2 = a0 + 0.5 * a1 + a2 / 6.0
+    b3 = a0 + 0.75 * a1 + 0.5 * a2 + 0.25 * a3
+    b4 = a0 + a1 + a2 + a3 + a4
+    return min(a0, b1, b2, b3, b4) > margin
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def stop_root(p, h, cp0, cp1, cp2, cp3, s, fresh, guards, can_shrink):
     """First theta in (0, 1] where s p reaches 0 on the step's dense output; 2.0 if none.
 
@@ -645,9 +661,7 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
             cnt[C_REJ] += 1
             h *= max(FAC_MIN, SAFETY * err ** -0.2)
             continue
-        # s p(theta) >= s p - h (|cp0| + |cp1| + |cp2| + |cp3|) on [0, 1]: where that bound is > 0 (with
-        # a margin for round-off) s p can neither reach nor touch 0, and the dense scan is skipped
-        far = s * p > 1.001 * h * (abs(cp0) + abs(cp1) + abs(cp2) + abs(cp3))
+        far = positive_on_step(s * p, s * h * cp0, s * h * cp1, s * h * cp2, s * h * cp3)
         th_p = 2.0 if far else stop_root(p, h, cp0, cp1, cp2, cp3, s, fresh, guards, h > 64.0 * hmin)
         th_x, x_kind = exit_root(watch, s, q, qn, h, cq0, cq1, cq2, cq3)
         th_n = 2.0
