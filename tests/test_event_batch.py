@@ -71,6 +71,6 @@ def _long_functions(path: Path, limit: int) -> list[str]:
             if isinstance(node, ast.FunctionDef) and node.end_lineno - node.lineno + 1 > limit]
 
 
-@pytest.mark.parametrize("module", ["_event_kernel.py", "event.py"])
-def test_event_solver_functions_are_short(module):
+@pytest.mark.parametrize("module", ["_event_kernel.py", "event.py", "reference.py", "timestep.py", "regularized.py"])
+def test_solver_functions_are_short(module):
     assert _long_functions(SOLVERS / module, 100) == []
