@@ -461,9 +461,8 @@ def solve(
     n_arcs, n_events, n_start_roots, n_stick_scan, eta. A run that stalls (more than 20 zero-length arcs
     in a row) is "failed" with a message.
     """
-    from nofall.simulation import check_run  # late: simulation imports the solver registry
 
-    q0, p0, t0, t1, rtol, atol = check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit)
+    q0, p0, t0, t1, rtol, atol = _validate.check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit)
     m = _Model(pend, forcing)
     o = _parse_options(m, forcing, options)
     run = _Run()

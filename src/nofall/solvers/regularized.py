@@ -245,9 +245,8 @@ def solve(
     ``max_step`` largest step [s] passed to solve_ivp (default unbounded). ``rtol``/``atol`` go to Radau.
     ``stats``: n_rhs, n_steps (accepted), n_jac, n_lu; solve_ivp does not report rejected steps.
     """
-    from nofall.simulation import check_run
 
-    q0, p0, t0, t1, rtol, atol = check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit)
+    q0, p0, t0, t1, rtol, atol = _validate.check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit)
     eps, max_steps, max_step = _options(options)
     fun, jac = vector_field(pend, forcing, eps)
     cap = _StepCap(max_steps)

@@ -319,9 +319,8 @@ def solve(
     final point are always stored); ``max_steps`` step cap (default 1e8), beyond which the run stops
     with status "failed". ``rtol``/``atol`` are ignored (accepted for the common signature).
     """
-    from nofall.simulation import check_run
 
-    q0, p0, t0, t1, _, _ = check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit)
+    q0, p0, t0, t1, _, _ = _validate.check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit)
     h, n_total, rec, max_steps = _options(t0, t1, options)
     off, amps, oms, phs = forcing.arrays()
     l, g, mu = pend.as_tuple()
