@@ -285,3 +285,31 @@ def test_figures_write_files(tmp_path):
     samples, summary = eq.trajectory_rows(pend, f, 0.0, 2.0, eq.trajectory_starts(iv, [0.5], [-0.3]))
     fe.plot_trajectories(samples, summary, iv, f, [tmp_path / "t.png"])
     assert all((tmp_path / n).stat().st_size > 1000 for n in ("s.png", "w.png", "t.png"))
+
+
+def test_nonempty_test_is_exact_at_the_tangency():
+    # A = mu g on the grid: the arctangents alone round some of these to "empty" (issue 11)
+    mus = np.linspace(0.0, 2.0, 41)
+    amps = np.linspace(0.0, 3.0, 61)
+    n = sum(eq.central_interval_nonempty(m, -r, r) for m in mus for r in amps)
+    assert n == sum(1 for m in mus for r in amps if r <= m) == 861
+    naive = 0
+    for m in mus:
+        for r in amps:
+            lo, hi = eq.central_interval(Pendulum(mu=float(m)), -float(r) * G, float(r) * G)
+            naive += lo <= hi
+    assert naive < 861  # the rounding the exact test replaces (0.341 instead of 0.344 of 2501)
+    # strictly above or below the tangency the exact test agrees with the arctangents
+    assert eq.central_interval_nonempty(0.5, -0.5, 0.5) and not eq.central_interval_nonempty(0.5, -0.5000001, 0.5)
+    assert eq.central_interval_nonempty(0.0, 0.3, 0.3) and not eq.central_interval_nonempty(0.0, 0.3, 0.30001)
+    with pytest.raises(ValueError, match="a_min_over_g"):
+        eq.central_interval_nonempty(0.5, 1.0, 0.0)
+
+
+def test_sweep_rows_at_the_tangency_are_non_empty_points():
+    rows = eq.sweep_harmonic(1.0, G, [0.35, 0.7], [0.35, 0.7], 4.0, 0.0, 3.0, 101)
+    for r in rows:
+        on = r["amplitude_over_g"] <= r["mu"]
+        assert (r["closed_width"] >= 0.0) == on
+        if r["amplitude_over_g"] == r["mu"]:
+            assert r["closed_lo"] == r["closed_hi"] and abs(r["closed_lo"] - math.pi / 2) < 1e-12

@@ -41,6 +41,7 @@ __all__ = [
     "forcing_range",
     "permanent_equilibria",
     "central_interval",
+    "central_interval_nonempty",
     "Enumeration",
     "enumerate_equilibria",
     "equilibrium_grid",
@@ -205,6 +206,42 @@ def central_interval(pend: Pendulum, a_min: float, a_max: float) -> Interval:
         return min(ivs, key=lambda iv: 0.0 if iv[0] <= qf <= iv[1] else min(abs(iv[0] - qf), abs(iv[1] - qf)))
 
     return branch(a_min)[0], branch(a_max)[1]
+
+
+def central_interval_nonempty(mu: float, a_min_over_g: float, a_max_over_g: float) -> bool:
+    """Exact test of atan(a_max/g) - atan(a_min/g) <= 2 atan(mu): is the central branch non-empty?
+
+    The ratios a/g are taken as given (no product with g, so a grid value A/g = mu compares equal).
+    Both angles lie in [0, pi) and are the arguments of (1 + r_max r_min, r_max - r_min) and
+    (1 - mu^2, 2 mu); arg u <= arg v iff the cross product u x v >= 0, evaluated in rational
+    arithmetic (``fractions.Fraction`` is exact for floats), so the tangency A = mu g is not left to
+    the rounding of two arctangents.
+    """
+    from fractions import Fraction
+
+    mu = _validate.nonnegative("mu", mu)
+    r0 = Fraction(_validate.finite("a_min_over_g", a_min_over_g))
+    r1 = Fraction(_validate.finite("a_max_over_g", a_max_over_g))
+    if r0 > r1:
+        raise ValueError(f"a_min_over_g must be <= a_max_over_g, got {a_min_over_g!r} > {a_max_over_g!r}")
+    m = Fraction(mu)
+    u_re, u_im = 1 + r1 * r0, r1 - r0
+    v_re, v_im = 1 - m * m, 2 * m
+    return u_re * v_im - u_im * v_re >= 0
+
+
+def closed_form_row(mu: float, r_min: float, r_max: float, lo: float, hi: float) -> tuple[float, float, float]:
+    """(closed_lo, closed_hi, closed_width) of a sweep row with the emptiness decided exactly.
+
+    ``lo``, ``hi`` from :func:`central_interval`; r = a/g. At the tangency the two arctangents may
+    round to hi < lo by an ulp although the set is {lo}: then lo = hi = their mean and width 0.
+    Empty: NaN ends and the (negative) signed width.
+    """
+    if central_interval_nonempty(mu, r_min, r_max):
+        if hi < lo:
+            lo = hi = 0.5 * (lo + hi)
+        return lo, hi, hi - lo
+    return math.nan, math.nan, (hi - lo) if hi < lo else -_EPS
 
 
 # ---------------------------------------------------------------------------------------------
@@ -378,16 +415,21 @@ def sweep_harmonic(
             f = Forcing.harmonic(A, omega, phase)
             rng = forcing_range(f, t0, t1)
             lo, hi = central_interval(pend, rng.a_min, rng.a_max)
+            # the range in units of g without re-rounding: a_max / A is exactly 1.0 at a crest
+            r_min, r_max = ((rng.a_min / A) * r, (rng.a_max / A) * r) if A > 0.0 else (0.0, 0.0)
+            closed_lo, closed_hi, closed_width = closed_form_row(mu, r_min, r_max, lo, hi)
             en = enumerate_equilibria(pend, f, t0, t1, n_grid=n_grid, rtol=rtol, atol=atol)
             num = _nearest(en.intervals, 0.5 * (lo + hi))
+            if closed_width >= 0.0:
+                lo, hi = closed_lo, closed_hi
             d = interval_discrepancy(num, (lo, hi), en.spacing)
-            w_c = max(hi - lo, 0.0)
+            w_c = max(closed_width, 0.0)
             w_n = (num[1] - num[0]) if num is not None else 0.0
             nan = math.nan
             rows.append({
                 "mu": mu, "amplitude_over_g": r, "amplitude": A, "omega": omega,
-                "closed_lo": lo if lo <= hi else nan, "closed_hi": hi if lo <= hi else nan,
-                "closed_width": hi - lo,
+                "closed_lo": closed_lo, "closed_hi": closed_hi,
+                "closed_width": closed_width,
                 "numerical_lo": num[0] if num else nan, "numerical_hi": num[1] if num else nan,
                 "numerical_width": w_n if num else nan,
                 "n_intervals": len(en.intervals), "n_stuck": int(np.count_nonzero(en.stuck)),
