@@ -147,3 +147,49 @@ def test_constructor_validation():
         Forcing("multiharmonic", 0.0, (1.0,), (1.0, 2.0), (0.0,))
     with pytest.raises(ValueError, match="omegas"):
         Forcing.multiharmonic([1.0], [-2.0])
+
+
+# -- Forcing.period() (issue 11) ----------------------------------------------------------------------
+@pytest.mark.parametrize("f,expected", [
+    (Forcing.harmonic(3.0, 2.0, 0.7), math.pi),
+    (Forcing.harmonic(8.0, 3.0), 2.0 * math.pi / 3.0),
+    (Forcing.multiharmonic([3.0, -1.0, 0.5], [1.0, 5.0, 13.0], [0.0, 1.0, 2.0], offset=0.25), 2.0 * math.pi),
+    (Forcing.multiharmonic([1.0, 2.0], [2.0, 3.0]), 2.0 * math.pi),
+    (Forcing.multiharmonic([1.0, 2.0], [1.1, 3.3]), 2.0 * math.pi / 1.1),  # decimal inputs: ratio 3 to ~1 ulp
+    (Forcing.multiharmonic([1.0, 1.0], [2.0 / 3.0, 1.0]), 6.0 * math.pi),
+    (Forcing.multiharmonic([1.0, 0.0], [2.0, math.sqrt(2.0)]), math.pi),  # a zero amplitude does not count
+    (Forcing.random_smooth(4.0, 10.0, n_modes=1, seed=3), None),  # one mode: 2 pi / omega
+], ids=lambda x: getattr(x, "family", ""))
+def test_period_of_periodic_laws(f, expected):
+    T = f.period()
+    if expected is None:
+        expected = 2.0 * math.pi / f.omegas[0]
+    assert T == pytest.approx(expected, rel=1e-14)
+    t = np.linspace(-3.0, 30.0, 4001)
+    np.testing.assert_allclose(f(t + T), f(t), rtol=0, atol=1e-12 * (1.0 + f.bound()) * (1.0 + np.max(np.abs(t + T))))
+    # T is the smallest period among its divisors T/k (k = 2..12): a(t + T/k) != a(t) somewhere
+    for k in range(2, 13):
+        assert np.max(np.abs(f(t + T / k) - f(t))) > 1e-3 * f.bound()
+
+
+@pytest.mark.parametrize("f,word", [
+    (Forcing.constant(-2.5), "'constant'"),
+    (Forcing.harmonic(0.0, 1.0), "'harmonic'"),  # zero amplitude: a constant law
+    (Forcing.random_smooth(4.0, 10.0, n_modes=6, seed=3), "'random_smooth'"),
+    (Forcing.random_smooth(4.0, 10.0, n_modes=2, seed=0), "'random_smooth'"),
+    (Forcing.multiharmonic([1.0, 1.0], [1.0, math.sqrt(2.0)]), "'multiharmonic'"),
+    (Forcing.multiharmonic([1.0, 1.0], [1.0, math.pi]), "'multiharmonic'"),
+    (Forcing.multiharmonic([1.0, 1.0], [1.0, 1.0 + 1.0 / 1009.0]), "'multiharmonic'"),  # denominator > 1000
+])
+def test_period_refuses_constant_and_incommensurate_laws(f, word):
+    with pytest.raises(ValueError, match=word):
+        f.period()
+
+
+def test_period_tolerance_arguments():
+    f = Forcing.multiharmonic([1.0, 1.0], [1.0, 1.0 + 1.0 / 1009.0])
+    assert f.period(max_denominator=1009) == pytest.approx(2.0 * math.pi * 1009.0, rel=1e-12)
+    with pytest.raises(ValueError, match="rtol"):
+        f.period(rtol=0.0)
+    with pytest.raises(ValueError, match="max_denominator"):
+        f.period(max_denominator=0)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from fractions import Fraction
 from typing import Any
 
 import numpy as np
@@ -20,6 +21,11 @@ from numpy.typing import ArrayLike
 from nofall import _validate
 
 FAMILIES = ("constant", "harmonic", "multiharmonic", "random_smooth")
+#: Rational reconstruction of frequency ratios in ``Forcing.period``: relative accuracy and largest
+#: denominator. 1e-12 is ~1e4 ulp (ratios of decimal inputs such as 3.3/3 carry ~1 ulp); with
+#: denominators <= 1000 a ratio drawn at random passes with probability ~1e-6.
+PERIOD_RTOL = 1e-12
+PERIOD_MAX_DENOMINATOR = 1000
 
 
 def _vector(name: str, values: Any) -> tuple[float, ...]:
@@ -206,6 +212,41 @@ class Forcing:
     @property
     def is_constant(self) -> bool:
         return all(A == 0.0 or w == 0.0 for A, w in zip(self.amplitudes, self.omegas))
+
+    def period(self, rtol: float = PERIOD_RTOL, max_denominator: int = PERIOD_MAX_DENOMINATOR) -> float:
+        """The common period T = 2 pi / omega_0 [s] of the Fourier sum: a(t + T) = a(t) for all t.
+
+        Only modes with A_k != 0 and omega_k > 0 count (the others are constants). Commensurability is
+        decided by rational reconstruction: every ratio omega_k / omega_1 must equal a fraction n/d with
+        d <= ``max_denominator`` to relative accuracy ``rtol`` (continued fractions,
+        ``fractions.Fraction.limit_denominator``); omega_0 is then omega_1 times the gcd of the ratios.
+        A ``random_smooth`` law with two or more distinct frequencies is incommensurate by construction
+        (frequencies drawn from a continuous distribution are rationally independent with probability
+        1; that the draws are floats, hence rational, is an artefact), whatever the reconstruction says.
+        Raises ValueError naming the law if it is constant or its frequencies are incommensurate.
+        """
+        rtol = _validate.positive("rtol", rtol)
+        max_denominator = _validate.integer("max_denominator", max_denominator, minimum=1)
+        oms = sorted({w for A, w in zip(self.amplitudes, self.omegas) if A != 0.0 and w > 0.0})
+        if not oms:
+            raise ValueError(f"forcing law {self.family!r} {self.to_dict()} is constant: it has no period")
+        if self.family == "random_smooth" and len(oms) > 1:
+            raise ValueError(
+                f"forcing law 'random_smooth' {self.to_dict()} has incommensurate frequencies: it has no period"
+            )
+        ratios = []
+        for w in oms:
+            r = Fraction(w / oms[0]).limit_denominator(max_denominator)
+            if abs(float(r) - w / oms[0]) > rtol * (w / oms[0]):
+                raise ValueError(
+                    f"forcing law {self.family!r} {self.to_dict()} has incommensurate frequencies "
+                    f"(omega ratio {w / oms[0]!r} is no fraction with denominator <= {max_denominator} "
+                    f"to relative accuracy {rtol!r}): it has no period"
+                )
+            ratios.append(r)
+        den = math.lcm(*(r.denominator for r in ratios))
+        num = math.gcd(*(r.numerator * (den // r.denominator) for r in ratios))
+        return 2.0 * math.pi * den / (num * oms[0])
 
     def max_omega(self) -> float:
         """Largest angular frequency with a non-zero amplitude (0 for a constant law)."""
