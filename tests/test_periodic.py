@@ -1,0 +1,208 @@
+"""Periodic non-falling solutions (issue 11): closed forms, the stick–slip orbit of the moving case,
+a slip-only orbit, period-k, far starts and bad input.
+
+Tolerances. The event solver runs at rtol 1e-12, atol 1e-14. Multipliers of slip orbits come from a
+central-difference Jacobian whose step h keeps h |DP| <= 1e-4 (linear range); its error is the
+integration error (~1e-12 |DP|) over 2h plus O((h |DP|)^2), ~1e-7 relative at |DP| ~ 500 (measured:
+5e-7 at T = 2 s), so closed-form multipliers are compared to 1e-5 relative.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from nofall import Forcing, Pendulum, simulate
+from nofall.periodic import PeriodicOrbit, departure_time, find_periodic, orbit_state, stick_episodes
+from nofall.wazewski import LinearCurve, shoot
+
+G = 9.81
+MOVING = (Pendulum(mu=0.5), Forcing.harmonic(8.0, 3.0))
+FRICTIONLESS = (Pendulum(mu=0.0), Forcing.harmonic(3.0, 3.0))
+
+
+@pytest.fixture(scope="module")
+def moving_survivor():
+    pend, f = MOVING
+    return shoot(pend, f, LinearCurve(1.0), horizon=20.0, confirm=False)
+
+
+@pytest.fixture(scope="module")
+def moving_orbit(moving_survivor):
+    pend, f = MOVING
+    return find_periodic(pend, f, moving_survivor.q0, moving_survivor.p0, t0=moving_survivor.t0)
+
+
+def _closes(pend, f, orbit: PeriodicOrbit, tol: float) -> bool:
+    """An independent re-run of one period from the orbit's point with the event solver."""
+    tr = simulate(pend, f, orbit.q0, orbit.p0, orbit.t0, orbit.t0 + orbit.period, rtol=1e-12, atol=1e-14)
+    return tr.status == "survived" and math.hypot(tr.q_end - orbit.q0, tr.p_end - orbit.p0) <= tol
+
+
+@pytest.mark.parametrize("a", [2.0, -3.0, 0.0])
+@pytest.mark.parametrize("period", [0.5, 1.0])
+def test_frictionless_saddle_under_constant_forcing(a, period):
+    """mu = 0, constant a: the equilibrium q* = atan2(g, a) is a saddle, multipliers exp(+-sqrt(R/l) T)."""
+    pend, f = Pendulum(l=1.0, g=G, mu=0.0), Forcing.constant(a)
+    q_star = math.atan2(G, a)
+    orbit = find_periodic(pend, f, q_star + 1e-3, 0.0, period=period)
+    assert orbit is not None
+    assert orbit.kind == "slip"
+    assert orbit.q0 == pytest.approx(q_star, abs=1e-12)
+    assert abs(orbit.p0) <= 1e-12
+    assert orbit.period == period
+    lam = math.sqrt(math.hypot(a, G) / pend.l)
+    m = sorted(abs(z) for z in orbit.multipliers)
+    assert m[0] == pytest.approx(math.exp(-lam * period), rel=1e-5)
+    assert m[1] == pytest.approx(math.exp(lam * period), rel=1e-5)
+    assert not orbit.stable
+    assert orbit.residual <= 1e-12
+    assert orbit.q_range[0] == pytest.approx(q_star, abs=1e-12) and orbit.q_range[1] == pytest.approx(q_star, abs=1e-12)
+    assert orbit.min_margin == pytest.approx(min(q_star, math.pi - q_star), abs=1e-12)
+
+
+def test_saddle_depends_on_length():
+    pend, f = Pendulum(l=2.5, g=G, mu=0.0), Forcing.constant(1.5)
+    orbit = find_periodic(pend, f, math.atan2(G, 1.5) - 2e-3, 0.0, period=1.0)
+    lam = math.sqrt(math.hypot(1.5, G) / 2.5)
+    assert orbit.max_multiplier == pytest.approx(math.exp(lam), rel=1e-5)
+
+
+def test_rest_state_in_the_permanent_stick_set():
+    """A = 2 <= mu g: q = 1.5 sticks for every t (closed form below), so it is a period-T rest state.
+
+    R(q) = q on a neighbourhood (every nearby rest state is one too), so the monodromy is (1, 0): the
+    collapsed p direction gives 0, the continuum of rest states 1. Lyapunov stable, not attracting.
+    """
+    pend, f = Pendulum(mu=0.5), Forcing.harmonic(2.0, 3.0)
+    lo = math.pi / 2 + math.atan(2.0 / G) - math.atan(0.5)
+    hi = math.pi / 2 - math.atan(2.0 / G) + math.atan(0.5)
+    assert lo < 1.5 < hi
+    orbit = find_periodic(pend, f, 1.5, 0.0)
+    assert orbit is not None
+    assert orbit.kind == "rest"
+    assert (orbit.q0, orbit.p0, orbit.residual) == (1.5, 0.0, 0.0)
+    assert orbit.multipliers == (1.0, 0.0)
+    assert orbit.neutral and orbit.stable
+    assert orbit.n_stick == 1 and orbit.trajectory.count("release") == 0
+    assert orbit.q_range == (1.5, 1.5)
+
+
+def test_stick_slip_orbit_of_the_moving_case(moving_survivor, moving_orbit):
+    """mu = 0.5, a = 8 sin 3t: from the Ważewski survivor, the orbit that sticks twice per period near
+    q = 1.4435 and 1.6981, with return-map multiplier ~90 (unstable)."""
+    pend, f = MOVING
+    orbit = moving_orbit
+    assert orbit is not None
+    assert orbit.kind == "stick_slip"
+    assert orbit.period == pytest.approx(2.0 * math.pi / 3.0, rel=1e-15)
+    assert moving_survivor.t0 <= orbit.t0 < moving_survivor.t0 + orbit.period
+    assert orbit.p0 == 0.0
+    assert orbit.n_stick == 2
+    angles = sorted(q for _, _, q in stick_episodes(orbit.trajectory))
+    assert angles[0] == pytest.approx(1.4435, abs=1e-4) and angles[-1] == pytest.approx(1.6981, abs=1e-4)
+    assert orbit.q_range[0] == pytest.approx(1.4435, abs=1e-4) and orbit.q_range[1] == pytest.approx(1.6981, abs=1e-4)
+    assert orbit.min_margin == pytest.approx(1.4435, abs=1e-4)
+    assert orbit.residual <= 1e-12
+    assert 80.0 < orbit.multipliers[0] < 100.0 and orbit.multipliers[1] == 0.0
+    assert not orbit.stable and not orbit.neutral
+    assert _closes(pend, f, orbit, 1e-12)
+
+
+def test_moving_orbit_closes_under_the_reference_solver(moving_orbit):
+    """scipy's solve_ivp (independent code) closes the same orbit to its own tolerance times the
+    multiplier: rtol 1e-10 local errors, amplified <= 90 over the period, give <= ~1e-8."""
+    pend, f = MOVING
+    o = moving_orbit
+    tr = simulate(pend, f, o.q0, o.p0, o.t0, o.t0 + o.period, solver="reference", rtol=1e-10, atol=1e-12)
+    assert tr.status == "survived"
+    assert abs(tr.q_end - o.q0) <= 1e-8 and tr.p_end == 0.0
+    assert tr.count("stick") == 2
+
+
+def test_the_survivor_shadows_the_orbit_until_round_off_grows(moving_survivor, moving_orbit):
+    """The survivor comes within 1e-8 rad of the orbit and leaves it once round-off has grown by ~90 per
+    period: departures at thresholds 1e-8 and 1e-4 are ~ln(1e4)/ln(90) periods apart."""
+    o, tr = moving_orbit, moving_survivor.trajectory
+    t8, t4 = departure_time(o, tr, 1e-8), departure_time(o, tr, 1e-4)
+    assert 2.0 < t8 < t4 < tr.t_end
+    periods = (t4 - t8) / o.period
+    assert periods == pytest.approx(math.log(1e4) / math.log(o.multipliers[0]), abs=0.75)
+    # the orbit's own trajectory, extended by periodicity, is within interpolation error of itself
+    q, p = orbit_state(o, o.trajectory.t + 3 * o.period)
+    np.testing.assert_allclose(q, o.trajectory.q, rtol=0, atol=1e-9)
+
+
+def test_period_two_of_the_moving_orbit(moving_survivor, moving_orbit):
+    """period = 2 T finds the same orbit; its multiplier is the square of the period-1 one."""
+    pend, f = MOVING
+    o2 = find_periodic(pend, f, moving_survivor.q0, moving_survivor.p0, period=2 * f.period(), tol=1e-11)
+    assert o2 is not None and o2.kind == "stick_slip"
+    assert o2.period == pytest.approx(2 * f.period(), rel=1e-15)
+    assert min(abs(o2.q0 - q) for _, _, q in stick_episodes(moving_orbit.trajectory)) <= 1e-12
+    assert o2.multipliers[0] == pytest.approx(moving_orbit.multipliers[0] ** 2, rel=1e-4)
+    assert o2.n_stick == 4
+
+
+def test_slip_only_orbit_of_the_frictionless_case():
+    """mu = 0, a = 3 sin 3t: an unstable slip-only orbit near the upright, found from the survivor.
+    With mu = 0 the flow preserves area, so the two multipliers multiply to 1."""
+    pend, f = FRICTIONLESS
+    sv = shoot(pend, f, LinearCurve(1.0), horizon=20.0, confirm=False)
+    orbit = find_periodic(pend, f, sv.q0, sv.p0, t0=sv.t0)
+    assert orbit is not None
+    assert orbit.kind == "slip" and orbit.n_stick == 0
+    assert orbit.t0 == sv.t0
+    assert orbit.residual <= 1e-12
+    assert orbit.min_margin > 1.0 and orbit.q_range[0] < math.pi / 2 < orbit.q_range[1]
+    m = sorted(abs(z) for z in orbit.multipliers)
+    assert m[1] > 10.0 and not orbit.stable
+    assert m[0] * m[1] == pytest.approx(1.0, rel=1e-5)
+    assert _closes(pend, f, orbit, 1e-12)
+
+
+@pytest.mark.parametrize("q0,p0", [(0.3, 0.0), (1.0, 0.0), (2.5, 1.0), (3.0, 0.0), (1.2, -2.0)])
+def test_far_start_gives_none_or_a_closed_orbit(q0, p0):
+    pend, f = MOVING
+    orbit = find_periodic(pend, f, q0, p0)
+    if orbit is not None:
+        assert orbit.residual <= 1e-12 and orbit.min_margin > 0.0
+        assert _closes(pend, f, orbit, 1e-12)
+
+
+def test_deterministic(moving_orbit, moving_survivor):
+    pend, f = MOVING
+    again = find_periodic(pend, f, moving_survivor.q0, moving_survivor.p0, t0=moving_survivor.t0)
+    assert (again.q0, again.t0, again.residual, again.multipliers) == (
+        moving_orbit.q0, moving_orbit.t0, moving_orbit.residual, moving_orbit.multipliers)
+
+
+@pytest.mark.parametrize("kwargs,word", [
+    ({"q0": 4.0}, "q0"),
+    ({"q0": float("nan")}, "q0"),
+    ({"p0": float("inf")}, "p0"),
+    ({"t0": None}, "t0"),
+    ({"period": 0.0}, "period"),
+    ({"period": -1.0}, "period"),
+    ({"period": 1.0}, "period"),  # not a multiple of 2 pi / 3
+    ({"tol": 0.0}, "tol"),
+    ({"rtol": -1.0}, "rtol"),
+    ({"pend": "pendulum"}, "pend"),
+    ({"forcing": 8.0}, "forcing"),
+    ({"forcing": Forcing.random_smooth(4.0, 10.0)}, "random_smooth"),
+    ({"forcing": Forcing.constant(2.0)}, "period"),  # a constant law needs a period
+])
+def test_bad_input_names_the_argument(kwargs, word):
+    args = {"pend": MOVING[0], "forcing": MOVING[1], "q0": 1.44, "p0": 0.0, "t0": 0.0, "period": None, "tol": 1e-12}
+    extra = {k: kwargs.pop(k) for k in list(kwargs) if k == "rtol"}
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=word):
+        find_periodic(args["pend"], args["forcing"], args["q0"], args["p0"], args["t0"], args["period"], args["tol"], **extra)
+
+
+def test_departure_time_arguments(moving_orbit, moving_survivor):
+    with pytest.raises(ValueError, match="threshold"):
+        departure_time(moving_orbit, moving_survivor.trajectory, 0.0)
+    assert math.isnan(departure_time(moving_orbit, moving_orbit.trajectory, 1e-6))  # never leaves itself
