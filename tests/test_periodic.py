@@ -1,10 +1,12 @@
 """Periodic non-falling solutions (issue 11): closed forms, the stick–slip orbit of the moving case,
 a slip-only orbit, period-k, far starts and bad input.
 
-Tolerances. The event solver runs at rtol 1e-12, atol 1e-14. Multipliers of slip orbits come from a
-central-difference Jacobian whose step h keeps h |DP| <= 1e-4 (linear range); its error is the
-integration error (~1e-12 |DP|) over 2h plus O((h |DP|)^2), ~1e-7 relative at |DP| ~ 500 (measured:
-5e-7 at T = 2 s), so closed-form multipliers are compared to 1e-5 relative.
+Tolerances. The event solver runs at rtol 1e-12, atol 1e-14. Multipliers of slip orbits come from the
+variational equations (DOP853 at rtol 1e-12): the large multiplier carries ~1e-12 relative error
+(compared to 1e-9), the small one m_s = 1/m_l (mu = 0) is an eigenvalue of a matrix with entries
+~m_l, so its relative error is up to ~1e-12 m_l / m_s = 1e-12 e^(2 lambda T) <= 3e-7 at T = 2 s
+(compared to 1e-6; measured 5e-12). Stick–slip multipliers are a central difference of the stick
+map with step 1e-7 rad: noise ~1e-14 / 1e-7 = 1e-7 absolute on a slope ~90.
 """
 
 from __future__ import annotations
@@ -15,7 +17,8 @@ import numpy as np
 import pytest
 
 from nofall import Forcing, Pendulum, simulate
-from nofall.periodic import PeriodicOrbit, departure_time, find_periodic, orbit_state, stick_episodes
+from nofall.periodic import (PeriodicOrbit, departure_time, find_periodic, orbit_state, stick_episodes,
+                             variational_monodromy)
 from nofall.wazewski import LinearCurve, shoot
 
 G = 9.81
@@ -42,7 +45,7 @@ def _closes(pend, f, orbit: PeriodicOrbit, tol: float) -> bool:
 
 
 @pytest.mark.parametrize("a", [2.0, -3.0, 0.0])
-@pytest.mark.parametrize("period", [0.5, 1.0])
+@pytest.mark.parametrize("period", [0.5, 1.0, 2.0])
 def test_frictionless_saddle_under_constant_forcing(a, period):
     """mu = 0, constant a: the equilibrium q* = atan2(g, a) is a saddle, multipliers exp(+-sqrt(R/l) T)."""
     pend, f = Pendulum(l=1.0, g=G, mu=0.0), Forcing.constant(a)
@@ -55,8 +58,8 @@ def test_frictionless_saddle_under_constant_forcing(a, period):
     assert orbit.period == period
     lam = math.sqrt(math.hypot(a, G) / pend.l)
     m = sorted(abs(z) for z in orbit.multipliers)
-    assert m[0] == pytest.approx(math.exp(-lam * period), rel=1e-5)
-    assert m[1] == pytest.approx(math.exp(lam * period), rel=1e-5)
+    assert m[1] == pytest.approx(math.exp(lam * period), rel=1e-9)
+    assert m[0] == pytest.approx(math.exp(-lam * period), rel=1e-6)
     assert not orbit.stable
     assert orbit.residual <= 1e-12
     assert orbit.q_range[0] == pytest.approx(q_star, abs=1e-12) and orbit.q_range[1] == pytest.approx(q_star, abs=1e-12)
@@ -67,7 +70,7 @@ def test_saddle_depends_on_length():
     pend, f = Pendulum(l=2.5, g=G, mu=0.0), Forcing.constant(1.5)
     orbit = find_periodic(pend, f, math.atan2(G, 1.5) - 2e-3, 0.0, period=1.0)
     lam = math.sqrt(math.hypot(1.5, G) / 2.5)
-    assert orbit.max_multiplier == pytest.approx(math.exp(lam), rel=1e-5)
+    assert orbit.max_multiplier == pytest.approx(math.exp(lam), rel=1e-9)
 
 
 def test_rest_state_in_the_permanent_stick_set():
@@ -159,8 +162,29 @@ def test_slip_only_orbit_of_the_frictionless_case():
     assert orbit.min_margin > 1.0 and orbit.q_range[0] < math.pi / 2 < orbit.q_range[1]
     m = sorted(abs(z) for z in orbit.multipliers)
     assert m[1] > 10.0 and not orbit.stable
-    assert m[0] * m[1] == pytest.approx(1.0, rel=1e-5)
+    assert m[0] * m[1] == pytest.approx(1.0, rel=1e-8)
     assert _closes(pend, f, orbit, 1e-12)
+
+
+@pytest.mark.parametrize("mu,q0,kinds", [(0.1, 1.3, ["cross"]), (0.3, 1.4, ["cross", "normal_flip"])])
+def test_variational_monodromy_matches_finite_differences(mu, q0, kinds):
+    """Through a reversal (saltation diag(1, p'+/p'-)) and a normal flip, against central differences of
+    the event solver's end state (step 1e-6: error ~1e-12/1e-6 + O(h^2) ~1e-6 relative at most)."""
+    pend, f = Pendulum(mu=mu), Forcing.harmonic(12.0, 3.0)
+    run = lambda q, p: simulate(pend, f, q, p, 0.0, 1.0, rtol=1e-12, atol=1e-14)
+    tr = run(q0, -1.0)
+    assert tr.status == "survived" and [e.kind for e in tr.events] == kinds
+    M = variational_monodromy(pend, f, tr)
+    h, J = 1e-6, np.zeros((2, 2))
+    for j, (dq, dp) in enumerate([(h, 0.0), (0.0, h)]):
+        a, b = run(q0 + dq, -1.0 + dp), run(q0 - dq, -1.0 - dp)
+        J[:, j] = [(a.q_end - b.q_end) / (2 * h), (a.p_end - b.p_end) / (2 * h)]
+    np.testing.assert_allclose(M, J, rtol=0, atol=1e-6 * np.max(np.abs(J)))
+
+
+def test_variational_monodromy_refuses_a_sticking_run(moving_orbit):
+    pend, f = MOVING
+    assert variational_monodromy(pend, f, moving_orbit.trajectory) is None
 
 
 @pytest.mark.parametrize("q0,p0", [(0.3, 0.0), (1.0, 0.0), (2.5, 1.0), (3.0, 0.0), (1.2, -2.0)])

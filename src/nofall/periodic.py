@@ -12,7 +12,8 @@ Two kinds of orbit, two solvers:
   1-D map whose fixed point is found by bracketing (``scipy.optimize.brentq``). Its slope R' is the
   nontrivial multiplier; the other is 0 (the collapsed p direction).
 * slip only: 2-D Newton (``scipy.optimize.root``, MINPACK hybrid) on P(x) - x with a central
-  finite-difference Jacobian; the multipliers are the eigenvalues of that Jacobian (the monodromy).
+  finite-difference Jacobian; the multipliers are the eigenvalues of the monodromy matrix from the
+  variational equations along the closed orbit (scipy DOP853, saltation at reversals).
 
 Everything here is floating-point evidence: the orbit is re-simulated from its point for one period
 with the event solver, ``residual`` is |P(x) - x| of that run and ``q_range`` / ``min_margin`` are
@@ -24,10 +25,10 @@ start from a Ważewski survivor's state, which shadows them.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy import interpolate, optimize
+from scipy import integrate, interpolate, optimize
 
 from nofall import _validate
 from nofall.forcing import Forcing
@@ -209,6 +210,70 @@ def _jacobian(m: _Map, x: np.ndarray, t0: float) -> np.ndarray:
     return J
 
 
+def _slip_jacobian(pend: Pendulum, forcing: Forcing, t: float, q: float, p: float, s: float, sig: float) -> np.ndarray:
+    """d(q', p')/d(q, p) of the slip branch (s = sign p, sig = sign N fixed), [[0, 1], [1/s^2, 1/s]]."""
+    a = float(forcing(t))
+    sq, cq = math.sin(q), math.cos(q)
+    k = pend.mu * sig * s / pend.l
+    return np.array([[0.0, 1.0],
+                     [(a * cq + pend.g * sq) / pend.l - k * (pend.g * cq - a * sq), 2.0 * k * pend.l * p]])
+
+
+def _arc_flow(pend, forcing, t_a, t_b, x, s, sig, rtol, atol) -> np.ndarray:
+    """Fundamental matrix of the variational equation over one slip arc [t_a, t_b] from state x."""
+    def rhs(t, y):
+        q, p = y[0], y[1]
+        a = float(forcing(t))
+        n = a * math.cos(q) + pend.g * math.sin(q) - pend.l * p * p
+        dp = (a * math.sin(q) - pend.g * math.cos(q)) / pend.l - (pend.mu / pend.l) * sig * s * n
+        A = _slip_jacobian(pend, forcing, t, q, p, s, sig)
+        return np.concatenate([[p, dp], (A @ y[2:].reshape(2, 2)).ravel()])
+
+    y0 = np.concatenate([x, np.eye(2).ravel()])
+    sol = integrate.solve_ivp(rhs, (t_a, t_b), y0, method="DOP853", rtol=rtol, atol=atol)
+    if not sol.success:
+        raise ArithmeticError(sol.message)
+    return sol.y[2:, -1].reshape(2, 2)
+
+
+def variational_monodromy(pend: Pendulum, forcing: Forcing, tr: Trajectory, rtol: float = 1e-12,
+                          atol: float = 1e-14) -> np.ndarray | None:
+    """Monodromy of a slip-only run ``tr`` from the variational equations (scipy DOP853), or None.
+
+    Arcs are cut at the run's events; a reversal (p crossing 0 with mu > 0, where the field jumps) adds
+    the saltation matrix diag(1, p'+/p'-); a normal flip needs none (|N| is continuous). With mu = 0 the
+    field is smooth, so the whole run is one arc (a stick there is the solver's round-off hold at an
+    equilibrium, not friction). Returns None if ``tr`` sticks with mu > 0 (then P has rank <= 1).
+    """
+    frictionless = pend.mu == 0.0
+    if not frictionless and any(e.kind in ("stick", "release") for e in tr.events):
+        return None
+    cuts = [] if frictionless else [e for e in tr.events if e.kind in ("cross", "normal_flip")]
+    t_a, x = float(tr.t[0]), np.array([tr.q[0], tr.p[0]])
+    s = 1.0 if x[1] >= 0.0 else -1.0
+    if x[1] == 0.0 and not frictionless:
+        s = float(np.sign(tr.p[np.flatnonzero(tr.p != 0.0)[0]])) if np.any(tr.p != 0.0) else 1.0
+    M = np.eye(2)
+    for e in cuts + [None]:
+        t_b = tr.t_end if e is None else e.t
+        q_mid, p_mid = (float(v) for v in tr.sample(0.5 * (t_a + t_b)))
+        a_mid = float(forcing(0.5 * (t_a + t_b)))
+        sig = 1.0 if a_mid * math.cos(q_mid) + pend.g * math.sin(q_mid) - pend.l * p_mid ** 2 >= 0.0 else -1.0
+        if t_b > t_a:
+            M = _arc_flow(pend, forcing, t_a, t_b, x, s, sig, rtol, atol) @ M
+        if e is None:
+            break
+        if e.kind == "cross":
+            a = float(forcing(e.t))
+            n0 = abs(a * math.cos(e.q) + pend.g * math.sin(e.q))
+            F = (a * math.sin(e.q) - pend.g * math.cos(e.q)) / pend.l
+            before, after = F - pend.mu * n0 * s / pend.l, F + pend.mu * n0 * s / pend.l
+            M = np.diag([1.0, after / before]) @ M
+            s = -s
+        t_a, x = e.t, np.array([e.q, e.p])
+    return M
+
+
 def _slip_fixed_point(m: _Map, q0: float, p0: float, t0: float) -> np.ndarray | None:
     """2-D Newton (scipy's hybrid method) on P(x) - x from (q0, p0) at t0; None if it does not converge."""
     def F(x):
@@ -238,11 +303,17 @@ def _orbit(m: _Map, q: float, p: float, t0: float, tol: float, kind: str, mults,
     if not (residual <= tol and margin > 0.0):
         return None
     n_stick = tr.count("stick") or int(int(tr.mode[0]) == STICK and p == 0.0)
+    orbit = PeriodicOrbit(q0=float(q), p0=float(p), t0=float(t0), period=m.period, residual=residual,
+                          multipliers=(), q_range=(float(np.min(tr.q)), float(np.max(tr.q))), min_margin=margin,
+                          n_stick=int(n_stick), stable=False, trajectory=tr, kind=kind, neutral=neutral, n_runs=m.n)
+    return _with_multipliers(orbit, mults, neutral)
+
+
+def _with_multipliers(orbit: PeriodicOrbit, mults, neutral: bool) -> PeriodicOrbit:
+    """``orbit`` with these multipliers (real where they are) and the ``stable`` flag they imply."""
     mults = tuple(complex(z) if abs(complex(z).imag) > 0.0 else float(complex(z).real) for z in mults)
     stable = bool(max(abs(z) for z in mults) < 1.0) or neutral
-    return PeriodicOrbit(q0=float(q), p0=float(p), t0=float(t0), period=m.period, residual=residual,
-                         multipliers=mults, q_range=(float(np.min(tr.q)), float(np.max(tr.q))), min_margin=margin,
-                         n_stick=int(n_stick), stable=stable, trajectory=tr, kind=kind, neutral=neutral, n_runs=m.n)
+    return replace(orbit, multipliers=mults, stable=stable, neutral=neutral)
 
 
 def _try_stick(m: _Map, warm: Trajectory, t0: float, tol: float) -> PeriodicOrbit | None:
@@ -297,10 +368,17 @@ def find_periodic(
     x = _slip_fixed_point(m, q0, p0, t0)
     if x is None:
         return None
-    J = _jacobian(m, x, t0)
-    if not np.all(np.isfinite(J)):
+    orbit = _orbit(m, float(x[0]), float(x[1]), t0, tol, "slip", (math.nan, math.nan), False)
+    if orbit is None:
         return None
-    return _orbit(m, float(x[0]), float(x[1]), t0, tol, "slip", np.linalg.eigvals(J), False)
+    # The variational equations are accurate to the integrator's tolerance; the finite-difference
+    # Jacobian (to ~1e-7 relative) is the fallback when the orbit sticks.
+    M = variational_monodromy(pend, forcing, orbit.trajectory, rtol, atol)
+    if M is None or not np.all(np.isfinite(M)):
+        M = _jacobian(m, x, t0)
+        if not np.all(np.isfinite(M)):
+            return None
+    return _with_multipliers(replace(orbit, n_runs=m.n), np.linalg.eigvals(M), False)
 
 
 def orbit_state(orbit: PeriodicOrbit, t) -> tuple[np.ndarray, np.ndarray]:
