@@ -155,9 +155,9 @@ def test_interval_case_matches_the_stick_set():
 def test_confirmation_can_fail():
     pend, f, curve = Pendulum(mu=0.0), Forcing.constant(3.0), LinearCurve(1.0)
     # both ends far left of the survivor exit through q = 0: no opposite sides, not confirmed
-    ok, msg = _confirm(pend, f, curve, 0.5, (0.4, 0.6), (-1, 1), 0.0, 5.0, 1e-10, 1e-12)
+    ok, msg, _ = _confirm(pend, f, curve, 0.5, (0.4, 0.6), (-1, 1), 0.0, 5.0, 1e-10, 1e-12)
     assert not ok and "do not exit on opposite sides" in msg
-    ok, msg = _confirm(pend, f, curve, 0.5, None, None, 0.0, 5.0, 1e-10, 1e-12)
+    ok, msg, _ = _confirm(pend, f, curve, 0.5, None, None, 0.0, 5.0, 1e-10, 1e-12)
     assert not ok and "exit_left" in msg
 
 

@@ -165,7 +165,11 @@ class Survivor:
     ``refresh_separation``; ``n_refresh`` bracket refreshes; ``max_jump`` [rad, rad/s] largest
     state jump of the refreshed chain; ``bracket_sides`` the exit sides (-1/+1) of the bracket ends;
     ``interval_ends`` what the starts at the two ends of a surviving interval do;
-    ``n_trajectories`` trajectories integrated by the event solver (the cost).
+    ``n_trajectories`` trajectories integrated by the event solver (the cost); ``survivor_class``
+    (``nofall.survivors.CLASSES``) with ``period_residual`` and ``max_multiplier`` of the periodic
+    orbit found from it (NaN if none) and ``class_reason``; ``joins`` (time [s], state jump) of every
+    bracket refresh; ``confirm_width`` [rad] the bracket width at which the reference solver confirmed
+    (NaN if not confirmed by a bracket).
     """
 
     s: float
@@ -189,6 +193,12 @@ class Survivor:
     bracket_sides: tuple[int, int] | None = None
     interval_ends: tuple[str, str] | None = None
     n_trajectories: int = 0
+    survivor_class: str = "finite_horizon"
+    period_residual: float = math.nan
+    max_multiplier: float = math.nan
+    class_reason: str = ""
+    joins: tuple = ()
+    confirm_width: float = math.nan
 
     @property
     def bracket_width(self) -> float:
@@ -197,7 +207,15 @@ class Survivor:
 
     @property
     def reached_horizon(self) -> bool:
-        return self.t_survived >= self.t0 + self.horizon
+        """The reported solution is shown in [0, pi] up to the horizon (``t_resolved``, not the chain)."""
+        return self.t_resolved >= self.t0 + self.horizon
+
+    @property
+    def all_time(self) -> bool:
+        """Its class shows survival for all time (``nofall.survivors.ALL_TIME``)."""
+        from nofall.survivors import ALL_TIME
+
+        return self.survivor_class in ALL_TIME
 
 
 class _Runner:
@@ -435,6 +453,149 @@ def _p0_root(curve, lo: float, hi: float) -> float | None:
     return 0.5 * (lo + hi)
 
 
+def _rests_flat(tr: Trajectory, boundary_tol: float) -> bool:
+    """The run survives and ends stuck within ``boundary_tol`` of q = 0 or q = pi (inside [0, pi])."""
+    q = float(tr.q[-1])
+    return (tr.status == "survived" and int(tr.mode[-1]) == STICK and 0.0 <= q <= math.pi
+            and min(q, math.pi - q) <= boundary_tol)
+
+
+def _interval_stage(run, curve, ev_s, found, tol, k, interval_min, t0, prefer="rest", boundary_tol=1e-8):
+    """Survivor from a set of grid starts that survive: an interval (held) or a narrow run (a bracket).
+
+    ``prefer`` "boundary": report the end of a surviving interval whose start comes to rest lying flat
+    (if one does) instead of its rest start. Returns a dict of Survivor fields.
+    """
+    lo_in, hi_in, lo_out, hi_out, l_lo, l_hi, t_lo, t_hi = _surviving_set(ev_s, *found, tol, k)
+    interval = bracket = sides = ends = None
+    if hi_in - lo_in > interval_min:
+        interval = (lo_in, hi_in)
+        s_star = _p0_root(curve, lo_in, hi_in)
+        if s_star is None or ev_s([s_star])[0][0] != 0:
+            s_star = 0.5 * (lo_in + hi_in)
+        tr_lo = run.trajectory(*_curve_points(curve, np.array([lo_in])), t0)
+        tr_hi = run.trajectory(*_curve_points(curve, np.array([hi_in])), t0)
+        out = lambda x, l, t: "" if x is None else f" (neighbour s={x:.12g} exits {_SIDE_NAME[l]} at t={t:.6g} s)"
+        ends = (_describe_start(tr_lo, lo_in) + out(lo_out, l_lo, t_lo),
+                _describe_start(tr_hi, hi_in) + out(hi_out, l_hi, t_hi))
+        if prefer == "boundary":
+            flat = [x for x, tr in ((lo_in, tr_lo), (hi_in, tr_hi)) if _rests_flat(tr, boundary_tol)]
+            s_star = flat[0] if flat else s_star
+    else:
+        s_star = 0.5 * (lo_in + hi_in)
+        if lo_out is not None and hi_out is not None:
+            bracket, sides = (lo_out, hi_out), (l_lo, l_hi)
+    q0, p0 = (float(v[0]) for v in _curve_points(curve, np.array([s_star])))
+    traj = run.trajectory(q0, p0, t0)
+    t_direct = traj.t_end if traj.status == "survived" else traj.exit_time
+    return dict(s=s_star, q0=q0, p0=p0, bracket=bracket, sides=sides, interval=interval, ends=ends, traj=traj,
+                t_direct=float(t_direct), t_survived=float(t_direct), t_resolved=float(t_direct),
+                n_refresh=0, max_jump=0.0, joins=())
+
+
+def _point(curve, s: float) -> np.ndarray:
+    return np.array([float(v[0]) for v in _curve_points(curve, np.array([s]))])
+
+
+def _refresh(run, XL, XR, Y, t_k, la, lb, ta, tb, refresh_separation, k):
+    """One refresh of the bracket chain from time t_k (see :func:`shoot`, step 3).
+
+    Returns None when the chain stops (with the time it is pinned down to), else a dict with the piece
+    from t_k to the refresh time t_r, the new state Y, the new bracket, and whether a point of the
+    refreshed segment survives to the end (then the chain stops after this piece).
+    """
+    res = _resolved_time(run, XL, XR, Y, t_k, min(ta, tb), refresh_separation)
+    if res is None:
+        return {"stop": t_k}
+    t_r, XL_r, XR_r, Y_r = res
+    D = XR_r - XL_r
+
+    def ev_th(th):
+        th = np.asarray(th, dtype=float)
+        return run.labels(XL_r[0] + th * D[0], XL_r[1] + th * D[1], t_r)
+
+    end_lab, end_t = ev_th([0.0, 1.0])
+    if (int(end_lab[0]), int(end_lab[1])) != (la, lb):  # round-off changed a label: stop honestly
+        return {"stop": t_r}
+    width = max(1e-15, 4.0 * np.finfo(float).eps * max(1.0, float(np.max(np.abs(XL_r)))) / max(_sep(XL_r, XR_r), 1e-300))
+    a2, b2, la2, lb2, ta2, tb2, found2 = _refine_side(ev_th, 0.0, 1.0, la, lb, float(end_t[0]), float(end_t[1]), width, k)
+    piece = run.trajectory(Y[0], Y[1], t_k, t_r)
+    if piece.status != "survived":
+        return {"stop": t_k}
+    last = found2 is not None or not min(ta2, tb2) > min(ta, tb)  # reaches the end, or no progress
+    if found2 is not None:  # the middle of the segment's surviving set: its edges only just reach the end
+        lo2, hi2 = _surviving_set(ev_th, *found2, width, k)[:2]
+        th = 0.5 * (lo2 + hi2)
+    else:
+        th = 0.5 * (a2 + b2)
+    Y_new = XL_r + th * D
+    return {"piece": piece, "t_r": t_r, "Y": Y_new, "jump": _sep(Y_new, Y_r), "last": last,
+            "XL": XL_r + a2 * D, "XR": XL_r + b2 * D, "labels": (la2, lb2, ta2, tb2)}
+
+
+def _chain_resolved(t_direct: float, t_survived: float, joins, tol: float) -> float:
+    """t_resolved of a chain: the longest of the single run from the reported start and the chain up
+    to its first join whose states are more than ``tol`` apart (never beyond where the chain falls)."""
+    t_chain = t_survived
+    for t_j, jump in joins:
+        if jump > tol:
+            t_chain = min(t_chain, t_j)
+            break
+    return float(max(t_direct, t_chain))
+
+
+def _bracket_stage(run, curve, stage0, t0, refresh_separation, max_refresh, k, tol):
+    """Survivor bracketed by two starts exiting on opposite sides, advanced by bracket refreshes.
+
+    Returns a dict of Survivor fields; ``joins`` are (time [s], state jump) of every refresh.
+    """
+    a, b, la, lb, ta, tb = stage0
+    s_star = 0.5 * (a + b)
+    XL, XR, Y = _point(curve, a), _point(curve, b), _point(curve, s_star)
+    q0, p0 = float(Y[0]), float(Y[1])
+    direct = run.trajectory(q0, p0, t0)
+    t_direct = float(direct.t_end if direct.status == "survived" else direct.exit_time)
+    pieces, joins, t_k = [], [], t0
+    while len(joins) < max_refresh:
+        r = _refresh(run, XL, XR, Y, t_k, la, lb, ta, tb, refresh_separation, k)
+        if "stop" in r:
+            break
+        pieces.append(r["piece"])
+        joins.append((float(r["t_r"]), float(r["jump"])))
+        Y, t_k = r["Y"], r["t_r"]
+        if r["last"]:
+            break
+        XL, XR = r["XL"], r["XR"]
+        la, lb, ta, tb = r["labels"]
+    pieces.append(run.trajectory(Y[0], Y[1], t_k))
+    traj = _concat(pieces)
+    t_survived = float(traj.t_end if traj.status == "survived" else traj.exit_time)
+    return dict(s=s_star, q0=q0, p0=p0, bracket=(float(a), float(b)), sides=(stage0[2], stage0[3]),
+                interval=None, ends=None, traj=traj, t_direct=t_direct, t_survived=t_survived,
+                t_resolved=_chain_resolved(t_direct, t_survived, joins, tol), n_refresh=len(joins),
+                max_jump=max((j for _, j in joins), default=0.0), joins=tuple(joins), direct=direct)
+
+
+def _periodic_starts(run, q0, p0, t0, t_shown):
+    """States (q, p, t) of the single run from the reported start at whole periods, for the orbit search:
+    the middle of the shown span first (closest to the orbit it shadows), then one period in."""
+    def starts(T):
+        n = int(math.floor((t_shown - t0) / T + 1e-9))
+        out = []
+        for m in dict.fromkeys((n // 2, 1, 0)):
+            if m < 0 or m > n:
+                continue
+            t = t0 + m * T
+            if m == 0:
+                out.append((q0, p0, t0))
+                continue
+            tr = run.trajectory(q0, p0, t0, t)
+            if tr.status == "survived":
+                out.append((float(tr.q[-1]), float(tr.p[-1]), t))
+        return out[:2]
+    return starts
+
+
 def shoot(
     pend: Pendulum,
     forcing: Forcing,
@@ -454,6 +615,8 @@ def shoot(
     max_refresh: int = 20,
     confirm_rtol: float | None = None,
     confirm_atol: float | None = None,
+    classify: bool = True,
+    prefer: str = "rest",
     **solver_options,
 ) -> Survivor:
     """A start on ``curve`` whose solution stays in [0, pi] on [t0, t0 + horizon] as far as computable.
@@ -462,22 +625,28 @@ def shoot(
     2. If some grid starts survive to the horizon, the longest run of them is refined at both edges to
        ``tol``. Wider than ``interval_min`` [rad]: an interval survives (friction holds the pendulum),
        ``bracket`` is None and the survivor is the start of the interval at p0 = 0 if there is one
-       (else its midpoint). Narrower: ``bracket`` = the exiting neighbours of the run.
+       (else its midpoint); with ``prefer="boundary"`` an end of the interval whose start comes to
+       rest lying flat (within ``boundary_tol`` of q = 0 or pi), if there is one (Proposition 1's
+       boundary case). Narrower: ``bracket`` = the exiting neighbours of the run.
     3. Else the adjacent pair of opposite exit sides that falls latest is refined by multisection
        (k points per batch) to a bracket of width <= ``tol``. The bracket ends' states are then
        advanced to a time where they are still inside and at most ``refresh_separation`` apart; the
        straight segment between them is again a curve with ends exiting on opposite sides, so it is
        bisected again (to machine resolution) from that time: up to ``max_refresh`` refreshes. The
-       survivor trajectory is the chain of the pieces (jumps at refreshes <= ``max_jump``).
-    ``t_survived`` is how long that computed chain stays in [0, pi] (never more than computed);
-    ``t_resolved`` the time up to which its bracket ends stay within ``refresh_separation``;
-    ``min_margin`` = min of min(q, pi - q) over the chain's samples (every stop p = 0, hence every
-    extremum of q, is a sample) up to ``t_resolved``. ``kind``: "boundary" if min_margin <=
-    ``boundary_tol``; "equilibrium" if the survivor ends in a stick that begins by t0 + horizon/2;
-    else "moving". With ``confirm`` the reference solver re-runs the bracket ends (widened by factors
-    of 100 up to 1e-6 if needed, reported) or, for a survivor that reached the horizon without a
-    bracket, the survivor itself. Raises RuntimeError if the grid shows neither a change of exit
-    side nor a survivor (impossible for a curve whose ends lie on q = 0 and q = pi).
+       survivor trajectory is the chain of the pieces (jumps at refreshes in ``joins``, <= ``max_jump``).
+    ``t_survived`` is how long that computed chain stays in [0, pi] (never more than computed).
+    ``t_resolved`` is the time up to which the *reported* solution is shown in [0, pi]: by the single
+    computed run from (q0, p0) (``t_direct``) or by the chain up to its first join whose states are
+    more than ``tol`` apart, whichever is longer; never beyond where the chain falls, never the horizon
+    unless one of them reaches it. ``min_margin`` = min of min(q, pi - q) over the chain's samples
+    (every stop p = 0, hence every extremum of q, is a sample) up to ``t_resolved``. ``kind``:
+    "boundary" if min_margin <= ``boundary_tol``; "equilibrium" if the survivor ends in a stick that
+    begins by t0 + horizon/2; else "moving". With ``classify``, ``survivor_class`` says what is known
+    for all time (:mod:`nofall.survivors`; the periodic-orbit search starts from the single run's state
+    at whole periods within ``t_resolved``). With ``confirm`` the reference solver re-runs the bracket
+    ends (widened by factors of 100 up to 1e-6 if needed, reported in ``confirm_width``) or, for a
+    survivor without a bracket, the survivor itself. Raises RuntimeError if the grid shows neither a
+    change of exit side nor a survivor (impossible for a curve whose ends lie on q = 0 and q = pi).
     """
     check_curve(curve)
     t0 = _validate.finite("t0", t0)
@@ -489,6 +658,8 @@ def shoot(
     boundary_tol = _validate.nonnegative("boundary_tol", boundary_tol)
     refresh_separation = _validate.positive("refresh_separation", refresh_separation)
     max_refresh = _validate.integer("max_refresh", max_refresh, minimum=0)
+    if prefer not in ("rest", "boundary"):
+        raise ValueError(f"prefer must be 'rest' or 'boundary', got {prefer!r}")
     t_end = t0 + horizon
     run = _Runner(pend, forcing, rtol, atol, t_end, solver_options)
 
@@ -499,12 +670,8 @@ def shoot(
     s_grid = np.linspace(0.0, math.pi, n_grid)
     lab, tex = ev_s(s_grid)
     survival_fraction = float(np.mean(lab == 0))
-
-    found = None  # (xs, labels, exit times) containing a survivor
-    stage0 = None
-    if np.any(lab == 0):
-        found = (s_grid, lab, tex)
-    else:
+    found, stage0 = ((s_grid, lab, tex), None) if np.any(lab == 0) else (None, None)
+    if found is None:
         pair = _pick_transition(lab, tex)
         if pair is None:
             raise RuntimeError(f"no change of exit side and no survivor on the s grid (n_grid={n_grid}) for {curve!r}")
@@ -512,113 +679,53 @@ def shoot(
         a, b, la, lb, ta, tb, found = _refine_side(ev_s, s_grid[j0], s_grid[j1], int(lab[j0]), int(lab[j1]),
                                                    float(tex[j0]), float(tex[j1]), tol, k)
         stage0 = (a, b, la, lb, ta, tb)
-
-    interval = bracket = sides = ends = None
-    n_refresh, max_jump = 0, 0.0
     if found is not None:
-        lo_in, hi_in, lo_out, hi_out, l_lo, l_hi, t_lo, t_hi = _surviving_set(ev_s, *found, tol, k)
-        if hi_in - lo_in > interval_min:
-            interval = (lo_in, hi_in)
-            s_star = _p0_root(curve, lo_in, hi_in)
-            if s_star is None or ev_s([s_star])[0][0] != 0:
-                s_star = 0.5 * (lo_in + hi_in)
-            tr_lo = run.trajectory(*_curve_points(curve, np.array([lo_in])), t0)
-            tr_hi = run.trajectory(*_curve_points(curve, np.array([hi_in])), t0)
-            out = lambda x, l, t: "" if x is None else f" (neighbour s={x:.12g} exits {_SIDE_NAME[l]} at t={t:.6g} s)"
-            ends = (_describe_start(tr_lo, lo_in) + out(lo_out, l_lo, t_lo),
-                    _describe_start(tr_hi, hi_in) + out(hi_out, l_hi, t_hi))
-        else:
-            s_star = 0.5 * (lo_in + hi_in)
-            if lo_out is not None and hi_out is not None:
-                bracket, sides = (lo_out, hi_out), (l_lo, l_hi)
-        q0, p0 = (float(v[0]) for v in _curve_points(curve, np.array([s_star])))
-        traj = run.trajectory(q0, p0, t0)
-        t_direct = traj.t_end if traj.status == "survived" else traj.exit_time
-        t_survived, t_resolved = t_direct, t_direct
+        st = _interval_stage(run, curve, ev_s, found, tol, k, interval_min, t0, prefer, boundary_tol)
     else:
-        a, b, la, lb, ta, tb = stage0
-        bracket, sides = (a, b), (la, lb)
-        s_star = 0.5 * (a + b)
-        XL = np.array([float(v[0]) for v in _curve_points(curve, np.array([a]))])
-        XR = np.array([float(v[0]) for v in _curve_points(curve, np.array([b]))])
-        Y = np.array([float(v[0]) for v in _curve_points(curve, np.array([s_star]))])
-        q0, p0 = float(Y[0]), float(Y[1])
-        direct = run.trajectory(q0, p0, t0)
-        t_direct = direct.t_end if direct.status == "survived" else direct.exit_time
-        pieces, t_k = [], t0
-        while True:
-            res = _resolved_time(run, XL, XR, Y, t_k, min(ta, tb), refresh_separation)
-            if res is None or n_refresh >= max_refresh:
-                t_resolved = t_k if res is None else res[0]
-                break
-            t_r, XL_r, XR_r, Y_r = res
-            D = XR_r - XL_r
-
-            def ev_th(th, XL_r=XL_r, D=D, t_r=t_r):
-                th = np.asarray(th, dtype=float)
-                return run.labels(XL_r[0] + th * D[0], XL_r[1] + th * D[1], t_r)
-
-            end_lab, end_t = ev_th([0.0, 1.0])
-            if (int(end_lab[0]), int(end_lab[1])) != (la, lb):  # round-off changed a label: stop honestly
-                t_resolved = t_r
-                break
-            width = max(1e-15, 4.0 * np.finfo(float).eps * max(1.0, float(np.max(np.abs(XL_r)))) / max(_sep(XL_r, XR_r), 1e-300))
-            a2, b2, la2, lb2, ta2, tb2, found2 = _refine_side(ev_th, 0.0, 1.0, la, lb, float(end_t[0]), float(end_t[1]), width, k)
-            piece = run.trajectory(Y[0], Y[1], t_k, t_r)
-            if piece.status != "survived":
-                t_resolved = t_k
-                break
-            pieces.append(piece)
-            n_refresh += 1
-            if found2 is not None:  # a point of the segment survives to the horizon
-                # the middle of the segment's surviving set: its edges only just reach the horizon
-                lo2, hi2 = _surviving_set(ev_th, *found2, width, k)[:2]
-                th = 0.5 * (lo2 + hi2)
-                Y_new = XL_r + th * D
-                max_jump = max(max_jump, _sep(Y_new, Y_r))
-                Y, t_k = Y_new, t_r
-                t_resolved = t_end
-                break
-            th = 0.5 * (a2 + b2)
-            Y_new = XL_r + th * D
-            max_jump = max(max_jump, _sep(Y_new, Y_r))
-            if not min(ta2, tb2) > min(ta, tb):  # no progress: the new bracket falls no later
-                Y, t_k = Y_new, t_r
-                t_resolved = t_r
-                break
-            XL, XR, Y, t_k = XL_r + a2 * D, XL_r + b2 * D, Y_new, t_r
-            la, lb, ta, tb = la2, lb2, ta2, tb2
-        pieces.append(run.trajectory(Y[0], Y[1], t_k))
-        traj = _concat(pieces)
-        t_survived = traj.t_end if traj.status == "survived" else traj.exit_time
-        t_resolved = min(t_resolved, t_survived)
-
+        st = _bracket_stage(run, curve, stage0, t0, refresh_separation, max_refresh, k, tol)
+    traj, t_survived = st["traj"], st["t_survived"]
+    t_resolved = min(st["t_resolved"], t_survived)
     reached = t_survived >= t_end
-    if reached:
-        t_resolved = t_end
     min_margin = _margin(traj, t_resolved)
     kind = _kind(traj, min_margin, reached, t0, horizon, boundary_tol)
-    confirmed, confirmation = False, "not checked (confirm=False)"
+    cls = _classification(pend, forcing, run, st, t0, t_resolved, boundary_tol, classify)
+    confirmed, confirmation, width = False, "not checked (confirm=False)", math.nan
     if confirm:
-        confirmed, confirmation = _confirm(pend, forcing, curve, s_star, bracket, sides, t0, t_end,
-                                           confirm_rtol if confirm_rtol is not None else rtol,
-                                           confirm_atol if confirm_atol is not None else atol)
+        confirmed, confirmation, width = _confirm(pend, forcing, curve, st["s"], st["bracket"], st["sides"], t0, t_end,
+                                                  confirm_rtol if confirm_rtol is not None else rtol,
+                                                  confirm_atol if confirm_atol is not None else atol)
     return Survivor(
-        s=float(s_star), q0=q0, p0=p0, bracket=None if bracket is None else (float(bracket[0]), float(bracket[1])),
-        interval=interval, t_survived=float(t_survived), min_margin=min_margin, kind=kind,
-        survival_fraction=survival_fraction, confirmed=bool(confirmed), confirmation=confirmation,
-        trajectory=traj, horizon=horizon, t0=t0, t_direct=float(t_direct), t_resolved=float(t_resolved),
-        n_refresh=n_refresh, max_jump=float(max_jump), bracket_sides=sides, interval_ends=ends,
-        n_trajectories=run.n,
+        s=float(st["s"]), q0=st["q0"], p0=st["p0"], bracket=st["bracket"], interval=st["interval"],
+        t_survived=float(t_survived), min_margin=min_margin, kind=kind, survival_fraction=survival_fraction,
+        confirmed=bool(confirmed), confirmation=confirmation, trajectory=traj, horizon=horizon, t0=t0,
+        t_direct=float(st["t_direct"]), t_resolved=float(t_resolved), n_refresh=st["n_refresh"],
+        max_jump=float(st["max_jump"]), bracket_sides=st["sides"], interval_ends=st["ends"],
+        n_trajectories=run.n, survivor_class=cls.survivor_class, period_residual=cls.period_residual,
+        max_multiplier=cls.max_multiplier, class_reason=cls.reason, joins=st["joins"], confirm_width=width,
     )
+
+
+def _classification(pend, forcing, run, st, t0, t_resolved, boundary_tol, classify):
+    """survivor_class of the shooting result ``st`` (see :mod:`nofall.survivors`)."""
+    from nofall import survivors
+
+    if not classify:
+        return survivors.Classification("finite_horizon", reason="not classified (classify=False)")
+    # the rest-state test reads the single run from the reported start, the solution actually shown
+    direct = st.get("direct", st["traj"])
+    t_shown = min(t_resolved, st["t_direct"])
+    starts = _periodic_starts(run, st["q0"], st["p0"], t0, t_shown)
+    return survivors.classify(pend, forcing, direct, t_shown, boundary_tol=boundary_tol, periodic_start=starts)
 
 
 #: Bracket widths [rad] tried by the confirmation after the bracket itself.
 CONFIRM_WIDTHS = (1e-10, 1e-8, 1e-6)
 
 
-def _confirm(pend, forcing, curve, s_star, bracket, sides, t0, t_end, rtol, atol) -> tuple[bool, str]:
-    """Re-run with the reference solver (scipy DOP853, arc by arc): bracket ends or the survivor."""
+def _confirm(pend, forcing, curve, s_star, bracket, sides, t0, t_end, rtol, atol) -> tuple[bool, str, float]:
+    """Re-run with the reference solver (scipy DOP853, arc by arc): bracket ends or the survivor.
+
+    Returns (confirmed, text, width [rad] of the bracket that confirmed, NaN without one)."""
     def ref(s):
         q, p = (float(v[0]) for v in _curve_points(curve, np.array([s])))
         return simulate(pend, forcing, q, p, t0, t_end, solver="reference", rtol=rtol, atol=atol)
@@ -635,14 +742,14 @@ def _confirm(pend, forcing, curve, s_star, bracket, sides, t0, t_end, rtol, atol
             if got == tuple(sides) and got[0] != got[1]:
                 return True, (f"{tag}: s={lo:.15g} exits {_SIDE_NAME[got[0]]} at t={tl.exit_time:.6g} s, "
                               f"s={hi:.15g} exits {_SIDE_NAME[got[1]]} at t={th.exit_time:.6g} s "
-                              f"(bracket width {w:.3g} rad)")
-        return False, f"{tag}: bracket ends do not exit on opposite sides ({'; '.join(tried)})"
+                              f"(bracket width {w:.3g} rad)"), float(w)
+        return False, f"{tag}: bracket ends do not exit on opposite sides ({'; '.join(tried)})", math.nan
     tr = ref(s_star)
     if tr.status == "survived":
         m = float(min(np.min(tr.q), np.min(math.pi - tr.q)))
         return m >= 0.0, (f"{tag}: the survivor s={s_star:.15g} stays in [0, pi] to t={tr.t_end:.6g} s "
-                          f"(min margin {m:.4g} rad, end mode {tr.mode_end})")
-    return False, f"{tag}: the survivor s={s_star:.15g} {tr.status} at t={tr.exit_time:.6g} s {tr.message}".strip()
+                          f"(min margin {m:.4g} rad, end mode {tr.mode_end})"), math.nan
+    return False, f"{tag}: the survivor s={s_star:.15g} {tr.status} at t={tr.exit_time:.6g} s {tr.message}".strip(), math.nan
 
 
 def survivor_family(

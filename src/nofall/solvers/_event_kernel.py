@@ -493,15 +493,21 @@ def integrate(
                     prev = th
                     dprev = dth
 
-            # -- exits: q is monotone on a slip arc (q' = p has the sign s), so end values decide
+            # -- exits: q is monotone on a slip arc (q' = p has the sign s) up to its stop th_p, so
+            # the values at min(th_p, 1) decide.
+            # PITFALL: with a stop inside the step, q turns back after it; its end value can be
+            # inside [0, pi] although the stop itself lies outside (a rod sliding to q = 0 and
+            # stopping just beyond it would be kept, stuck at q < 0).
             th_x = 2.0
             x_kind = -1
             if watch:
-                if s < 0.0 and qn < 0.0:
-                    th_x = 0.0 if q <= 0.0 else bisect_poly_root(q, h, cq0, cq1, cq2, cq3, 1.0, 0.0, 1.0)
+                th_m = min(th_p, 1.0)
+                qm = qn if th_m >= 1.0 else poly(q, h, cq0, cq1, cq2, cq3, th_m)
+                if s < 0.0 and qm < 0.0:
+                    th_x = 0.0 if q <= 0.0 else bisect_poly_root(q, h, cq0, cq1, cq2, cq3, 1.0, 0.0, th_m)
                     x_kind = EV_EXIT_LEFT
-                elif s > 0.0 and qn > pi:
-                    th_x = 0.0 if q >= pi else bisect_poly_root(q - pi, h, cq0, cq1, cq2, cq3, -1.0, 0.0, 1.0)
+                elif s > 0.0 and qm > pi:
+                    th_x = 0.0 if q >= pi else bisect_poly_root(q - pi, h, cq0, cq1, cq2, cq3, -1.0, 0.0, th_m)
                     x_kind = EV_EXIT_RIGHT
 
             # -- normal force sign: sigma N must stay > 0 on the arc (|N| = sigma N there), up to

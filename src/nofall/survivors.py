@@ -1,0 +1,155 @@
+"""Survivor classes: what a computed survivor shows beyond its horizon.
+
+A survivor of the shooting stays in [0, pi] up to some time; that alone says nothing about later
+times. A class says what else is known:
+
+- ``permanent_equilibrium``: it comes to rest (p = 0, sticking) at a q inside the permanent stick set
+  computed from the range of a(t) over *all* time (:func:`all_time_range`), so it never moves again;
+- ``periodic``: a periodic orbit of the stroboscopic map with residual <= ``PERIODIC_RESIDUAL`` was
+  found from its state (``nofall.periodic.find_periodic``), and that orbit stays in [0, pi];
+- ``boundary``: it comes to rest lying flat (within ``boundary_tol`` of q = 0 or pi) where friction
+  holds it for all time (mu |a(t)| >= g for every t, i.e. 0 or pi lies in the permanent stick set);
+- ``finite_horizon``: only the computed survival up to the shown time is known;
+- ``none``: nothing was found (a failed run).
+Units: SI; q [rad] from the horizontal, p [rad/s], t [s], a [m/s^2].
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from nofall.forcing import Forcing
+from nofall.model import STICK, Pendulum
+
+CLASSES = ("permanent_equilibrium", "periodic", "boundary", "finite_horizon", "none")
+#: Classes that show survival for all time (not only up to a horizon).
+ALL_TIME = ("permanent_equilibrium", "periodic", "boundary")
+#: Largest |P(x) - x| of the stroboscopic map accepted as a closed orbit (issue 11).
+PERIODIC_RESIDUAL = 1e-10
+#: Period [s] used for a constant law (every positive period is one; this one keeps the map cheap).
+CONSTANT_PERIOD = 1.0
+
+
+@dataclass(frozen=True)
+class AllTimeRange:
+    """An enclosure [a_min, a_max] [m/s^2] of {a(t) : t real}, and how it was obtained.
+
+    ``method``: "constant"; "harmonic" (one mode: offset -+ |A|, exact); "periodic" (commensurate
+    modes: the enclosure of ``nofall.equilibria.forcing_range`` over one period, outward by at most
+    its sampling error); "incommensurate" (offset -+ sum |A_k|: for rationally independent
+    frequencies the closure of the values a takes, by Kronecker's theorem; for dependent ones an
+    upper bound). ``period`` [s] is the common period, NaN where there is none.
+    """
+
+    a_min: float
+    a_max: float
+    method: str
+    period: float
+
+
+def common_period(f: Forcing) -> float | None:
+    """``f.period()`` [s], or None for a law without one (constant, incommensurate frequencies)."""
+    try:
+        return float(f.period())
+    except (ValueError, AttributeError):
+        return None
+
+
+def all_time_range(f: Forcing) -> AllTimeRange:
+    """Range of a(t) over all t (see :class:`AllTimeRange`); never the range on a finite window."""
+    from nofall.equilibria import _modes, forcing_range
+
+    off, modes = _modes(f)
+    if not modes:
+        return AllTimeRange(off, off, "constant", math.nan)
+    if len(modes) == 1:
+        A = abs(modes[0][0])
+        return AllTimeRange(off - A, off + A, "harmonic", 2.0 * math.pi / modes[0][1])
+    T = common_period(f)
+    if T is not None:
+        # dense enough that the enclosure's pad M2 h^2 / 8 is ~1e-10 of the bound (one period only)
+        m2 = float(sum(abs(A) * w * w for A, w, _ in modes))
+        h = math.sqrt(8.0 * 1e-10 * f.bound() / m2)
+        r = forcing_range(f, 0.0, T, n_samples=int(min(max(1025, math.ceil(T / h) + 1), 4_000_000)))
+        return AllTimeRange(r.a_min, r.a_max, "periodic", T)
+    s = float(sum(abs(A) for A, _, _ in modes))
+    return AllTimeRange(off - s, off + s, "incommensurate", math.nan)
+
+
+def permanent_set(pend: Pendulum, f: Forcing) -> list[tuple[float, float]]:
+    """Closed q-intervals [rad] whose rest states stick for every t (all branches, all time)."""
+    from nofall.analytic import permanent_stick_set
+
+    r = all_time_range(f)
+    return permanent_stick_set(pend, r.a_min, r.a_max)
+
+
+def flat_is_permanent(pend: Pendulum, f: Forcing) -> bool:
+    """mu |a(t)| >= g for all t (by the all-time range): lying flat at q = 0 and q = pi holds forever."""
+    r = all_time_range(f)
+    low = r.a_min if r.a_min > 0.0 else (-r.a_max if r.a_max < 0.0 else 0.0)
+    return pend.mu * low >= pend.g
+
+
+def _in(intervals, q: float) -> bool:
+    return any(lo <= q <= hi for lo, hi in intervals)
+
+
+@dataclass(frozen=True)
+class Classification:
+    """survivor_class (one of CLASSES), the orbit's residual and largest |multiplier| (NaN if none), why."""
+
+    survivor_class: str
+    period_residual: float = math.nan
+    max_multiplier: float = math.nan
+    reason: str = ""
+    orbit: object = None
+
+
+def rest_state(traj, t_shown: float) -> tuple[float, float] | None:
+    """(q [rad], t [s]) of the stick the trajectory ends in, if that stick begins by ``t_shown``."""
+    if len(traj.t) == 0 or int(traj.mode[-1]) != STICK or traj.status != "survived":
+        return None
+    moving = np.flatnonzero(traj.mode != STICK)
+    # the sample that ends the last slip is the stop itself (samples carry the mode that led to them)
+    t_stick = float(traj.t[0] if moving.size == 0 else traj.t[moving[-1]])
+    return (float(traj.q[-1]), t_stick) if t_stick <= t_shown else None
+
+
+def classify(pend: Pendulum, f: Forcing, traj, t_shown: float, *, boundary_tol: float = 1e-8,
+             periodic_start=None, find_orbit: bool = True) -> Classification:
+    """Class of a survivor whose computed trajectory ``traj`` is shown in [0, pi] up to ``t_shown`` [s].
+
+    ``periodic_start`` is a callable returning (q, p, t) states of the survivor (best first) from which
+    ``find_periodic`` is tried, with the law's period (``CONSTANT_PERIOD`` for a constant law); a law
+    without a period (incommensurate frequencies) is never ``periodic``.
+    """
+    rest = rest_state(traj, t_shown)
+    if rest is not None:
+        q, t_stick = rest
+        perm = permanent_set(pend, f)
+        if _in(perm, q):
+            if min(q, math.pi - q) <= boundary_tol:
+                return Classification("boundary", reason=f"rests flat at q={q:.6g} rad from t={t_stick:.6g} s; "
+                                      "mu |a(t)| >= g for all t")
+            return Classification("permanent_equilibrium",
+                                  reason=f"rests at q={q:.6g} rad from t={t_stick:.6g} s inside the all-time stick set")
+    if not find_orbit or periodic_start is None:
+        return Classification("finite_horizon", reason="no orbit search")
+    T = common_period(f) if not f.is_constant else CONSTANT_PERIOD
+    if T is None:
+        return Classification("finite_horizon", reason="the law has no period (incommensurate frequencies)")
+    from nofall.periodic import find_periodic
+
+    for q, p, t in periodic_start(T):
+        orbit = find_periodic(pend, f, q, p, t0=t, period=T)
+        if orbit is not None and orbit.residual <= PERIODIC_RESIDUAL and orbit.min_margin >= 0.0:
+            mult = float(np.max(np.abs(np.asarray(orbit.multipliers)))) if len(orbit.multipliers) else math.nan
+            return Classification("periodic", float(orbit.residual), mult,
+                                  f"orbit of period {T:.6g} s from the state at t={t:.6g} s, "
+                                  f"q in [{orbit.q_range[0]:.6g}, {orbit.q_range[1]:.6g}], {orbit.n_stick} sticks",
+                                  orbit)
+    return Classification("finite_horizon", reason=f"no periodic orbit (period {T:.6g} s) found from the survivor")
