@@ -93,6 +93,25 @@ def test_rest_state_in_the_permanent_stick_set():
     assert orbit.q_range == (1.5, 1.5)
 
 
+@pytest.mark.parametrize("f,period", [
+    (Forcing.constant(-25.0), 1.0),  # mu |a| = 12.5 >= g
+    (Forcing.multiharmonic([4.0], [3.0], offset=-25.0), None),  # mu (|a0| - A) = 10.5 >= g
+])
+def test_lying_flat_held_by_friction(f, period):
+    """q = 0, p = 0 sticks for all t iff mu inf|a| >= g (the boundary case of Proposition 1): a rest
+    state with min_margin 0 (it stays in the closed strip [0, pi])."""
+    orbit = find_periodic(Pendulum(mu=0.5), f, 0.0, 0.0, period=period)
+    assert orbit is not None and orbit.kind == "rest"
+    assert (orbit.q0, orbit.p0, orbit.residual, orbit.min_margin) == (0.0, 0.0, 0.0, 0.0)
+    assert orbit.multipliers == (1.0, 0.0) and orbit.neutral
+
+
+def test_lying_flat_is_not_held_when_friction_is_too_weak():
+    """mu (|a0| - A) = 8 < g: the flat rest state is released within the period, and falls."""
+    f = Forcing.multiharmonic([9.0], [3.0], offset=-25.0)
+    assert find_periodic(Pendulum(mu=0.5), f, 0.0, 0.0) is None
+
+
 def test_stick_slip_orbit_of_the_moving_case(moving_survivor, moving_orbit):
     """mu = 0.5, a = 8 sin 3t: from the Ważewski survivor, the orbit that sticks twice per period near
     q = 1.4435 and 1.6981, with return-map multiplier ~90 (unstable)."""

@@ -180,12 +180,13 @@ def _stick_multipliers(m: _Map, q: float, tau: float) -> tuple[tuple, bool] | No
     """((R', 0.0), neutral) by central differences, or None if the neighbours do not end stuck."""
     h = FD_STEP
     for _ in range(4):
-        qs = np.array([q - h, q + h])
-        if qs[0] < 0.0 or qs[1] > math.pi:
+        # one-sided at q = 0 or pi (a rest state lying flat, held by friction)
+        qs = np.array([max(q - h, 0.0), min(q + h, math.pi)])
+        if qs[1] == qs[0]:
             return None
         res = m.ends(qs, 0.0, tau)
         if np.all(res.status == "survived") and np.all(res.p_end == 0.0):
-            slope = float((res.q_end[1] - res.q_end[0]) / (2.0 * h))
+            slope = float((res.q_end[1] - res.q_end[0]) / (qs[1] - qs[0]))
             if abs(slope) * h <= 1e-4:
                 neutral = bool(np.all(res.q_end == qs))  # R(q) = q exactly: a continuum of rest states
                 return (1.0 if neutral else slope, 0.0), neutral
@@ -294,13 +295,14 @@ def _slip_fixed_point(m: _Map, q0: float, p0: float, t0: float) -> np.ndarray | 
 
 
 def _orbit(m: _Map, q: float, p: float, t0: float, tol: float, kind: str, mults, neutral: bool) -> PeriodicOrbit | None:
-    """Re-simulate one period from (q, p, t0); the orbit if it closes to ``tol`` and stays in [0, pi]."""
+    """Re-simulate one period from (q, p, t0); the orbit if it closes to ``tol`` and stays in [0, pi]
+    (closed: a rest state lying flat at q = 0 or pi, held by friction, has min_margin 0)."""
     tr = m.run(q, p, t0, t0 + m.period)
     if tr.status != "survived":
         return None
     residual = float(math.hypot(tr.q_end - q, tr.p_end - p))
     margin = float(np.min(np.minimum(tr.q, math.pi - tr.q)))
-    if not (residual <= tol and margin > 0.0):
+    if not (residual <= tol and margin >= 0.0):
         return None
     n_stick = tr.count("stick") or int(int(tr.mode[0]) == STICK and p == 0.0)
     orbit = PeriodicOrbit(q0=float(q), p0=float(p), t0=float(t0), period=m.period, residual=residual,
