@@ -249,3 +249,25 @@ def test_departure_time_arguments(moving_orbit, moving_survivor):
     with pytest.raises(ValueError, match="threshold"):
         departure_time(moving_orbit, moving_survivor.trajectory, 0.0)
     assert math.isnan(departure_time(moving_orbit, moving_orbit.trajectory, 1e-6))  # never leaves itself
+
+
+def test_orbit_row_and_figure(tmp_path, moving_orbit, moving_survivor):
+    from nofall.figures import periodic as fp
+    from nofall.periodic import orbit_row, shadowing_distance
+
+    row = orbit_row(moving_orbit)
+    assert row["kind"] == "stick_slip" and row["n_stick"] == 2 and row["min_multiplier"] == 0.0
+    assert row["max_multiplier"] == moving_orbit.max_multiplier
+    tr, o = moving_survivor.trajectory, moving_orbit
+    panel = dict(label="moving", orbit_q=o.trajectory.q, orbit_p=o.trajectory.p, survivor_t=tr.t,
+                 survivor_q=tr.q, survivor_p=tr.p, t_departure=departure_time(o, tr, 1e-6),
+                 distance=shadowing_distance(o, tr), threshold=1e-6)
+    fig = fp.periodic_orbits_figure([panel, {**panel, "t_departure": math.nan}])
+    top = fig.axes[0]
+    assert any(l.get_label() == "leaves the orbit" for l in top.get_lines())
+    assert not any(l.get_label() == "leaves the orbit" for l in fig.axes[1].get_lines())
+    assert any(l.get_label() == "stick" and len(l.get_xdata()) == 2 for l in top.get_lines())
+    fp.plot_periodic_orbits([panel], [tmp_path / "o.png", tmp_path / "o.pdf"])
+    assert (tmp_path / "o.png").stat().st_size > 1000 and (tmp_path / "o.pdf").stat().st_size > 1000
+    with pytest.raises(ValueError, match="panels"):
+        fp.periodic_orbits_figure([])

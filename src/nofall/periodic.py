@@ -397,6 +397,23 @@ def orbit_state(orbit: PeriodicOrbit, t) -> tuple[np.ndarray, np.ndarray]:
     return spline(phase), np.interp(phase, tr.t, tr.p)
 
 
+def shadowing_distance(orbit: PeriodicOrbit, tr: Trajectory) -> np.ndarray:
+    """|q(t) - q_orbit(t)| [rad] at the sample times of ``tr`` (the orbit extended by periodicity)."""
+    q, _ = orbit_state(orbit, tr.t)
+    return np.abs(tr.q - q)
+
+
+def orbit_row(orbit: PeriodicOrbit) -> dict:
+    """The orbit's scalars as one table row (multipliers as moduli, largest first)."""
+    mods = sorted((abs(z) for z in orbit.multipliers), reverse=True)
+    return {
+        "kind": orbit.kind, "q0": orbit.q0, "p0": orbit.p0, "t0": orbit.t0, "period": orbit.period,
+        "residual": orbit.residual, "max_multiplier": mods[0], "min_multiplier": mods[-1],
+        "q_min": orbit.q_range[0], "q_max": orbit.q_range[1], "min_margin": orbit.min_margin,
+        "n_stick": orbit.n_stick, "stable": orbit.stable, "neutral": orbit.neutral, "n_runs": orbit.n_runs,
+    }
+
+
 def departure_time(orbit: PeriodicOrbit, tr: Trajectory, threshold: float = 1e-6) -> float:
     """Where ``tr`` leaves the orbit: the first sample time [s] at which |q - q_orbit| > ``threshold``
     [rad] after it has first come within ``threshold``; NaN if it never comes close or never leaves.
@@ -405,8 +422,7 @@ def departure_time(orbit: PeriodicOrbit, tr: Trajectory, threshold: float = 1e-6
     precision, leaves it once round-off has grown by the multiplier to ``threshold``.
     """
     threshold = _validate.positive("threshold", threshold)
-    q, _ = orbit_state(orbit, tr.t)
-    far = np.abs(tr.q - q) > threshold
+    far = shadowing_distance(orbit, tr) > threshold
     near = np.flatnonzero(~far)
     if not near.size:
         return math.nan
