@@ -357,8 +357,12 @@ def find_periodic(
     law needs it given). The start is run ``N_WARMUP`` periods; if it sticks, the stick–slip solve runs
     from its stick episodes, else (or if that finds nothing) the 2-D Newton from the start itself. The
     orbit is returned only if its one-period re-simulation closes to ``tol`` (``residual``) and stays
-    in [0, pi] (see the module docstring for what that shows). ``rtol``/``atol`` and
-    ``solver_options`` go to the event solver. Bad input raises ValueError naming the argument.
+    in [0, pi] (see the module docstring for what that shows). The returned point is at
+    ``orbit.t0`` in [t0, t0 + period): t0 itself for a slip orbit, the middle of a stick episode (p0 ==
+    0.0) for a stick–slip orbit. ``tol`` cannot be met below ~|multiplier| * ulp(q) (the root is
+    resolved to adjacent floats): ~2e-14 for the moving case, ~2e-12 for its period-2 orbit.
+    ``rtol``/``atol`` and ``solver_options`` go to the event solver. Bad input raises ValueError naming
+    the argument before any integration.
     """
     q0, p0, t0, tol, rtol, atol = _check(pend, forcing, q0, p0, t0, tol, rtol, atol)
     T = resolve_period(forcing, period)
