@@ -8,6 +8,7 @@ of the shooting; ``test_real_shoot_*`` run the library's shoot on a few points.
 from __future__ import annotations
 
 import math
+import re
 from types import SimpleNamespace
 
 import numpy as np
@@ -98,7 +99,9 @@ def _with(grid_index=None, **changes):
         (_with(1, name="harm"), r"grids\[1\]\.name must be unique"),
         (_with(1, forcing={"family": "multiharmonic", "weights": [1.0], "omegas": [1.0, 2.0]}), r"grids\[1\]\.forcing"),
         (_with(1, forcing={"family": "multiharmonic", "weights": [0.0], "omegas": [1.0]}), r"grids\[1\].*weights"),
-        (_with(0, forcing={"family": "constant", "a": 1.0}), r"grids\[0\].*forcing\.family"),
+        (_with(0, forcing={"family": "square", "omega": 1.0}), r"grids\[0\].*forcing\.family"),
+        (_with(0, forcing={"family": "constant", "a": 1.0}), r"grids\[0\].*unknown key\(s\) \['a'\]"),
+        (_with(0, forcing={"family": "biased_harmonic", "omega": 3.0, "prefer": "x"}), r"grids\[0\].*unknown key"),
         (_with(0, forcing={"family": "harmonic", "omega": -1.0}), r"grids\[0\].*omega"),
     ],
 )
@@ -160,7 +163,8 @@ def test_failed_shooting_is_recorded_with_its_reason(parsed):
     assert row["status"] == "failed" and not row["found"] and row["kind"] == ""
     assert row["reason"] == "RuntimeError: bisection lost the label change"
     num = sweeps.headline_numbers([row])
-    assert num["failed_points"] == 1 and num["survivors_found"] == 0 and num["survivors_share"] == 0.0
+    assert row["survivor_class"] == "none"
+    assert num["failed_points"] == 1 and num["class_none"] == 1 and num["all_time_points"] == 0
 
 
 def test_chunked_and_unchunked_rows_and_files_are_identical(parsed, tmp_path):
@@ -216,7 +220,10 @@ def test_headline_numbers_on_the_stand_in(parsed):
     rows = [r for sw in parsed.values() for r in sweeps.run_sweep(sw, shoot=stand_in_shoot)[0]]
     num = sweeps.headline_numbers(rows)
     n = sum(sw.n_points for sw in parsed.values())
-    assert num["grid_points"] == n == 15 and num["survivors_found"] == n and num["survivors_share"] == 1.0
+    # the stand-in claims nothing beyond its horizon: every point is finite_horizon, none all-time
+    assert num["grid_points"] == n == 15 and num["class_finite_horizon"] == n and num["all_time_share"] == 0.0
+    assert sum(num[f"harm_{c}"] for c in ("permanent_equilibrium", "periodic", "boundary", "finite_horizon", "none")) \
+        == num["harm_points"] == parsed["harm"].n_points
     # the stand-in's margin is > 0 exactly where mu A < g (Proposition 2's region) and 0 on "boundary"
     p2 = [r for r in rows if r["prop_two"]]
     assert num["prop_two_points"] == len(p2) and num["prop_two_positive_margin_share"] == 1.0
@@ -227,7 +234,8 @@ def test_headline_numbers_on_the_stand_in(parsed):
     assert num["strong_boundary_share"] == len(flat) / len(strong)
     # moving survivors stop at 3 s < horizon 4 s: the largest unstable horizon is 3 s, not the horizon
     assert num["unstable_max_t_survived"] == 3.0
-    assert all(k.replace("_", "").isalpha() and k[0].isalpha() and k == k.lower() for k in num)
+    # macro keys (nofall.papernumbers): [a-z][a-z0-9_]* (per-sweep keys carry the sweep's name)
+    assert all(re.fullmatch(r"[a-z][a-z0-9_]*", k) for k in num)
     shares = [num[f"kind_{k}_share"] for k in sweeps.KINDS]
     assert sum(shares) == pytest.approx(1.0, abs=1e-12)
 
@@ -347,3 +355,35 @@ def test_unreached_survivors_are_reported_with_the_time_reached(parsed):
     assert num["unreached"] == len(moving) > 0
     assert num["unreached_min_t_survived"] == num["unreached_max_t_survived"] == 3.0
     assert num["reached_horizon_share"] == pytest.approx(1.0 - len(moving) / len(rows), rel=1e-15)
+
+
+# -- Proposition 1's boundary case (issue 11) ----------------------------------------------------------
+def test_boundary_sweep_yields_class_boundary_only_where_flat_is_permanent():
+    # the flat survivor rests ~1e-13 rad above q = 0, so the reference solver must be that accurate to
+    # confirm it (at rtol 1e-10 it stops 7e-12 rad below q = 0): tolerances as in nofall.wazewski.shoot
+    sw = sweeps.Sweep(name="flat", forcing={"family": "constant"}, mu=(1.0,), amp_over_g=(0.5, 1.5), horizon=5.0,
+                      n_grid=33, prefer="boundary", confirm=True, rtol=1e-12, atol=1e-14)
+    rows, _ = sweeps.run_chunk(sw, 0)
+    lo, hi = rows
+    assert hi["flat_permanent"] and not hi["prop_two"] and hi["survivor_class"] == "boundary", hi["confirmation"]
+    assert hi["min_margin"] <= 1e-8 and hi["confirmed"]
+    assert not lo["flat_permanent"] and lo["prop_two"] and lo["survivor_class"] != "boundary"
+    assert lo["min_margin"] > 0.0  # Proposition 2
+    num = sweeps.class_numbers(rows)
+    assert num["flat_permanent_points"] == 1 and num["flat_permanent_boundary"] == 1
+    assert num["boundary_outside_flat_permanent"] == 0 and num["flat_permanent_margin_share"] == 0.0
+    assert num["flat_prop_two_margin_share"] == 1.0 and num["flat_strong_margin_share"] == 0.0
+    assert num["flat_boundary"] == 1 and num["flat_points"] == 2
+
+
+def test_biased_harmonic_conditions_from_exact_ratios():
+    sw = sweeps.Sweep(name="biased", forcing={"family": "biased_harmonic", "omega": 3.0, "offset_over_g": 3.0},
+                      mu=(0.5, 0.25), amp_over_g=(0.0, 1.0, 2.0))
+    f = sw.forcing_at(1.0)
+    assert f.offset == 3.0 * 9.81 and f.amplitudes == (9.81,) and f.omegas == (3.0,)
+    # mu (|a0| - A) >= g exactly at mu = 0.5, A/g = 1; prop_two needs mu (|a0| + A) < g
+    assert sw.conditions(0, 1.0) == {"prop_two": False, "equilibria_exist": True, "flat_permanent": True}
+    assert sw.conditions(0, 2.0)["flat_permanent"] is False
+    assert sw.conditions(1, 0.0)["prop_two"] is True and sw.conditions(1, 0.0)["flat_permanent"] is False
+    with pytest.raises(ValueError, match="prefer"):
+        sweeps.Sweep(name="b", forcing={"family": "constant"}, mu=(1.0,), amp_over_g=(1.0,), prefer="edge")

@@ -30,8 +30,10 @@ from nofall import _validate
 from nofall.forcing import Forcing
 from nofall.model import Pendulum
 
-#: Forcing families a sweep can scale by A/g (constant forcing has no amplitude to sweep).
-SWEEP_FAMILIES = ("harmonic", "multiharmonic", "random_smooth")
+#: Forcing families a sweep can scale by A/g. "constant": a = A; "biased_harmonic":
+#: a = a0 + A sin(omega t + phase) with a fixed bias a0 = offset_over_g g (Proposition 1's boundary case
+#: where mu (|a0| - A) >= g: lying flat is then held for all time).
+SWEEP_FAMILIES = ("harmonic", "multiharmonic", "random_smooth", "constant", "biased_harmonic")
 KINDS = ("equilibrium", "moving", "boundary")
 
 #: Columns of a sweep table and the type each is read back as (``read_rows``).
@@ -53,17 +55,25 @@ COLUMNS: dict[str, type] = {
     "q0": float,
     "p0": float,
     "kind": str,                  # one of KINDS, "" when failed
+    "survivor_class": str,        # nofall.survivors.CLASSES; "none" when failed
+    "period_residual": float,     # |P(x) - x| of the periodic orbit found from the survivor (nan if none)
+    "max_multiplier": float,      # largest |multiplier| of that orbit (nan if none)
+    "flat_permanent": bool,       # mu |a(t)| >= g for all t: lying flat is held forever
+    "t_direct": float,            # [s] how long the single run from the reported start stays in [0, pi]
+    "confirm_width": float,       # [rad] bracket width at which the reference solver confirmed (nan if none)
+    "bracket_kind": str,          # "opposite" (ends exit on opposite sides), "same_side" (a narrow run of
+                                  # survivors flanked by exits on one side: no Wazewski bracket), "" none
     "min_margin": float,          # [rad] min over t of min(q, pi - q) along the survivor
     "survival_fraction": float,
     "bracket_width": float,       # |s_right - s_left|, nan when an interval survives
     "interval_lo": float,         # surviving s-interval, nan when a bracket was found
     "interval_hi": float,
     "t_survived": float,          # [s] time reached inside [0, pi]
-    "t_resolved": float,          # [s] time up to which the bracket pins the survivor down (nan if not reported)
+    "t_resolved": float,          # [s] the reported solution is shown in [0, pi] up to here (nan if not reported)
     "n_refresh": int,             # bracket refreshes at intermediate times
     "n_trajectories": int,        # trajectories the shooting integrated (its cost; 0 if not reported)
     "horizon": float,             # [s] requested horizon
-    "reached_horizon": bool,      # t_survived >= t0 + horizon
+    "reached_horizon": bool,      # t_resolved >= t0 + horizon
     "confirmed": bool,
     "confirmation": str,
     "n_survived": int,            # statuses of the exit map on n_grid starts (t0 .. t0 + horizon)
@@ -101,6 +111,14 @@ def _axis(key: str, spec: Any, lower: float = 0.0) -> tuple[float, ...]:
     return tuple(float(v) for v in np.linspace(lo, hi, n))
 
 
+#: Keys of a forcing template besides "family" (the amplitude comes from the grid).
+_TEMPLATE_KEYS = {
+    "harmonic": {"omega", "phase"}, "multiharmonic": {"weights", "omegas", "phases"},
+    "random_smooth": {"max_omega", "n_modes", "seed"}, "constant": set(),
+    "biased_harmonic": {"omega", "phase", "offset_over_g"},
+}
+
+
 @dataclass(frozen=True)
 class Sweep:
     """One named grid over (mu, A/g) for one forcing template; see the module docstring."""
@@ -117,6 +135,7 @@ class Sweep:
     rtol: float = 1e-10
     atol: float = 1e-12
     confirm: bool = True
+    prefer: str = "rest"           # survivor of a surviving interval: its rest start, or one lying flat ("boundary")
     l: float = 1.0                 # [m]
     g: float = 9.81                # [m/s^2]
     shoot_options: Mapping[str, Any] = field(default_factory=dict, compare=False)   # extra keywords of shoot
@@ -128,6 +147,9 @@ class Sweep:
         fam = dict(self.forcing).get("family")
         if fam not in SWEEP_FAMILIES:
             raise ValueError(f"forcing.family must be one of {SWEEP_FAMILIES}, got {fam!r}")
+        unknown = sorted(set(self.forcing) - {"family"} - _TEMPLATE_KEYS[fam])
+        if unknown:
+            raise ValueError(f"forcing has unknown key(s) {unknown} for family {fam!r}; allowed: {sorted(_TEMPLATE_KEYS[fam])}")
         for key in ("mu", "amp_over_g"):
             vals = tuple(_validate.nonnegative(f"{key}[{i}]", v) for i, v in enumerate(getattr(self, key)))
             if not vals:
@@ -142,6 +164,8 @@ class Sweep:
         object.__setattr__(self, "atol", _validate.positive("atol", self.atol))
         object.__setattr__(self, "l", _validate.positive("l", self.l))
         object.__setattr__(self, "g", _validate.positive("g", self.g))
+        if self.prefer not in ("rest", "boundary"):
+            raise ValueError(f"prefer must be 'rest' or 'boundary', got {self.prefer!r}")
         self.forcing_at(1.0)  # the template must build a valid law (raises naming the parameter)
 
     @property
@@ -176,8 +200,41 @@ class Sweep:
                 raise ValueError(f"forcing.omegas must have as many entries as weights ({w.size}), got {oms!r}")
             phases = t.get("phases")
             return Forcing.multiharmonic(A * w / np.sum(np.abs(w)), oms, phases)
+        if fam == "constant":
+            return Forcing.constant(A)
+        if fam == "biased_harmonic":
+            a0 = _validate.finite("forcing.offset_over_g", t.get("offset_over_g", 0.0)) * self.g
+            return Forcing.multiharmonic([A], [t.get("omega", 1.0)], [t.get("phase", 0.0)], offset=a0)
         seed = t.get("seed")
         return Forcing.random_smooth(A, t.get("max_omega", 1.0), t.get("n_modes", 8), 0 if seed is None else seed)
+
+
+    def ratios(self, amp_over_g: float) -> tuple[float, float]:
+        """(min a / g, max a / g) over all time, from the grid values (no rounding by g)."""
+        r = float(amp_over_g)
+        if self.family == "constant":
+            return r, r
+        b = float(dict(self.forcing).get("offset_over_g", 0.0)) if self.family == "biased_harmonic" else 0.0
+        return b - r, b + r
+
+    def conditions(self, i_mu: int, amp_over_g: float) -> dict[str, bool]:
+        """prop_two (mu sup|a| < g), equilibria_exist, flat_permanent (mu inf|a| >= g) of a grid point.
+
+        For the harmonic, multi-harmonic and random families as before (A the bound of sup|a|,
+        equilibria for A <= mu g); for the constant and biased families from the exact ratios.
+        """
+        mu, A = self.mu[i_mu], amp_over_g * self.g
+        if self.family not in ("constant", "biased_harmonic"):
+            from nofall.survivors import flat_is_permanent
+
+            return {"prop_two": bool(mu * A < self.g), "equilibria_exist": bool(A <= mu * self.g),
+                    "flat_permanent": bool(flat_is_permanent(self.pendulum(i_mu), self.forcing_at(amp_over_g)))}
+        from nofall.equilibria import central_interval_nonempty
+
+        lo, hi = self.ratios(amp_over_g)
+        sup, inf = max(abs(lo), abs(hi)), (0.0 if lo <= 0.0 <= hi else min(abs(lo), abs(hi)))
+        return {"prop_two": bool(mu * sup < 1.0), "equilibria_exist": bool(central_interval_nonempty(mu, lo, hi)),
+                "flat_permanent": bool(mu * inf >= 1.0)}
 
 
 def parse_section(section: Mapping[str, Any], pendulum: Mapping[str, Any] | None = None) -> list[Sweep]:
@@ -205,6 +262,7 @@ def parse_section(section: Mapping[str, Any], pendulum: Mapping[str, Any] | None
             raise ValueError(f"config {exc}") from None
     if "confirm" in sec:
         common["confirm"] = bool(sec["confirm"])
+    extra_keys = ("prefer", "rtol", "atol")  # per-grid overrides of the section's values
     grids = sec.get("grids", [])
     if not isinstance(grids, Sequence) or isinstance(grids, str) or len(grids) == 0:
         raise ValueError(f"config sweeps.grids must be a non-empty list of sweeps, got {grids!r}")
@@ -229,8 +287,9 @@ def parse_section(section: Mapping[str, Any], pendulum: Mapping[str, Any] | None
         mu = _axis(f"{key}.mu", grid.get("mu"))
         amp = _axis(f"{key}.amp_over_g", grid.get("amp_over_g"))
         try:
+            extra = {k: grid[k] for k in extra_keys if k in grid}
             out.append(Sweep(name=name, forcing=forcing, mu=mu, amp_over_g=amp, l=pendulum.get("l", 1.0),
-                             g=pendulum.get("g", 9.81), **common))
+                             g=pendulum.get("g", 9.81), **{**common, **extra}))
         except ValueError as exc:
             raise ValueError(f"config {key}: {exc}") from None
     return out
@@ -323,9 +382,10 @@ def run_point(sweep: Sweep, i_mu: int, i_amp: int, *, shoot: Shooter | None = No
     A = r * sweep.g
     row: dict[str, Any] = {
         "sweep": sweep.name, "family": sweep.family, "i_mu": i_mu, "i_amp": i_amp, "mu": mu, "amp_over_g": r,
-        "amplitude": A, "mu_amp_over_g": mu * r, "prop_two": bool(mu * A < sweep.g),
-        "equilibria_exist": bool(A <= mu * sweep.g),
+        "amplitude": A, "mu_amp_over_g": mu * r, **sweep.conditions(i_mu, r),
         "status": "ok", "reason": "", "found": False, "s": _nan(), "q0": _nan(), "p0": _nan(), "kind": "",
+        "survivor_class": "none", "period_residual": _nan(), "max_multiplier": _nan(), "t_direct": _nan(),
+        "confirm_width": _nan(), "bracket_kind": "",
         "min_margin": _nan(), "survival_fraction": _nan(), "bracket_width": _nan(), "interval_lo": _nan(),
         "interval_hi": _nan(), "t_survived": _nan(), "t_resolved": _nan(), "n_refresh": 0, "n_trajectories": 0,
         "horizon": sweep.horizon, "reached_horizon": False,
@@ -336,6 +396,7 @@ def run_point(sweep: Sweep, i_mu: int, i_amp: int, *, shoot: Shooter | None = No
         row.update(_status_counts(sweep, pend, forcing))
         surv = shoot(pend, forcing, LinearCurve(sweep.slope), t0=sweep.t0, horizon=sweep.horizon, tol=sweep.tol,
                      n_grid=sweep.n_grid, rtol=sweep.rtol, atol=sweep.atol, confirm=sweep.confirm,
+                     **({"prefer": sweep.prefer} if sweep.prefer != "rest" else {}),
                      **dict(sweep.shoot_options), **dict(sweep.solver_options))
     except (ValueError, RuntimeError, ArithmeticError) as exc:
         row.update(status="failed", reason=f"{type(exc).__name__}: {exc}".replace("\n", " "))
@@ -353,6 +414,12 @@ def _survivor_fields(surv: Any, sweep: Sweep) -> dict[str, Any]:
     t_surv = float(surv.t_survived)
     return {
         "found": True, "s": float(surv.s), "q0": float(surv.q0), "p0": float(surv.p0), "kind": str(surv.kind),
+        "survivor_class": str(getattr(surv, "survivor_class", "finite_horizon")),
+        "period_residual": float(getattr(surv, "period_residual", math.nan)),
+        "max_multiplier": float(getattr(surv, "max_multiplier", math.nan)),
+        "t_direct": float(getattr(surv, "t_direct", math.nan)),
+        "confirm_width": float(getattr(surv, "confirm_width", math.nan)),
+        "bracket_kind": _bracket_kind(getattr(surv, "bracket_sides", None), bracket),
         "min_margin": float(surv.min_margin), "survival_fraction": float(surv.survival_fraction),
         "bracket_width": abs(float(bracket[1]) - float(bracket[0])) if bracket is not None else _nan(),
         "interval_lo": float(min(interval)) if interval is not None else _nan(),
@@ -361,10 +428,17 @@ def _survivor_fields(surv: Any, sweep: Sweep) -> dict[str, Any]:
         "t_resolved": float(getattr(surv, "t_resolved", math.nan)),
         "n_refresh": int(getattr(surv, "n_refresh", 0)),
         "n_trajectories": int(getattr(surv, "n_trajectories", 0)),
-        # relative slack: a survivor run to t_end lands on it up to the solver's last-step round-off
-        "reached_horizon": bool(t_surv >= t_end - 1e-12 * max(1.0, abs(t_end))),
+        # the reported solution, not the chain (t_resolved); relative slack: a run to t_end lands on it
+        # up to the solver's last-step round-off
+        "reached_horizon": bool(float(getattr(surv, "t_resolved", t_surv)) >= t_end - 1e-12 * max(1.0, abs(t_end))),
         "confirmed": bool(surv.confirmed), "confirmation": str(surv.confirmation).replace("\n", " "),
     }
+
+
+def _bracket_kind(sides, bracket) -> str:
+    if bracket is None or sides is None:
+        return ""
+    return "opposite" if int(sides[0]) != int(sides[1]) else "same_side"
 
 
 def run_chunk(sweep: Sweep, i_mu: int, *, shoot: Shooter | None = None, progress: Any = None) -> tuple[list[dict], list[dict]]:
@@ -499,8 +573,6 @@ def headline_numbers(rows: Sequence[Mapping[str, Any]], timing: Sequence[Mapping
     out: dict[str, Any] = {
         "grid_points": n,
         "sweeps": len({r["sweep"] for r in rows}),
-        "survivors_found": len(found),
-        "survivors_share": _share(len(found), n),
         "reached_horizon_share": _share(sum(1 for r in found if r["reached_horizon"]), len(found)),
         "confirmed_share": _share(sum(1 for r in found if r["confirmed"]), len(found)),
         "failed_points": n - len(ok),
@@ -536,6 +608,7 @@ def headline_numbers(rows: Sequence[Mapping[str, Any]], timing: Sequence[Mapping
     }
     for k in KINDS:
         out[f"kind_{k}_share"] = _share(kinds[k], len(found))
+    out.update(class_numbers(rows))
     eq_region = [r for r in found if r["equilibria_exist"]]
     out["equilibria_region_equilibrium_share"] = _share(sum(1 for r in eq_region if r["kind"] == "equilibrium"),
                                                          len(eq_region))
@@ -543,6 +616,60 @@ def headline_numbers(rows: Sequence[Mapping[str, Any]], timing: Sequence[Mapping
         walls = [float(t["wall_time"]) for t in timing]
         out["wall_time_total"] = float(sum(walls))
         out["wall_time_per_point"] = float(sum(walls) / len(walls))
+    return out
+
+
+#: Widths [rad] a confirmation may widen a bracket to (nofall.wazewski.CONFIRM_WIDTHS), with their keys.
+_WIDENED = ((1e-10, "e_ten"), (1e-8, "e_eight"), (1e-6, "e_six"))
+
+
+#: Margin [rad] above which a survivor counts as off the horizontal (shoot's default boundary_tol).
+MARGIN_TOL = 1e-8
+
+
+def class_numbers(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+    """Counts of each survivor class (overall and per sweep), the periodic orbits, the boundary case
+    and the confirmation statistics; every number here can fail to be what the propositions predict.
+    """
+    from nofall.survivors import ALL_TIME, CLASSES
+
+    n = len(rows)
+    out: dict[str, Any] = {f"class_{c}": sum(1 for r in rows if r["survivor_class"] == c) for c in CLASSES}
+    for name in sorted({r["sweep"] for r in rows}):
+        sub = [r for r in rows if r["sweep"] == name]
+        out[f"{name}_points"] = len(sub)
+        for c in CLASSES:
+            out[f"{name}_{c}"] = sum(1 for r in sub if r["survivor_class"] == c)
+        for side, keep in (("prop_two", True), ("strong", False)):
+            part = [r for r in sub if r["prop_two"] is keep]
+            out[f"{name}_{side}_margin_share"] = _share(sum(1 for r in part if r["min_margin"] > MARGIN_TOL), len(part))
+    allt = [r for r in rows if r["survivor_class"] in ALL_TIME]
+    per = [r for r in rows if r["survivor_class"] == "periodic"]
+    out.update({
+        "all_time_points": len(allt), "all_time_share": _share(len(allt), n),
+        "periodic_max_residual": max((r["period_residual"] for r in per), default=float("nan")),
+        "periodic_unstable": sum(1 for r in per if r["max_multiplier"] > 1.0),
+        "periodic_max_multiplier": max((r["max_multiplier"] for r in per), default=float("nan")),
+    })
+    flat = [r for r in rows if r.get("flat_permanent")]
+    out.update({
+        "flat_permanent_points": len(flat),
+        "flat_permanent_boundary": sum(1 for r in flat if r["survivor_class"] == "boundary"),
+        "boundary_outside_flat_permanent": sum(1 for r in rows if r["survivor_class"] == "boundary"
+                                               and not r.get("flat_permanent")),
+        "flat_permanent_margin_share": _share(sum(1 for r in flat if r["min_margin"] > MARGIN_TOL), len(flat)),
+    })
+    br = [r for r in rows if r["status"] == "ok" and r["bracket_kind"]]
+    opp = [r for r in br if r["bracket_kind"] == "opposite"]
+    conf = [r for r in opp if r["confirmed"]]
+    out.update({
+        "brackets": len(br), "same_side_brackets": len(br) - len(opp),
+        "brackets_confirmed": len(conf),
+        "brackets_confirmed_unwidened": sum(1 for r in conf if r["confirm_width"] < 1e-10 * (1 - 1e-9)),
+        "brackets_unconfirmed_opposite": len(opp) - len(conf),
+    })
+    for w, key in _WIDENED:
+        out[f"brackets_widened_{key}"] = sum(1 for r in conf if abs(r["confirm_width"] - w) <= 1e-6 * w)
     return out
 
 

@@ -596,6 +596,17 @@ def _periodic_starts(run, q0, p0, t0, t_shown):
     return starts
 
 
+def _checked(t0, horizon, tol, n_grid, k, interval_min, boundary_tol, refresh_separation, max_refresh, prefer):
+    """shoot's numeric arguments, validated (ValueError naming the argument)."""
+    if prefer not in ("rest", "boundary"):
+        raise ValueError(f"prefer must be 'rest' or 'boundary', got {prefer!r}")
+    return (_validate.finite("t0", t0), _validate.positive("horizon", horizon), _validate.positive("tol", tol),
+            _validate.integer("n_grid", n_grid, minimum=3), _validate.integer("k", k, minimum=1),
+            _validate.positive("interval_min", interval_min), _validate.nonnegative("boundary_tol", boundary_tol),
+            _validate.positive("refresh_separation", refresh_separation),
+            _validate.integer("max_refresh", max_refresh, minimum=0))
+
+
 def shoot(
     pend: Pendulum,
     forcing: Forcing,
@@ -649,17 +660,8 @@ def shoot(
     change of exit side nor a survivor (impossible for a curve whose ends lie on q = 0 and q = pi).
     """
     check_curve(curve)
-    t0 = _validate.finite("t0", t0)
-    horizon = _validate.positive("horizon", horizon)
-    tol = _validate.positive("tol", tol)
-    n_grid = _validate.integer("n_grid", n_grid, minimum=3)
-    k = _validate.integer("k", k, minimum=1)
-    interval_min = _validate.positive("interval_min", interval_min)
-    boundary_tol = _validate.nonnegative("boundary_tol", boundary_tol)
-    refresh_separation = _validate.positive("refresh_separation", refresh_separation)
-    max_refresh = _validate.integer("max_refresh", max_refresh, minimum=0)
-    if prefer not in ("rest", "boundary"):
-        raise ValueError(f"prefer must be 'rest' or 'boundary', got {prefer!r}")
+    t0, horizon, tol, n_grid, k, interval_min, boundary_tol, refresh_separation, max_refresh = _checked(
+        t0, horizon, tol, n_grid, k, interval_min, boundary_tol, refresh_separation, max_refresh, prefer)
     t_end = t0 + horizon
     run = _Runner(pend, forcing, rtol, atol, t_end, solver_options)
 
