@@ -305,6 +305,8 @@ def _orbit(m: _Map, q: float, p: float, t0: float, tol: float, kind: str, mults,
     if not (residual <= tol and margin >= 0.0):
         return None
     n_stick = tr.count("stick") or int(int(tr.mode[0]) == STICK and p == 0.0)
+    if kind == "stick_slip" and not tr.events and int(tr.mode[0]) == STICK and p == 0.0:
+        kind = "rest"  # held by friction all period (a slip orbit keeps "slip": mu = 0 holds nothing)
     orbit = PeriodicOrbit(q0=float(q), p0=float(p), t0=float(t0), period=m.period, residual=residual,
                           multipliers=(), q_range=(float(np.min(tr.q)), float(np.max(tr.q))), min_margin=margin,
                           n_stick=int(n_stick), stable=False, trajectory=tr, kind=kind, neutral=neutral, n_runs=m.n)
@@ -331,8 +333,7 @@ def _try_stick(m: _Map, warm: Trajectory, t0: float, tol: float) -> PeriodicOrbi
         if fd is None:
             continue  # the stick is not robust (e.g. a round-off hold at mu = 0): not a stick–slip orbit
         mults, neutral = fd
-        kind = "rest" if neutral or (warm.count("release") == 0 and t_b == warm.t[0]) else "stick_slip"
-        orbit = _orbit(m, q, 0.0, tau, tol, kind, mults, neutral)
+        orbit = _orbit(m, q, 0.0, tau, tol, "stick_slip", mults, neutral)
         if orbit is not None:
             return orbit
     return None
