@@ -168,11 +168,17 @@ def test_period_two_of_the_moving_orbit(moving_survivor, moving_orbit):
     assert o2.n_stick == 4
 
 
-def test_slip_only_orbit_of_the_frictionless_case():
+@pytest.fixture(scope="module")
+def frictionless_survivor():
+    pend, f = FRICTIONLESS
+    return shoot(pend, f, LinearCurve(1.0), horizon=20.0, confirm=False)
+
+
+def test_slip_only_orbit_of_the_frictionless_case(frictionless_survivor):
     """mu = 0, a = 3 sin 3t: an unstable slip-only orbit near the upright, found from the survivor.
     With mu = 0 the flow preserves area, so the two multipliers multiply to 1."""
     pend, f = FRICTIONLESS
-    sv = shoot(pend, f, LinearCurve(1.0), horizon=20.0, confirm=False)
+    sv = frictionless_survivor
     orbit = find_periodic(pend, f, sv.q0, sv.p0, t0=sv.t0)
     assert orbit is not None
     assert orbit.kind == "slip" and orbit.n_stick == 0
@@ -183,6 +189,18 @@ def test_slip_only_orbit_of_the_frictionless_case():
     assert m[1] > 10.0 and not orbit.stable
     assert m[0] * m[1] == pytest.approx(1.0, rel=1e-8)
     assert _closes(pend, f, orbit, 1e-12)
+
+
+def test_period_two_of_the_frictionless_orbit(frictionless_survivor):
+    """period = 2 T: the same orbit, multiplier squared. Its multiplier ~5.6e5 puts the residual floor at
+    ~5.6e5 * ulp(pi/2) ~ 1.2e-10 (adjacent floats), so tol is 1e-9 here."""
+    pend, f = FRICTIONLESS
+    sv = frictionless_survivor
+    o1 = find_periodic(pend, f, sv.q0, sv.p0, t0=sv.t0)
+    o2 = find_periodic(pend, f, sv.q0, sv.p0, t0=sv.t0, period=2 * f.period(), tol=1e-9)
+    assert o2 is not None and o2.kind == "slip" and o2.residual <= 1e-9
+    assert math.hypot(o2.q0 - o1.q0, o2.p0 - o1.p0) <= 1e-9
+    assert o2.max_multiplier == pytest.approx(o1.max_multiplier ** 2, rel=1e-8)
 
 
 @pytest.mark.parametrize("mu,q0,kinds", [(0.1, 1.3, ["cross"]), (0.3, 1.4, ["cross", "normal_flip"])])

@@ -320,10 +320,25 @@ def _with_multipliers(orbit: PeriodicOrbit, mults, neutral: bool) -> PeriodicOrb
     return replace(orbit, multipliers=mults, stable=stable, neutral=neutral)
 
 
-def _try_stick(m: _Map, warm: Trajectory, t0: float, tol: float) -> PeriodicOrbit | None:
-    """The stick–slip solve from each stick episode of the warm-up run in turn."""
+def _warmup(m: _Map, q0: float, p0: float, t0: float) -> list[Trajectory]:
+    """Up to N_WARMUP one-period runs, each from the previous one's end state (until one falls)."""
+    pieces = [m.run(q0, p0, t0, t0 + m.period)]
+    while len(pieces) < N_WARMUP and pieces[-1].status == "survived":
+        last = pieces[-1]
+        pieces.append(m.run(last.q_end, last.p_end, last.t_end, last.t_end + m.period))
+    return pieces
+
+
+def _try_stick(m: _Map, warm: list[Trajectory], t0: float, tol: float) -> PeriodicOrbit | None:
+    """The stick–slip solve from each stick episode of the warm-up runs in turn."""
     T = m.period
-    for t_b, t_e, q_s in stick_episodes(warm)[:MAX_CANDIDATES]:
+    episodes: list[tuple[float, float, float]] = []
+    for ep in (ep for piece in warm for ep in stick_episodes(piece)):
+        if episodes and ep[0] == episodes[-1][1] and ep[2] == episodes[-1][2]:
+            episodes[-1] = (episodes[-1][0], ep[1], ep[2])  # one episode across the join of two pieces
+        else:
+            episodes.append(ep)
+    for t_b, t_e, q_s in episodes[:MAX_CANDIDATES]:
         tau = 0.5 * (t_b + t_e)
         tau -= math.floor((tau - t0) / T) * T  # the same phase, in [t0, t0 + T)
         q = _stick_fixed_point(m, q_s, tau)
@@ -356,7 +371,8 @@ def find_periodic(
 
     ``period`` defaults to ``forcing.period()`` (period-k orbits: ``k * forcing.period()``; a constant
     law needs it given). The start is run ``N_WARMUP`` periods; if it sticks, the stick–slip solve runs
-    from its stick episodes, else (or if that finds nothing) the 2-D Newton from the start itself. The
+    from its stick episodes, else (or if that finds nothing) the 2-D Newton from the warm-up's states
+    whole periods after t0, then from the start itself. The
     orbit is returned only if its one-period re-simulation closes to ``tol`` (``residual``) and stays
     in [0, pi] (see the module docstring for what that shows). The returned point is at
     ``orbit.t0`` in [t0, t0 + period): t0 itself for a slip orbit, the middle of a stick episode (p0 ==
@@ -368,11 +384,17 @@ def find_periodic(
     q0, p0, t0, tol, rtol, atol = _check(pend, forcing, q0, p0, t0, tol, rtol, atol)
     T = resolve_period(forcing, period)
     m = _Map(pend, forcing, T, rtol, atol, solver_options)
-    warm = m.run(q0, p0, t0, t0 + N_WARMUP * T)
+    warm = _warmup(m, q0, p0, t0)
     orbit = _try_stick(m, warm, t0, tol)
     if orbit is not None:
         return orbit
-    x = _slip_fixed_point(m, q0, p0, t0)
+    # A survivor nears an unstable orbit along its stable direction: its states whole periods later
+    # (the same phase) are the better first guesses; the start itself is the fallback.
+    guesses = [(tr.q_end, tr.p_end) for tr in warm if tr.status == "survived"]
+    for guess in guesses + [(q0, p0)]:
+        x = _slip_fixed_point(m, *guess, t0)
+        if x is not None:
+            break
     if x is None:
         return None
     orbit = _orbit(m, float(x[0]), float(x[1]), t0, tol, "slip", (math.nan, math.nan), False)
