@@ -33,7 +33,7 @@ from scipy import integrate, interpolate, optimize
 from nofall import _validate
 from nofall.forcing import Forcing
 from nofall.model import STICK, Pendulum
-from nofall.simulation import simulate, simulate_batch
+from nofall.simulation import batch_from_trajectories, simulate, simulate_batch
 from nofall.solvers.trajectory import Trajectory
 
 #: Relative tolerance for ``period`` being an integer multiple of ``Forcing.period()``.
@@ -41,6 +41,10 @@ PERIOD_MULTIPLE_RTOL = 1e-9
 #: Finite-difference step of the stick map's slope [rad] and of the 2-D Jacobian (scaled down for
 #: strongly unstable maps so that h |DP| stays in the linear range, see ``_jacobian``).
 FD_STEP = 1e-7
+#: Batches smaller than this run serially (each trajectory is computed alike either way): a parallel
+#: batch costs a thread-pool launch (~20 ms per call measured on a busy 2-core machine), more than the
+#: 45 one-period runs of a bracket search, and sweeps already run jobs side by side.
+SERIAL_BELOW = 64
 #: Warm-up periods simulated from the start to look for stick episodes.
 N_WARMUP = 2
 #: Stick episodes tried as the stick–slip unknown (in time order).
@@ -97,6 +101,11 @@ class _Map:
         q = np.atleast_1d(np.asarray(q, dtype=float))
         p = np.broadcast_to(np.asarray(p, dtype=float), q.shape)
         self.n += q.size
+        if q.size < SERIAL_BELOW:
+            trs = [simulate(self.pend, self.forcing, float(a), float(b), t0, t0 + self.period, solver="event",
+                            rtol=self.rtol, atol=self.atol, stop_on_exit=stop_on_exit, **self.options)
+                   for a, b in zip(q, p)]
+            return batch_from_trajectories(trs, "event")
         return simulate_batch(self.pend, self.forcing, q, p, t0, t0 + self.period, rtol=self.rtol,
                               atol=self.atol, solver="event", stop_on_exit=stop_on_exit, **self.options)
 
