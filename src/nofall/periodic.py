@@ -221,7 +221,7 @@ def _jacobian(m: _Map, x: np.ndarray, t0: float) -> np.ndarray:
 
 
 def _slip_jacobian(pend: Pendulum, forcing: Forcing, t: float, q: float, p: float, s: float, sig: float) -> np.ndarray:
-    """d(q', p')/d(q, p) of the slip branch (s = sign p, sig = sign N fixed), [[0, 1], [1/s^2, 1/s]]."""
+    """d(q', p')/d(q, p) of the slip branch (s = sign p, sig = sign N fixed); units 1, s / 1/s^2, 1/s."""
     a = float(forcing(t))
     sq, cq = math.sin(q), math.cos(q)
     k = pend.mu * sig * s / pend.l
