@@ -187,6 +187,13 @@ sweeps:
        mu: {min: 0.0, max: 2.0, n: 11}, amp_over_g: {min: 0.0, max: 3.0, n: 16}}
     - {name: random_smooth, forcing: {family: random_smooth, max_omega: 10.0, n_modes: 8, seed: 1},
        mu: {min: 0.0, max: 2.0, n: 11}, amp_over_g: {min: 0.0, max: 3.0, n: 16}}
+    # Proposition 1's boundary case: lying flat is held for all time where mu |a| >= g (constant a) and
+    # mu (|a0| - A) >= g (biased); the survivor of a held interval is the end that comes to rest flat.
+    # A flat survivor rests ~1e-13 rad off the horizontal: the reference solver confirms it at 1e-12.
+    - {name: flat_constant, forcing: {family: constant}, prefer: boundary, rtol: 1.0e-12, atol: 1.0e-14,
+       mu: {min: 0.0, max: 2.0, n: 11}, amp_over_g: {min: 0.0, max: 3.0, n: 16}}
+    - {name: flat_biased, forcing: {family: biased_harmonic, omega: 3.0, offset_over_g: 3.0}, prefer: boundary,
+       rtol: 1.0e-12, atol: 1.0e-14, mu: {min: 0.0, max: 2.0, n: 11}, amp_over_g: {min: 0.0, max: 2.0, n: 11}}
   scaling:
     grid: harmonic_w3
     tol_points: 8     # points of the tol series (seeded random sample of the grid)

@@ -63,7 +63,7 @@ wazewski:
 # <<< wazewski
 
 # >>> sweeps (workflow/schemas/sweeps.schema.yaml)
-# CI size: two sweeps of 3 x 4 points over 10 s (a list replaces config.yaml's list).
+# CI size: two sweeps of 3 x 4 points and one boundary sweep of 3 x 3 over 10 s (a list replaces config.yaml's list).
 sweeps:
   horizon: 10.0
   grids:
@@ -71,6 +71,8 @@ sweeps:
        mu: {min: 0.0, max: 2.0, n: 3}, amp_over_g: {min: 0.0, max: 3.0, n: 4}}
     - {name: random_smooth, forcing: {family: random_smooth, max_omega: 10.0, n_modes: 8, seed: 1},
        mu: {min: 0.0, max: 2.0, n: 3}, amp_over_g: {min: 0.0, max: 3.0, n: 4}}
+    - {name: flat_biased, forcing: {family: biased_harmonic, omega: 3.0, offset_over_g: 3.0}, prefer: boundary,
+       rtol: 1.0e-12, atol: 1.0e-14, mu: {min: 0.0, max: 1.0, n: 3}, amp_over_g: {min: 0.0, max: 2.0, n: 3}}
   scaling:
     grid: harmonic_w1
     tol_points: 2

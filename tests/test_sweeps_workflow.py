@@ -56,17 +56,22 @@ def test_quick_sweeps_end_to_end(quick_run):
     a = quick_run
     needs_outputs(a, "results/sweeps/numbers.json", "results/sweeps/figures/overview.pdf")
     sw = a / "results" / "sweeps"
-    for name in ("harmonic_w1", "random_smooth"):
+    for name in ("harmonic_w1", "random_smooth", "flat_biased"):
         assert (sw / f"{name}.csv").is_file() and (sw / f"{name}_timing.csv").is_file()
         for ext in ("pdf", "png"):
             assert (sw / "figures" / f"phase_{name}.{ext}").stat().st_size > 1000
     assert (sw / "figures" / "overview.pdf").stat().st_size > 0
     num = json.loads((sw / "numbers.json").read_text())["numbers"]
-    assert num["grid_points"] == 24 and num["failed_points"] == 0
-    # Proposition 1: a survivor at every point; Proposition 2: positive margin wherever mu A < g
-    assert num["survivors_share"] == 1.0 and num["prop_two_positive_margin_share"] == 1.0
+    assert num["grid_points"] == 33 and num["failed_points"] == 0 and num["class_none"] == 0
+    # Proposition 2: positive margin wherever mu A < g; Proposition 1's boundary case: flat survivors
+    # exactly where lying flat is held for all time (mu (|a0| - A) >= g), in the boundary sweep
+    assert num["prop_two_positive_margin_share"] == 1.0
+    assert num["flat_permanent_points"] >= 1 and num["flat_permanent_boundary"] == num["flat_permanent_points"]
+    assert num["boundary_outside_flat_permanent"] == 0
+    # the random law has no period and no equilibrium for all time beyond A = mu g
+    assert num["random_smooth_periodic"] == 0
     # every chunk left a log with a tqdm bar
     logs = sorted((a / "results" / "logs").glob("sweeps_chunk_*.log"))
-    assert len(logs) == 6 and all("point" in p.read_text() for p in logs)
+    assert len(logs) == 9 and all("point" in p.read_text() for p in logs)
     tables = sorted(p.name for p in sw.glob("*.csv") if not p.name.endswith("_timing.csv"))
-    assert tables == ["harmonic_w1.csv", "random_smooth.csv"]
+    assert tables == ["flat_biased.csv", "harmonic_w1.csv", "random_smooth.csv"]

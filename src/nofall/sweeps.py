@@ -7,7 +7,7 @@ the curve p = slope (q - pi/2) whose solution stays in [0, pi] up to t0 + horizo
 
 "Amplitude" means the bound sup|a| <= A of ``Forcing.bound()``: for the harmonic family the exact
 maximum, for the others sum |A_k| (so mu A < g is sufficient for Proposition 2's hypothesis
-mu sup|a| < g, and A <= mu g for the equilibria of DESIGN.md §2).
+mu sup|a| < g, and A <= mu g for the equilibria of nofall.equilibria).
 
 A sweep is cut into *chunks*, one mu row each (``run_chunk``), so that every chunk can be a separate
 Snakemake job; ``merge_chunks`` puts them back together. Rows depend only on (sweep, i_mu, i_amp),
@@ -47,7 +47,7 @@ COLUMNS: dict[str, type] = {
     "amplitude": float,           # A [m/s^2], the bound of sup|a|
     "mu_amp_over_g": float,       # mu A / g: Proposition 2 needs < 1
     "prop_two": bool,             # mu A < g
-    "equilibria_exist": bool,     # A <= mu g (DESIGN.md §2, symmetric amplitude)
+    "equilibria_exist": bool,     # A <= mu g (nofall.equilibria, symmetric amplitude)
     "status": str,                # "ok" or "failed" (shoot raised; see reason)
     "reason": str,
     "found": bool,                # a survivor was returned (Proposition 1 predicts always)
@@ -550,7 +550,17 @@ def setup_numbers(sweeps: Sequence[Sweep]) -> dict[str, Any]:
         "n_grid": sweeps[0].n_grid,
         "harmonic_omegas": _fmt_list(harm) if harm else "none",
         "phase_omega": float(paper[0].forcing["omega"]) if paper else float("nan"),
+        **_confirm_widths(),
     }
+
+
+def _confirm_widths() -> dict[str, float]:
+    """The margin threshold and the widths a confirmation may widen a bracket to [rad], for the text."""
+    from nofall.wazewski import CONFIRM_WIDTHS
+
+    if tuple(w for w, _ in _WIDENED) != tuple(CONFIRM_WIDTHS):
+        raise RuntimeError(f"sweeps._WIDENED {_WIDENED} must list nofall.wazewski.CONFIRM_WIDTHS {CONFIRM_WIDTHS}")
+    return {"margin_tol": MARGIN_TOL, **{f"widen_{key}": w for w, key in _WIDENED}}
 
 
 def headline_numbers(rows: Sequence[Mapping[str, Any]], timing: Sequence[Mapping[str, Any]] = ()) -> dict[str, Any]:

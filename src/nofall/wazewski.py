@@ -169,7 +169,8 @@ class Survivor:
     (``nofall.survivors.CLASSES``) with ``period_residual`` and ``max_multiplier`` of the periodic
     orbit found from it (NaN if none) and ``class_reason``; ``joins`` (time [s], state jump) of every
     bracket refresh; ``confirm_width`` [rad] the bracket width at which the reference solver confirmed
-    (NaN if not confirmed by a bracket).
+    (NaN if not confirmed by a bracket); ``orbit_point`` (q [rad], p [rad/s], t [s], period [s]) of the
+    periodic orbit found from it, () if none.
     """
 
     s: float
@@ -199,6 +200,7 @@ class Survivor:
     class_reason: str = ""
     joins: tuple = ()
     confirm_width: float = math.nan
+    orbit_point: tuple = ()
 
     @property
     def bracket_width(self) -> float:
@@ -704,6 +706,8 @@ def shoot(
         max_jump=float(st["max_jump"]), bracket_sides=st["sides"], interval_ends=st["ends"],
         n_trajectories=run.n, survivor_class=cls.survivor_class, period_residual=cls.period_residual,
         max_multiplier=cls.max_multiplier, class_reason=cls.reason, joins=st["joins"], confirm_width=width,
+        orbit_point=() if cls.orbit is None else (float(cls.orbit.q0), float(cls.orbit.p0), float(cls.orbit.t0),
+                                                  float(cls.orbit.period)),
     )
 
 
@@ -773,7 +777,8 @@ SURVIVOR_COLUMNS = (
     "bracket_width", "side_lo", "side_hi", "interval_lo", "interval_hi", "t0", "horizon", "t_survived",
     "t_direct", "t_resolved", "reached_horizon", "n_refresh", "max_jump", "min_margin", "kind",
     "survival_fraction", "confirmed", "confirmation", "interval_end_lo", "interval_end_hi", "status",
-    "n_trajectories",
+    "n_trajectories", "survivor_class", "period_residual", "max_multiplier", "class_reason", "confirm_width",
+    "orbit_q0", "orbit_p0", "orbit_t0", "orbit_period",
 )
 
 
@@ -830,7 +835,10 @@ def survivor_row(name: str, sv: Survivor, case: dict, curve: str = "") -> dict:
         "survival_fraction": sv.survival_fraction, "confirmed": sv.confirmed, "confirmation": sv.confirmation,
         "interval_end_lo": ends[0], "interval_end_hi": ends[1],
         "status": sv.trajectory.status if sv.trajectory.status == "failed" else "ok",
-        "n_trajectories": sv.n_trajectories,
+        "n_trajectories": sv.n_trajectories, "survivor_class": sv.survivor_class,
+        "period_residual": sv.period_residual, "max_multiplier": sv.max_multiplier, "class_reason": sv.class_reason,
+        "confirm_width": sv.confirm_width,
+        **dict(zip(("orbit_q0", "orbit_p0", "orbit_t0", "orbit_period"), sv.orbit_point or (nan,) * 4)),
     }
 
 
@@ -854,8 +862,9 @@ def trajectory_columns(name: str, tr: Trajectory, index: int = 0) -> dict[str, l
             "mode": [int(m) for m in tr.mode]}
 
 
-def headline_numbers(rows: list[dict], family_rows: list[dict]) -> dict:
-    """numbers.json of the family from the survivor and family tables (rows as dicts)."""
+def headline_numbers(rows: list[dict], family_rows: list[dict], section: dict | None = None) -> dict:
+    """numbers.json of the family from the survivor and family tables (rows as dicts); ``section`` (the
+    config section) adds the shooting's tolerances the text quotes."""
     def truthy(v):
         return v if isinstance(v, bool) else str(v).strip().lower() == "true"
 
@@ -881,7 +890,39 @@ def headline_numbers(rows: list[dict], family_rows: list[dict]) -> dict:
         "n_family_confirmed": sum(truthy(r["confirmed"]) for r in family_rows),
         "n_family_distinct_starts": len(set(fam_q0)),
         "all_confirmed": all(truthy(r["confirmed"]) for r in rows + family_rows),
+        **_class_counts(rows, family_rows),
+        **_settings(section),
     }
+
+
+def _settings(section: dict | None) -> dict:
+    from nofall.survivors import PERIODIC_RESIDUAL
+
+    sec = dict(section or {})
+    return {"tol": float(sec.get("tol", 1e-12)), "refresh_separation": float(sec.get("refresh_separation", 1e-6)),
+            "periodic_residual_max": PERIODIC_RESIDUAL}
+
+
+def _class_counts(rows: list[dict], family_rows: list[dict]) -> dict:
+    """Survivor classes of the cases and the family; distinct periodic orbits the family shadows."""
+    from nofall.survivors import ALL_TIME, CLASSES
+
+    out = {f"n_{c}": sum(r["survivor_class"] == c for r in rows) for c in CLASSES if c != "none"}
+    out.update({f"n_family_{c}": sum(r["survivor_class"] == c for r in family_rows) for c in CLASSES if c != "none"})
+    out["n_all_time"] = sum(r["survivor_class"] in ALL_TIME for r in rows + family_rows)
+    per = [r for r in rows + family_rows if r["survivor_class"] == "periodic"]
+    out["max_period_residual"] = max((float(r["period_residual"]) for r in per), default=0.0)
+    orbits = []  # orbit points at whole periods are one point of the orbit: compare them directly
+    for r in (r for r in family_rows if r["survivor_class"] == "periodic"):
+        x = (float(r["orbit_q0"]), float(r["orbit_p0"]))
+        if not any(max(abs(x[0] - y[0]), abs(x[1] - y[1])) <= ORBIT_SAME for y in orbits):
+            orbits.append(x)
+    out["n_family_distinct_orbits"] = len(orbits)
+    return out
+
+
+#: Two orbit points [rad, rad/s] closer than this are one periodic orbit (orbits close to ~1e-12).
+ORBIT_SAME = 1e-8
 
 
 def concat_tables(paths, out, metadata: dict | None = None) -> None:

@@ -23,11 +23,14 @@ $defs:
     description: >
       forcing law without its amplitude: the amplitude is A = (A/g) g at each grid point. harmonic:
       a = A sin(omega t + phase); multiharmonic: amplitudes A w_k / sum|w_j| at omegas[k]; random_smooth:
-      nofall.Forcing.random_smooth(A, max_omega, n_modes, seed), the same law at every grid point
+      nofall.Forcing.random_smooth(A, max_omega, n_modes, seed), the same law at every grid point;
+      constant: a = A; biased_harmonic: a = offset_over_g g + A sin(omega t + phase) (lying flat is held
+      for all time where mu (|offset_over_g| - A/g) >= 1)
     type: object
     required: [family]
     properties:
-      family: {enum: [harmonic, multiharmonic, random_smooth]}
+      family: {enum: [harmonic, multiharmonic, random_smooth, constant, biased_harmonic]}
+      offset_over_g: {type: number, description: "biased_harmonic: the bias a0/g (dimensionless)"}
       omega: {$ref: "config.schema.yaml#/$defs/positive", description: "harmonic: angular frequency [rad/s], > 0"}
       phase: {type: number, description: "harmonic: phase [rad]"}
       weights: {type: array, minItems: 1, items: {type: number}, description: "multiharmonic: relative amplitudes (not all 0)"}
@@ -47,6 +50,15 @@ $defs:
         then:
           required: [weights, omegas]
           propertyNames: {enum: [family, weights, omegas, phases]}
+      - if: {properties: {family: {const: constant}}}
+        then:
+          propertyNames: {enum: [family]}
+      - if: {properties: {family: {const: biased_harmonic}}}
+        then:
+          required: [omega, offset_over_g]
+          propertyNames: {enum: [family, omega, phase, offset_over_g]}
+          properties:
+            phase: {default: 0.0}
       - if: {properties: {family: {const: random_smooth}}}
         then:
           required: [max_omega]
@@ -65,6 +77,13 @@ $defs:
       forcing: {$ref: "#/$defs/template"}
       mu: {$ref: "#/$defs/axis", description: "Coulomb friction coefficient mu (dimensionless, >= 0)"}
       amp_over_g: {$ref: "#/$defs/axis", description: "forcing amplitude A/g (dimensionless, >= 0)"}
+      prefer:
+        enum: [rest, boundary]
+        description: >
+          survivor reported for a surviving interval: its rest start (rest, the default) or an end whose
+          start comes to rest lying flat on q = 0 or pi (boundary: Proposition 1's boundary case)
+      rtol: {$ref: "config.schema.yaml#/$defs/tolerance", description: "event solver rtol of this grid, (0, 0.1]; default the section's"}
+      atol: {$ref: "config.schema.yaml#/$defs/tolerance", description: "event solver atol of this grid, (0, 0.1]; default the section's"}
 
 properties:
   seed:

@@ -9,7 +9,7 @@ sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 inp, p = snakemake.input, snakemake.params  # noqa: F821
 rows = rows_from_columns(io.read_table(inp.survivors))
 family = rows_from_columns(io.read_table(inp.family))
-numbers = wazewski.headline_numbers(rows, family)
+numbers = wazewski.headline_numbers(rows, family, p.section)
 meta = provenance({"wazewski": p.section, "pendulum": p.pendulum}, p.seed, nofall_version=nofall.__version__)
 io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})  # noqa: F821
 print(numbers)
