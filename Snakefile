@@ -17,6 +17,7 @@ include: "workflow/rules/continuity.smk"
 include: "workflow/rules/wazewski.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/equilibria.smk"
+include: "workflow/rules/periodic.smk"
 # Last: they collect what the result families registered in common.smk's registries.
 include: "workflow/rules/paper.smk"
 include: "workflow/rules/notebooks.smk"

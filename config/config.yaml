@@ -237,6 +237,25 @@ equilibria:
     survivors: 4
 # <<< equilibria
 
+# >>> periodic (workflow/schemas/periodic.schema.yaml)
+periodic:
+  seed: 20240615
+  horizon: 20.0               # [s] shooting horizon of the cases
+  departure_threshold: 1.0e-6 # [rad] |q - q_orbit| beyond which a survivor has left its orbit
+  cases:
+    # the Wazewski family's strong-forcing case: an unstable stick-slip orbit
+    - {name: moving, label: "$\\mu=0.5$, $a=8\\sin 3t$", mu: 0.5, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}}
+    # no friction: an unstable slip-only orbit
+    - {name: frictionless, label: "$\\mu=0$, $a=3\\sin 3t$", mu: 0.0, forcing: {family: harmonic, amplitude: 3.0, omega: 3.0}}
+    # no friction, constant a: the saddle q* = atan2(g, a) (any period; 1 s)
+    - {name: saddle, label: "$\\mu=0$, $a=3$", mu: 0.0, forcing: {family: constant, a: 3.0}}
+  horizon_study:              # -> results/sweeps/horizon.csv
+    sweeps: [harmonic_w3]
+    horizons: [20.0, 40.0, 80.0, 160.0]
+    mu: [0.5, 1.0, 1.5]
+    amp_over_g: [0.6, 1.2, 2.0]
+# <<< periodic
+
 # >>> paper (workflow/schemas/paper.schema.yaml)
 paper:
   repository_url: https://github.com/nofall-project/nofall   # \figsource links: <url>/blob/<commit>/<script>

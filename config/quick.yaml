@@ -93,6 +93,21 @@ equilibria:
   fan: {n_q: 12}
 # <<< equilibria
 
+# >>> periodic (workflow/schemas/periodic.schema.yaml)
+# CI size: 10 s horizon, a 1 x 2 sub-grid at two horizons (the cases are those of config.yaml).
+periodic:
+  horizon: 10.0
+  cases:
+    - {name: moving, label: "$\\mu=0.5$, $a=8\\sin 3t$", mu: 0.5, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}}
+    - {name: frictionless, label: "$\\mu=0$, $a=3\\sin 3t$", mu: 0.0, forcing: {family: harmonic, amplitude: 3.0, omega: 3.0}}
+    - {name: saddle, label: "$\\mu=0$, $a=3$", mu: 0.0, forcing: {family: constant, a: 3.0}}
+  horizon_study:
+    sweeps: [harmonic_w1]
+    horizons: [10.0, 20.0]
+    mu: [1.0]
+    amp_over_g: [0.6, 1.2]
+# <<< periodic
+
 # >>> paper (workflow/schemas/paper.schema.yaml)
 # (the paper, notebooks and archive are the same for the quick run: nothing to shrink)
 # <<< paper

@@ -280,6 +280,11 @@ properties:
     type: object
     default: {}
 
+  periodic:
+    description: "periodic non-falling solutions and the horizon study -> results/periodic/, results/sweeps/horizon.csv (schema: workflow/schemas/periodic.schema.yaml)"
+    type: object
+    default: {}
+
   paper:
     description: "the paper, notebooks and archive -> results/paper/, results/notebooks/, results/archive/ (schema: workflow/schemas/paper.schema.yaml)"
     type: object

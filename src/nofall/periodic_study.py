@@ -1,0 +1,145 @@
+"""The periodic family: periodic orbits shadowed by Ważewski survivors, and the horizon study.
+
+Pure functions over plain data for ``workflow/scripts/periodic_*.py``: the orbits of the config's cases
+(each found from the state of the shooting's survivor, ``nofall.periodic.find_periodic``), how long the
+double-precision survivor shadows its orbit, and the sweeps' survivors re-shot at longer horizons.
+Units: SI; q [rad] from the horizontal, p [rad/s], t [s].
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from nofall import _validate
+from nofall.forcing import Forcing
+from nofall.model import Pendulum
+
+#: Columns of results/sweeps/horizon.csv (issue 11), then the extras the figure needs.
+HORIZON_COLUMNS = ("sweep", "mu", "amp_over_g", "horizon", "survivor_class", "kind", "survival_fraction", "t_direct",
+                   "t_resolved", "interval_width", "reached_horizon", "n_trajectories")
+#: Columns of results/periodic/orbits.csv: the case, its survivor, its orbit (nofall.periodic.orbit_row).
+ORBIT_COLUMNS = ("name", "mu", "forcing", "slope", "offset", "survivor_class", "survivor_q0", "survivor_p0",
+                 "t_direct", "t_resolved", "found", "kind", "q0", "p0", "t0", "period", "residual",
+                 "max_multiplier", "min_multiplier", "q_min", "q_max", "min_margin", "n_stick", "stable",
+                 "t_departure", "min_distance")
+
+
+def check_section(sec: Mapping[str, Any], sweep_names: Sequence[str] = ()) -> None:
+    """Cross-key checks of the config section ``periodic`` the schema cannot express (ValueError naming the key)."""
+    names = [c["name"] for c in sec.get("cases", [])]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise ValueError(f"config periodic.cases names must be unique, got duplicates {dup!r}")
+    for c in sec.get("cases", []):
+        Forcing.from_dict(dict(c["forcing"]))
+    hs = dict(sec.get("horizon_study", {}))
+    for s in hs.get("sweeps", []):
+        if sweep_names and s not in sweep_names:
+            raise ValueError(f"config periodic.horizon_study.sweeps must name grids of sweeps.grids "
+                             f"{sorted(sweep_names)}, got {s!r}")
+    hz = list(hs.get("horizons", []))
+    if hz != sorted(set(hz)):
+        raise ValueError(f"config periodic.horizon_study.horizons must be increasing and distinct, got {hz!r}")
+
+
+def case_orbit(pendulum: Mapping[str, Any], case: Mapping[str, Any], horizon: float, threshold: float,
+               shoot_options: Mapping[str, Any] | None = None) -> tuple[dict, dict | None]:
+    """Shoot along the case's line, find the orbit from the survivor; (table row, figure panel or None)."""
+    from nofall import periodic
+    from nofall.wazewski import LinearCurve, shoot
+
+    pend = Pendulum(l=pendulum.get("l", 1.0), g=pendulum.get("g", 9.81), mu=case["mu"])
+    f = Forcing.from_dict(dict(case["forcing"]))
+    sv = shoot(pend, f, LinearCurve(case.get("slope", 1.0), case.get("offset", 0.0)), 0.0, horizon,
+               confirm=False, **dict(shoot_options or {}))
+    row = {k: math.nan for k in ORBIT_COLUMNS}
+    row.update(name=case["name"], mu=float(case["mu"]), forcing=_text(case["forcing"]),
+               slope=float(case.get("slope", 1.0)), offset=float(case.get("offset", 0.0)),
+               survivor_class=sv.survivor_class, survivor_q0=sv.q0, survivor_p0=sv.p0, t_direct=sv.t_direct,
+               t_resolved=sv.t_resolved, found=False, kind="", stable=False)
+    if not sv.orbit_point:
+        return row, None
+    q, p, t, T = sv.orbit_point
+    orbit = periodic.find_periodic(pend, f, q, p, t0=t, period=T)
+    if orbit is None:  # the classification found it from the same state: a change would be a bug
+        raise RuntimeError(f"case {case['name']!r}: find_periodic did not reproduce the orbit of the classification")
+    direct = _direct_run(pend, f, sv, horizon, shoot_options)
+    dist = periodic.shadowing_distance(orbit, direct)
+    row.update(periodic.orbit_row(orbit), found=True,
+               t_departure=periodic.departure_time(orbit, direct, threshold), min_distance=float(np.min(dist)))
+    panel = {"label": case.get("label") or case["name"], "orbit_t": orbit.trajectory.t,
+             "orbit_q": orbit.trajectory.q, "orbit_p": orbit.trajectory.p,
+             "survivor_t": direct.t, "survivor_q": direct.q, "survivor_p": direct.p,
+             "t_departure": row["t_departure"], "distance": dist, "threshold": threshold}
+    return row, panel
+
+
+def _direct_run(pend, f, sv, horizon, shoot_options):
+    from nofall.simulation import simulate
+
+    opts = dict(shoot_options or {})
+    return simulate(pend, f, sv.q0, sv.p0, 0.0, horizon, solver="event", rtol=opts.get("rtol", 1e-12),
+                    atol=opts.get("atol", 1e-14), stop_on_exit=True)
+
+
+def _text(spec: Mapping[str, Any]) -> str:
+    d = dict(spec)
+    return d.pop("family") + ":" + ",".join(f"{k}={v!r}" for k, v in sorted(d.items()))
+
+
+def horizon_rows(sweep, mus: Sequence[float], amps: Sequence[float], horizons: Sequence[float]) -> list[dict]:
+    """The sweep's grid point (mu, A/g) for each of ``mus`` x ``amps``, shot to every horizon T [s]."""
+    from nofall.sweeps import run_point
+
+    rows = []
+    for T in horizons:
+        for mu in mus:
+            for r in amps:
+                sw = dataclasses.replace(sweep, mu=(float(mu),), amp_over_g=(float(r),),
+                                         horizon=_validate.positive("horizon", T))
+                row, _ = run_point(sw, 0, 0)
+                width = row["interval_hi"] - row["interval_lo"]
+                rows.append({"sweep": sweep.name, "mu": float(mu), "amp_over_g": float(r), "horizon": float(T),
+                             "survivor_class": row["survivor_class"], "kind": row["kind"],
+                             "survival_fraction": row["survival_fraction"], "t_direct": row["t_direct"],
+                             "t_resolved": row["t_resolved"], "interval_width": width if math.isfinite(width) else 0.0,
+                             "reached_horizon": row["reached_horizon"], "n_trajectories": row["n_trajectories"]})
+    return rows
+
+
+def headline_numbers(orbit_rows: Sequence[Mapping[str, Any]], horizon: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+    """numbers.json of the family (keys [a-z][a-z0-9_]*): the orbits and the horizon study."""
+    def truth(v):
+        return v if isinstance(v, bool) else str(v).strip().lower() == "true"
+
+    out: dict[str, Any] = {"n_cases": len(orbit_rows), "n_orbits": sum(truth(r["found"]) for r in orbit_rows)}
+    for r in orbit_rows:
+        key = r["name"]
+        for col in ("residual", "max_multiplier", "q_min", "q_max", "n_stick", "period", "t_departure", "t_direct"):
+            v = r[col]
+            out[f"{key}_{col}"] = float(v) if v != "" else math.nan
+        out[f"{key}_class"] = str(r["survivor_class"]).replace("_", " ")
+    hz = sorted({float(r["horizon"]) for r in horizon})
+    out["horizon_points"] = len({(r["sweep"], float(r["mu"]), float(r["amp_over_g"])) for r in horizon})
+    out["horizon_min"] = hz[0] if hz else math.nan
+    out["horizon_max"] = hz[-1] if hz else math.nan
+    for label, T in (("first", hz[0] if hz else None), ("last", hz[-1] if hz else None)):
+        at = [r for r in horizon if float(r["horizon"]) == T]
+        out[f"horizon_{label}_all_time"] = sum(r["survivor_class"] in ("permanent_equilibrium", "periodic", "boundary")
+                                              for r in at)
+        out[f"horizon_{label}_reached"] = sum(truth(r["reached_horizon"]) for r in at)
+        out[f"horizon_{label}_interval_width"] = float(sum(float(r["interval_width"]) for r in at))
+    out["horizon_class_changes"] = _class_changes(horizon)
+    return out
+
+
+def _class_changes(horizon: Sequence[Mapping[str, Any]]) -> int:
+    """Grid points whose survivor class differs between two horizons."""
+    by: dict[tuple, set] = {}
+    for r in horizon:
+        by.setdefault((r["sweep"], float(r["mu"]), float(r["amp_over_g"])), set()).add(r["survivor_class"])
+    return sum(len(v) > 1 for v in by.values())

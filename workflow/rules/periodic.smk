@@ -1,0 +1,115 @@
+# Periodic non-falling solutions (issue 11): the periodic orbits that Wazewski survivors shadow, the
+# survivor classes of every sweep over (mu, A/g), and the horizon study (sweep points re-shot at longer
+# horizons) -> results/periodic/ and results/sweeps/horizon.csv. Needs sweeps.smk (SWEEPS, SWEEPS_DIR).
+import sys
+
+config.setdefault("periodic", {})
+validate(config["periodic"], "../schemas/periodic.schema.yaml")
+
+try:
+    from nofall import periodic_study as periodic_lib
+except ImportError:  # snakemake run outside the project venv: use the source tree
+    sys.path.insert(0, str(Path(workflow.basedir, "src")))
+    from nofall import periodic_study as periodic_lib
+
+# Cross-key checks (unique names, sweeps that exist, increasing horizons), before any job.
+periodic_lib.check_section(config["periodic"], list(SWEEPS))
+
+PERIODIC = f"{RESULTS}/periodic"
+PERIODIC_FIGURES = ("orbits", "classes", "horizon")
+PERIODIC_OUTPUTS = (
+    [f"{PERIODIC}/figures/{f}.{ext}" for f in PERIODIC_FIGURES for ext in ("pdf", "png")]
+    + [f"{PERIODIC}/{n}" for n in ("orbits.csv", "orbit_trajectories.csv", "numbers.json")]
+    + [f"{SWEEPS_DIR}/horizon.csv"]
+)
+
+
+rule periodic_orbits:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        orbits=report(f"{PERIODIC}/orbits.csv", caption="../report/periodic_orbits_table.rst", category="Periodic orbits", subcategory="Tables"),
+        orbits_meta=f"{PERIODIC}/orbits.json",
+        trajectories=f"{PERIODIC}/orbit_trajectories.csv",
+        trajectories_meta=f"{PERIODIC}/orbit_trajectories.json",
+        figure=report(f"{PERIODIC}/figures/orbits.pdf", caption="../report/periodic_orbits.rst", category="Periodic orbits", subcategory="Figures"),
+        figure_png=f"{PERIODIC}/figures/orbits.png",
+    log:
+        log_path("periodic_orbits"),
+    benchmark:
+        benchmark_path("periodic_orbits")
+    params:
+        pendulum=config["pendulum"],
+        section=config["periodic"],
+        shoot={k: config["wazewski"][k] for k in ("rtol", "atol", "n_grid", "k", "max_refresh", "refresh_separation")},
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/periodic_orbits.py"
+
+
+# One job: a few grid points at a few horizons (the longest dominates the cost).
+rule periodic_horizon:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        table=report(f"{SWEEPS_DIR}/horizon.csv", caption="../report/periodic_horizon_table.rst", category="Periodic orbits", subcategory="Tables"),
+        meta=f"{SWEEPS_DIR}/horizon.json",
+    log:
+        log_path("periodic_horizon"),
+    benchmark:
+        benchmark_path("periodic_horizon")
+    params:
+        pendulum=config["pendulum"],
+        sweeps={name: sweeps_lib.section_for(config["sweeps"], name) for name in config["periodic"]["horizon_study"]["sweeps"]},
+        study=config["periodic"]["horizon_study"],
+        seed=config["periodic"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/periodic_horizon.py"
+
+
+rule periodic_figures:
+    input:
+        lib=LIBRARY_SOURCES,
+        sweeps=[f"{SWEEPS_DIR}/{name}.csv" for name in SWEEPS],
+        horizon=f"{SWEEPS_DIR}/horizon.csv",
+    output:
+        classes=report(f"{PERIODIC}/figures/classes.pdf", caption="../report/periodic_classes.rst", category="Periodic orbits", subcategory="Figures"),
+        classes_png=f"{PERIODIC}/figures/classes.png",
+        horizon=report(f"{PERIODIC}/figures/horizon.pdf", caption="../report/periodic_horizon.rst", category="Periodic orbits", subcategory="Figures"),
+        horizon_png=f"{PERIODIC}/figures/horizon.png",
+    log:
+        log_path("periodic_figures"),
+    benchmark:
+        benchmark_path("periodic_figures")
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/periodic_figures.py"
+
+
+rule periodic_numbers:
+    input:
+        lib=LIBRARY_SOURCES,
+        orbits=f"{PERIODIC}/orbits.csv",
+        horizon=f"{SWEEPS_DIR}/horizon.csv",
+    output:
+        numbers=report(f"{PERIODIC}/numbers.json", caption="../report/periodic_numbers.rst", category="Periodic orbits", subcategory="Tables"),
+    log:
+        log_path("periodic_numbers"),
+    benchmark:
+        benchmark_path("periodic_numbers")
+    params:
+        pendulum=config["pendulum"],
+        section=config["periodic"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/periodic_numbers.py"
+
+
+TARGETS["periodic"] = lambda: list(PERIODIC_OUTPUTS)
+NUMBERS["periodic"] = f"{PERIODIC}/numbers.json"
+PAPER_FIGURES["periodic"] = [f"{PERIODIC}/figures/{f}.pdf" for f in PERIODIC_FIGURES]

@@ -1,0 +1,18 @@
+"""Snakemake script: the horizon study, sweep grid points re-shot at every horizon (results/sweeps/horizon.csv)."""
+import sys
+
+import nofall
+from nofall import io, periodic_study, sweeps
+from nofall.validation import provenance
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+out, p = snakemake.output, snakemake.params  # noqa: F821
+study = p.study
+rows = []
+for name, section in p.sweeps.items():
+    sw = sweeps.get_sweep(section, p.pendulum, name)
+    rows += periodic_study.horizon_rows(sw, study["mu"], study["amp_over_g"], study["horizons"])
+    print(f"{name}: {len(rows)} rows")
+meta = provenance({"periodic": {"horizon_study": study}, "sweeps": p.sweeps, "pendulum": p.pendulum}, p.seed,
+                  nofall_version=nofall.__version__)
+io.write_table(out.table, rows, meta, columns=list(periodic_study.HORIZON_COLUMNS))

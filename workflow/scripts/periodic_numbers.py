@@ -1,0 +1,15 @@
+"""Snakemake script: the headline numbers of the periodic family for the paper (numbers.json)."""
+import sys
+
+import nofall
+from nofall import io, periodic_study
+from nofall.validation import provenance, rows_from_columns
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+inp, p = snakemake.input, snakemake.params  # noqa: F821
+orbits = rows_from_columns(io.read_table(inp.orbits))
+horizon = rows_from_columns(io.read_table(inp.horizon))
+numbers = periodic_study.headline_numbers(orbits, horizon)
+meta = provenance({"periodic": p.section, "pendulum": p.pendulum}, p.section["seed"], nofall_version=nofall.__version__)
+io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})  # noqa: F821
+print(numbers)
