@@ -76,3 +76,22 @@ def test_class_figures_draw(tmp_path):
     assert (tmp_path / "h.png").stat().st_size > 1000
     with pytest.raises(ValueError, match="rows"):
         classes.horizon_figure([])
+
+
+@pytest.mark.slow
+def test_quick_dag_periodic_family(quick_run):
+    import json
+
+    from conftest import needs_outputs
+
+    targets = ["results/periodic/numbers.json", "results/sweeps/horizon.csv", "results/periodic/figures/orbits.pdf",
+               "results/periodic/figures/classes.png", "results/periodic/figures/horizon.png"]
+    needs_outputs(quick_run, *targets)
+    num = json.loads((quick_run / targets[0]).read_text())["numbers"]
+    assert num["n_orbits"] == num["n_cases"] >= 2
+    assert num["moving_class"] == "periodic" and num["moving_residual"] <= 1e-10 and num["moving_max_multiplier"] > 1.0
+    rows = sweeps.read_rows(quick_run / targets[1], {c: (str if c in ("sweep", "survivor_class", "kind") else
+                                                         bool if c == "reached_horizon" else float)
+                                                     for c in ps.HORIZON_COLUMNS})
+    assert len(rows) == num["horizon_points"] * len({r["horizon"] for r in rows})
+    assert all(r["t_resolved"] <= r["horizon"] for r in rows)

@@ -113,3 +113,8 @@ rule periodic_numbers:
 TARGETS["periodic"] = lambda: list(PERIODIC_OUTPUTS)
 NUMBERS["periodic"] = f"{PERIODIC}/numbers.json"
 PAPER_FIGURES["periodic"] = [f"{PERIODIC}/figures/{f}.pdf" for f in PERIODIC_FIGURES]
+NOTEBOOK_INPUTS["periodic"] = {
+    "numbers": f"{PERIODIC}/numbers.json",
+    "orbits": f"{PERIODIC}/orbits.csv",
+    "horizon": f"{SWEEPS_DIR}/horizon.csv",
+}

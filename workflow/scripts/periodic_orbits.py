@@ -10,7 +10,7 @@ sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 out, p = snakemake.output, snakemake.params  # noqa: F821
 sec = p.section
 meta = provenance({"periodic": sec, "pendulum": p.pendulum}, sec["seed"], nofall_version=nofall.__version__,
-                  shoot_settings=dict(p.shoot))
+                  pendulum=p.pendulum, shoot_settings=dict(p.shoot))
 rows, panels, traj = [], [], {"name": [], "what": [], "t": [], "q": [], "p": []}
 for case in sec["cases"]:
     row, panel = periodic_study.case_orbit(p.pendulum, case, sec["horizon"], sec["departure_threshold"], p.shoot)
