@@ -168,3 +168,12 @@ def test_t_resolved_on_the_moving_case():
 def test_t_resolved_of_a_held_survivor_is_the_horizon():
     sv = shoot(Pendulum(mu=0.5), Forcing.harmonic(2.0, 3.0), LinearCurve(1.0), horizon=10.0, confirm=False)
     assert sv.t_resolved == sv.t_direct == 10.0 and sv.reached_horizon
+
+
+def test_same_side_run_is_confirmed_as_a_survivor_not_as_a_bracket():
+    from nofall.wazewski import _confirm
+
+    pend, f, curve = Pendulum(mu=0.5), Forcing.harmonic(2.0, 3.0), LinearCurve(1.0)
+    ok, msg, width = _confirm(pend, f, curve, math.pi / 2, (1.5, 1.6), (1, 1), 0.0, 3.0, 1e-10, 1e-12)
+    assert "same-side run" in msg and "survivor" in msg and math.isnan(width)
+    assert ok  # (pi/2, 0) is held by friction: the survivor itself stays in [0, pi]

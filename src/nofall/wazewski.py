@@ -737,6 +737,11 @@ def _confirm(pend, forcing, curve, s_star, bracket, sides, t0, t_end, rtol, atol
         return simulate(pend, forcing, q, p, t0, t_end, solver="reference", rtol=rtol, atol=atol)
 
     tag = f"reference solver (rtol={rtol:g}, atol={atol:g})"
+    if bracket is not None and sides is not None and sides[0] == sides[1]:
+        # a narrow run of survivors flanked by exits on one side brackets no change of side: check the
+        # survivor itself, and say what the bracket is
+        tag = f"{tag} [same-side run, no Wazewski bracket]"
+        bracket = None
     if bracket is not None:
         w0 = bracket[1] - bracket[0]
         tried = []
