@@ -177,3 +177,13 @@ def test_same_side_run_is_confirmed_as_a_survivor_not_as_a_bracket():
     ok, msg, width = _confirm(pend, f, curve, math.pi / 2, (1.5, 1.6), (1, 1), 0.0, 3.0, 1e-10, 1e-12)
     assert "same-side run" in msg and "survivor" in msg and math.isnan(width)
     assert ok  # (pi/2, 0) is held by friction: the survivor itself stays in [0, pi]
+
+
+def test_frictionless_upright_is_not_a_permanent_equilibrium():
+    # mu = 0, a = 0: the survivor (pi/2, 0) is the unstable upright, a point held only by round-off; the
+    # orbit search reports it as a saddle with multiplier exp(sqrt(g/l) * period)
+    pend = Pendulum(mu=0.0)
+    sv = shoot(pend, Forcing.constant(0.0), LinearCurve(2.0), horizon=5.0, confirm=False)
+    assert sv.survivor_class != "permanent_equilibrium", sv.class_reason
+    if sv.survivor_class == "periodic":
+        assert sv.max_multiplier == pytest.approx(math.exp(math.sqrt(G) * survivors.CONSTANT_PERIOD), rel=1e-4)

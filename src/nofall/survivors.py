@@ -95,7 +95,10 @@ def flat_is_permanent(pend: Pendulum, f: Forcing) -> bool:
 
 
 def _in(intervals, q: float) -> bool:
-    return any(lo <= q <= hi for lo, hi in intervals)
+    """q lies in an interval of positive width. A single point (mu = 0, or the tangency A = mu g) is
+    not claimed: a rest state there is held by the stick test's round-off band, not by friction (the
+    frictionless upright is an unstable equilibrium; the orbit search then reports it as a saddle)."""
+    return any(lo <= q <= hi and hi > lo for lo, hi in intervals)
 
 
 @dataclass(frozen=True)
