@@ -47,7 +47,7 @@ def stand_in_shoot(pend, forcing, curve, t0=0.0, horizon=20.0, tol=1e-12, *, n_g
     margin = 0.0 if kind == "boundary" else 0.3 / (1.0 + A)
     q0, p0 = curve(1.5)
     return SimpleNamespace(s=1.5, q0=float(q0), p0=float(p0), bracket=bracket, interval=interval,
-                           t_survived=t_surv, min_margin=margin, kind=kind, survival_fraction=0.25 if interval else 0.0,
+                           t_survived=t_surv, t_resolved=t_surv, min_margin=margin, kind=kind, survival_fraction=0.25 if interval else 0.0,
                            confirmed=True, confirmation="stand-in, no check", trajectory=None, horizon=horizon, t0=t0)
 
 
@@ -354,6 +354,7 @@ def test_unreached_survivors_are_reported_with_the_time_reached(parsed):
     moving = [r for r in rows if r["kind"] == "moving"]  # the stand-in's moving survivors stop at 3 s < 4 s
     assert num["unreached"] == len(moving) > 0
     assert num["unreached_min_t_survived"] == num["unreached_max_t_survived"] == 3.0
+    assert num["unreached_min_t_resolved"] == num["unreached_max_t_resolved"] == 3.0
     assert num["reached_horizon_share"] == pytest.approx(1.0 - len(moving) / len(rows), rel=1e-15)
 
 

@@ -669,6 +669,9 @@ def class_numbers(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
                                                and not r.get("flat_permanent")),
         "flat_permanent_margin_share": _share(sum(1 for r in flat if r["min_margin"] > MARGIN_TOL), len(flat)),
     })
+    short = [r["t_resolved"] for r in rows if r["status"] == "ok" and not r["reached_horizon"]]
+    out["unreached_min_t_resolved"] = min(short, default=float("nan"))
+    out["unreached_max_t_resolved"] = max(short, default=float("nan"))
     br = [r for r in rows if r["status"] == "ok" and r["bracket_kind"]]
     opp = [r for r in br if r["bracket_kind"] == "opposite"]
     conf = [r for r in opp if r["confirmed"]]
