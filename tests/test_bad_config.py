@@ -87,6 +87,7 @@ CASES: list[tuple[str, str, str, str]] = [
 FAMILY_CASES: list[tuple[str, str, str, str]] = [
     ("sweeps_empty_range", "sweeps: {grids: [{name: g, forcing: {family: harmonic, omega: 1.0}, mu: {min: 1.0, max: 0.5, n: 3}, amp_over_g: {min: 0.0, max: 1.0, n: 2}}]}", "sweeps.grids[0].mu", "0.5"),
     ("equilibria_horizon_before_start", "equilibria: {default: {t0: 5.0, t1: 1.0}}", "equilibria.default.t1", "1.0"),
+    ("periodic_unknown_sweep", "periodic: {horizon_study: {sweeps: [absent_grid]}}", "periodic.horizon_study.sweeps", "'absent_grid'"),
 ]
 
 
