@@ -124,6 +124,13 @@ continuity:
       - {name: smooth_slip, mu: 0.1, forcing: {family: constant, a: 0.0}, q0: 0.8, p0: 2.5, t0: 0.0, t1: 0.6}
       - {name: stick_slip, mu: 1.0, forcing: {family: harmonic, amplitude: 9.0, omega: 8.0}, q0: 1.686, p0: 0.0, t0: 0.0, t1: 4.0}
       - {name: exit, mu: 0.2, forcing: {family: constant, a: 0.0}, q0: 1.0, p0: 1.5, t0: 0.0, t1: 1.5}
+      # degenerate states, perturbed to both sides: at rest on the edge pi/2 + atan(mu) of the stick band
+      # (inside it sticks, outside it slides off), and at rest on the edge pi/2 - atan(A/g) + atan(mu) of
+      # the permanent stick set, where the stick margin touches 0 at the crest of a (a tangential release)
+      - {name: edge_stop, mu: 0.5, forcing: {family: constant, a: 0.0}, q0: 2.0344439357957027, p0: 0.0, t0: 0.0, t1: 2.0,
+         directions: [q0, -q0, p0, -p0]}
+      - {name: tangential_release, mu: 0.5, forcing: {family: harmonic, amplitude: 3.0, omega: 4.0}, q0: 1.737665062715306,
+         p0: 0.0, t0: 0.0, t1: 2.0, directions: [q0, -q0]}
   # Exit time and side along p = slope (q - pi/2) at t0, with the jumps located by bisection.
   exit_map:
     n_grid: 2001

@@ -114,3 +114,21 @@ def test_headline_numbers_keys_and_values():
     assert n["slope_exit_q"] == pytest.approx(1.0, abs=0.02)
     assert n["exit_jumps"] == len(jumps) and n["n_eps_runs"] == 4
     assert all(k.replace("_", "").isalpha() and k == k.lower() for k in n)
+
+
+def test_degenerate_states_are_continuous_from_both_sides():
+    # at rest on the edge pi/2 + atan(mu) of the stick band (a = 0): inside it stays, outside it slides
+    # off; both sides must give eps(delta) -> 0 (issue 11)
+    from nofall.checks import continuity as C
+
+    pend, f = Pendulum(mu=0.5), Forcing.constant(0.0)
+    q_edge = math.pi / 2 + math.atan(0.5)
+    assert C.perturbed_start(q_edge, 0.0, 0.0, "q0", 1e-3)[0] < q_edge < C.perturbed_start(q_edge, 0.0, 0.0, "-q0", 1e-3)[0]
+    rows, _ = C.eps_delta(pend, f, q_edge, 0.0, 0.0, 1.0, [1e-3, 1e-5, 1e-7], ["q0", "-q0", "p0", "-p0"], rtol=1e-12)
+    for d in ("q0", "-q0", "p0", "-p0"):
+        eps = [r["eps"] for r in rows if r["direction"] == d]
+        assert all(math.isfinite(e) for e in eps) and eps[0] > eps[1] > eps[2] and eps[2] < 1e-5, (d, eps)
+    inside = [r for r in rows if r["direction"] == "q0"]
+    assert all(r["eps"] == pytest.approx(r["delta"], rel=1e-9) for r in inside)  # stuck: the offset only
+    with pytest.raises(ValueError, match="direction"):
+        C.perturbed_start(1.0, 0.0, 0.0, "+q0", 1e-3)

@@ -19,6 +19,12 @@ $defs:
       p0: {$ref: "config.schema.yaml#/$defs/velocity"}
       t0: {type: number, description: "start time [s]"}
       t1: {type: number, description: "end time [s], > t0 (checked in continuity.smk)"}
+      directions:
+        description: "perturbed coordinates of this state (default: the section's); -q0, -p0, -t0 perturb by -delta"
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [q0, p0, t0, -q0, -p0, -t0]}
   curve_case:
     description: the exit map along p = slope (q - pi/2) at t0, run for horizon seconds
     type: object
@@ -57,7 +63,7 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {enum: [q0, p0, t0]}
+        items: {enum: [q0, p0, t0, -q0, -p0, -t0]}
         default: [q0, p0, t0]
       rtol: {$ref: "config.schema.yaml#/$defs/tolerance", default: 1.0e-12, description: "rtol = atol of every run"}
       dense_step:

@@ -13,8 +13,9 @@ rows, slopes = [], []
 for st in sec["states"]:
     pend = Pendulum(l=p.pendulum["l"], g=p.pendulum["g"], mu=st["mu"])
     forcing = Forcing.from_dict(st["forcing"])
-    res, base = C.eps_delta(pend, forcing, st["q0"], st["p0"], st["t0"], st["t1"], sec["deltas"], sec["directions"],
-                            rtol=sec["rtol"], dense_step=sec["dense_step"])
+    # a state may name its own directions (both signs at a degenerate state)
+    res, base = C.eps_delta(pend, forcing, st["q0"], st["p0"], st["t0"], st["t1"], sec["deltas"],
+                            st.get("directions") or sec["directions"], rtol=sec["rtol"], dense_step=sec["dense_step"])
     # the state itself, so that a row can be recomputed from the table alone (notebooks/continuity.ipynb)
     start = {"mu": float(st["mu"]), "forcing": json.dumps(st["forcing"], sort_keys=True), "q0": float(st["q0"]),
              "p0": float(st["p0"]), "t0": float(st["t0"]), "t1": float(st["t1"])}

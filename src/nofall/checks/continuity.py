@@ -25,7 +25,8 @@ from nofall.model import Pendulum
 from nofall.simulation import simulate
 from nofall.solvers.trajectory import Trajectory
 
-DIRECTIONS = ("q0", "p0", "t0")
+#: Perturbed start coordinates; a leading "-" perturbs by -delta (the other side of a degenerate state).
+DIRECTIONS = ("q0", "p0", "t0", "-q0", "-p0", "-t0")
 
 
 def trajectory_distance(pend: Pendulum, forcing: Forcing, a: Trajectory, b: Trajectory) -> dict[str, float]:
@@ -55,14 +56,16 @@ def trajectory_distance(pend: Pendulum, forcing: Forcing, a: Trajectory, b: Traj
 
 
 def perturbed_start(q0: float, p0: float, t0: float, direction: str, delta: float) -> tuple[float, float, float]:
-    """(q0, p0, t0) with one coordinate moved by +delta; q0 moves toward pi/2 so it stays in [0, pi]."""
+    """(q0, p0, t0) with one coordinate moved by +delta ("q0": toward pi/2, so it stays in [0, pi]) or,
+    for "-q0", "-p0", "-t0", by -delta ("-q0": away from pi/2)."""
     if direction not in DIRECTIONS:
         raise ValueError(f"direction must be one of {DIRECTIONS}, got {direction!r}")
-    if direction == "q0":
-        return q0 + (delta if q0 <= math.pi / 2 else -delta), p0, t0
-    if direction == "p0":
-        return q0, p0 + delta, t0
-    return q0, p0, t0 + delta
+    d = -delta if direction.startswith("-") else delta
+    if direction.endswith("q0"):
+        return q0 + (d if q0 <= math.pi / 2 else -d), p0, t0
+    if direction.endswith("p0"):
+        return q0, p0 + d, t0
+    return q0, p0, t0 + d
 
 
 def eps_delta(
@@ -264,7 +267,7 @@ def exit_summary(em, jumps: Sequence[Jump], info: Mapping[str, Any]) -> dict[str
     }
 
 
-_DIR_KEY = {"q0": "q", "p0": "p", "t0": "t"}
+_DIR_KEY = {"q0": "q", "p0": "p", "t0": "t", "-q0": "qminus", "-p0": "pminus", "-t0": "tminus"}
 
 
 def headline_numbers(
@@ -316,10 +319,11 @@ def check_section(sec: Mapping[str, Any]) -> None:
         if not st["t1"] > st["t0"]:
             raise ValueError(f"config continuity.eps_delta.states[{st['name']}].t1 must be > t0, "
                              f"got t1={st['t1']!r}, t0={st['t0']!r}")
-        if "q0" in ed["directions"]:
+        for direction in (x for x in st.get("directions") or ed["directions"] if x.endswith("q0")):
             for d in ed["deltas"]:
-                if not 0.0 <= perturbed_start(st["q0"], st["p0"], st["t0"], "q0", d)[0] <= math.pi:
-                    raise ValueError(f"config continuity.eps_delta.deltas: {d!r} moves q0 of {st['name']} out of [0, pi]")
+                if not 0.0 <= perturbed_start(st["q0"], st["p0"], st["t0"], direction, d)[0] <= math.pi:
+                    raise ValueError(f"config continuity.eps_delta.deltas: {d!r} moves q0 of {st['name']} "
+                                     f"({direction}) out of [0, pi]")
     if not any(d <= ed["fit_max_delta"] for d in ed["deltas"]):
         raise ValueError(f"config continuity.eps_delta.fit_max_delta must be >= some delta, got {ed['fit_max_delta']!r}")
     for key, items in (("eps_delta.states", ed["states"]), ("exit_map.cases", sec["exit_map"]["cases"])):

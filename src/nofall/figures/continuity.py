@@ -15,7 +15,8 @@ import numpy as np
 from nofall.figures import style
 
 Rows = Sequence[Mapping[str, Any]]
-DIRECTION_STYLE = {"q0": ("C0", "o", "δ in q0"), "p0": ("C1", "s", "δ in p0"), "t0": ("C2", "^", "δ in t0")}
+DIRECTION_STYLE = {"q0": ("C0", "o", "δ in q0"), "p0": ("C1", "s", "δ in p0"), "t0": ("C2", "^", "δ in t0"),
+                   "-q0": ("C9", "v", "−δ in q0"), "-p0": ("C4", "D", "−δ in p0"), "-t0": ("C5", "<", "−δ in t0")}
 SIDE_STYLE = {-1: ("C0", "exit q = 0"), 1: ("C3", "exit q = π"), 0: ("k", "survived")}
 JUMP_STYLE = {"side_change": ("k", "-"), "survivor": ("0.3", "--"), "tangency": ("C1", ":")}
 
