@@ -68,8 +68,13 @@ def test_quick_sweeps_end_to_end(quick_run):
     assert num["prop_two_positive_margin_share"] == 1.0
     assert num["flat_permanent_points"] >= 1 and num["flat_permanent_boundary"] == num["flat_permanent_points"]
     assert num["boundary_outside_flat_permanent"] == 0
-    # the random law has no period and no equilibrium for all time beyond A = mu g
-    assert num["random_smooth_periodic"] == 0
+    # the random law has no period (only a = 0 at A = 0 is periodic: the frictionless upright is a saddle)
+    # and no equilibrium for all time beyond A = mu g
+    from nofall import sweeps as sweeps_lib
+
+    rnd = sweeps_lib.read_rows(sw / "random_smooth.csv")
+    assert not [r for r in rnd if r["survivor_class"] == "periodic" and r["amp_over_g"] > 0.0]
+    assert not [r for r in rnd if r["survivor_class"] == "permanent_equilibrium" and r["amp_over_g"] > r["mu"]]
     # every chunk left a log with a tqdm bar
     logs = sorted((a / "results" / "logs").glob("sweeps_chunk_*.log"))
     assert len(logs) == 9 and all("point" in p.read_text() for p in logs)
