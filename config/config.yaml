@@ -124,6 +124,13 @@ continuity:
       - {name: smooth_slip, mu: 0.1, forcing: {family: constant, a: 0.0}, q0: 0.8, p0: 2.5, t0: 0.0, t1: 0.6}
       - {name: stick_slip, mu: 1.0, forcing: {family: harmonic, amplitude: 9.0, omega: 8.0}, q0: 1.686, p0: 0.0, t0: 0.0, t1: 4.0}
       - {name: exit, mu: 0.2, forcing: {family: constant, a: 0.0}, q0: 1.0, p0: 1.5, t0: 0.0, t1: 1.5}
+      # degenerate states, perturbed to both sides: at rest on the edge pi/2 + atan(mu) of the stick band
+      # (inside it sticks, outside it slides off), and at rest on the edge pi/2 - atan(A/g) + atan(mu) of
+      # the permanent stick set, where the stick margin touches 0 at the crest of a (a tangential release)
+      - {name: edge_stop, mu: 0.5, forcing: {family: constant, a: 0.0}, q0: 2.0344439357957027, p0: 0.0, t0: 0.0, t1: 2.0,
+         directions: [q0, -q0, p0, -p0]}
+      - {name: tangential_release, mu: 0.5, forcing: {family: harmonic, amplitude: 3.0, omega: 4.0}, q0: 1.737665062715306,
+         p0: 0.0, t0: 0.0, t1: 2.0, directions: [q0, -q0]}
   # Exit time and side along p = slope (q - pi/2) at t0, with the jumps located by bisection.
   exit_map:
     n_grid: 2001
@@ -187,6 +194,13 @@ sweeps:
        mu: {min: 0.0, max: 2.0, n: 11}, amp_over_g: {min: 0.0, max: 3.0, n: 16}}
     - {name: random_smooth, forcing: {family: random_smooth, max_omega: 10.0, n_modes: 8, seed: 1},
        mu: {min: 0.0, max: 2.0, n: 11}, amp_over_g: {min: 0.0, max: 3.0, n: 16}}
+    # Proposition 1's boundary case: lying flat is held for all time where mu |a| >= g (constant a) and
+    # mu (|a0| - A) >= g (biased); the survivor of a held interval is the end that comes to rest flat.
+    # A flat survivor rests ~1e-13 rad off the horizontal: the reference solver confirms it at 1e-12.
+    - {name: flat_constant, forcing: {family: constant}, prefer: boundary, rtol: 1.0e-12, atol: 1.0e-14,
+       mu: {min: 0.0, max: 2.0, n: 11}, amp_over_g: {min: 0.0, max: 3.0, n: 16}}
+    - {name: flat_biased, forcing: {family: biased_harmonic, omega: 3.0, offset_over_g: 3.0}, prefer: boundary,
+       rtol: 1.0e-12, atol: 1.0e-14, mu: {min: 0.0, max: 2.0, n: 11}, amp_over_g: {min: 0.0, max: 2.0, n: 11}}
   scaling:
     grid: harmonic_w3
     tol_points: 8     # points of the tol series (seeded random sample of the grid)
@@ -244,6 +258,25 @@ certificates:
     # |a| <= 3 < mu g: a band of permanent equilibria (the equilibria family's default case)
     - {name: equilibria, kind: equilibria, mu: 0.5, forcing: {family: harmonic, amplitude: 3.0, omega: 4.0}}
 # <<< certificates
+
+# >>> periodic (workflow/schemas/periodic.schema.yaml)
+periodic:
+  seed: 20240615
+  horizon: 20.0               # [s] shooting horizon of the cases
+  departure_threshold: 1.0e-6 # [rad] |q - q_orbit| beyond which a survivor has left its orbit
+  cases:
+    # the Wazewski family's strong-forcing case: an unstable stick-slip orbit
+    - {name: moving, label: "$\\mu=0.5$, $a=8\\sin 3t$", mu: 0.5, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}}
+    # no friction: an unstable slip-only orbit
+    - {name: frictionless, label: "$\\mu=0$, $a=3\\sin 3t$", mu: 0.0, forcing: {family: harmonic, amplitude: 3.0, omega: 3.0}}
+    # no friction, constant a: the saddle q* = atan2(g, a) (any period; 1 s)
+    - {name: saddle, label: "$\\mu=0$, $a=3$", mu: 0.0, forcing: {family: constant, a: 3.0}}
+  horizon_study:              # -> results/sweeps/horizon.csv
+    sweeps: [harmonic_w3]
+    horizons: [20.0, 40.0, 80.0, 160.0]
+    mu: [0.5, 1.0, 1.5]
+    amp_over_g: [0.6, 1.2, 2.0]
+# <<< periodic
 
 # >>> paper (workflow/schemas/paper.schema.yaml)
 paper:

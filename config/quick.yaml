@@ -63,7 +63,7 @@ wazewski:
 # <<< wazewski
 
 # >>> sweeps (workflow/schemas/sweeps.schema.yaml)
-# CI size: two sweeps of 3 x 4 points over 10 s (a list replaces config.yaml's list).
+# CI size: two sweeps of 3 x 4 points and one boundary sweep of 3 x 3 over 10 s (a list replaces config.yaml's list).
 sweeps:
   horizon: 10.0
   grids:
@@ -71,6 +71,8 @@ sweeps:
        mu: {min: 0.0, max: 2.0, n: 3}, amp_over_g: {min: 0.0, max: 3.0, n: 4}}
     - {name: random_smooth, forcing: {family: random_smooth, max_omega: 10.0, n_modes: 8, seed: 1},
        mu: {min: 0.0, max: 2.0, n: 3}, amp_over_g: {min: 0.0, max: 3.0, n: 4}}
+    - {name: flat_biased, forcing: {family: biased_harmonic, omega: 3.0, offset_over_g: 3.0}, prefer: boundary,
+       rtol: 1.0e-12, atol: 1.0e-14, mu: {min: 0.0, max: 1.0, n: 3}, amp_over_g: {min: 0.0, max: 2.0, n: 3}}
   scaling:
     grid: harmonic_w1
     tol_points: 2
@@ -94,6 +96,21 @@ equilibria:
 # >>> certificates (workflow/schemas/certificates.schema.yaml)
 # (each proof takes seconds: the quick run attempts the same cases)
 # <<< certificates
+
+# >>> periodic (workflow/schemas/periodic.schema.yaml)
+# CI size: 10 s horizon, a 1 x 2 sub-grid at two horizons (the cases are those of config.yaml).
+periodic:
+  horizon: 10.0
+  cases:
+    - {name: moving, label: "$\\mu=0.5$, $a=8\\sin 3t$", mu: 0.5, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}}
+    - {name: frictionless, label: "$\\mu=0$, $a=3\\sin 3t$", mu: 0.0, forcing: {family: harmonic, amplitude: 3.0, omega: 3.0}}
+    - {name: saddle, label: "$\\mu=0$, $a=3$", mu: 0.0, forcing: {family: constant, a: 3.0}}
+  horizon_study:
+    sweeps: [harmonic_w1]
+    horizons: [10.0, 20.0]
+    mu: [1.0]
+    amp_over_g: [0.6, 1.2]
+# <<< periodic
 
 # >>> paper (workflow/schemas/paper.schema.yaml)
 # (the paper, notebooks and archive are the same for the quick run: nothing to shrink)

@@ -10,6 +10,7 @@ what is tested, whatever range checks ``simulate`` adds.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import subprocess
@@ -93,13 +94,28 @@ def test_scan_intervals_are_not_counted_as_steps():
     assert tr.status == "survived" and tr.stats["n_steps"] == 0 and tr.stats["n_stick_scan"] > 0
 
 
+def unchecked(cls, **fields):
+    """An instance of a frozen dataclass without its range checks (``Pendulum``/``Forcing`` now refuse
+    these values up front; the kernel must still fail cleanly if such values reach it)."""
+    obj = object.__new__(cls)
+    for f in dataclasses.fields(cls):
+        if f.name in fields:
+            value = fields[f.name]
+        elif f.default is not dataclasses.MISSING:
+            value = f.default
+        else:
+            value = f.default_factory()
+        object.__setattr__(obj, f.name, value)
+    return obj
+
+
 # Issue 13, item 3: h0 = 0 from initial_step (d1 = inf) raised ZeroDivisionError / SystemError.
 OVERFLOW_STARTS = [
     ("p0=1e154", Pendulum(mu=0.3), Forcing.harmonic(5.0, 3.0), 1.0, 1e154),
     ("p0=1e200", Pendulum(mu=0.3), Forcing.harmonic(5.0, 3.0), 1.0, 1e200),
-    ("l=1e-300", Pendulum(l=1e-300, mu=0.3), Forcing.harmonic(5.0, 3.0), 1.0, 0.5),
-    ("mu=1e300", Pendulum(mu=1e300), Forcing.harmonic(5.0, 3.0), 1.0, 0.5),
-    ("a=1e300", Pendulum(mu=0.3), Forcing.constant(1e300), 1.0, 0.5),
+    ("l=1e-300", unchecked(Pendulum, l=1e-300, mu=0.3), Forcing.harmonic(5.0, 3.0), 1.0, 0.5),
+    ("mu=1e300", unchecked(Pendulum, mu=1e300), Forcing.harmonic(5.0, 3.0), 1.0, 0.5),
+    ("a=1e300", Pendulum(mu=0.3), unchecked(Forcing, family="constant", offset=1e300), 1.0, 0.5),
 ]
 
 

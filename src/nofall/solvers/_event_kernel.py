@@ -499,16 +499,22 @@ def stop_root(p, h, cp0, cp1, cp2, cp3, s, fresh, guards, can_shrink):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def exit_root(watch, s, q, qn, h, cq0, cq1, cq2, cq3):
+def exit_root(watch, s, q, qn, h, cq0, cq1, cq2, cq3, th_p):
     """(theta, kind) of an exit through q = 0 or pi in the step, (2.0, -1) if none.
 
-    q is monotone on a slip arc (q' = p has the sign s), so the end values decide.
+    q is monotone on a slip arc (q' = p has the sign s) up to its stop th_p, so the values at
+    min(th_p, 1) decide.
     """
+    # PITFALL: with a stop inside the step, q turns back after it; its end value can be inside
+    # [0, pi] although the stop itself lies outside (a rod sliding to q = 0 and stopping just beyond
+    # it would be kept, stuck at q < 0).
     if watch:
-        if s < 0.0 and qn < 0.0:
-            return (0.0 if q <= 0.0 else bisect_poly_root(q, h, cq0, cq1, cq2, cq3, 1.0, 0.0, 1.0)), EV_EXIT_LEFT
-        if s > 0.0 and qn > math.pi:
-            th = 0.0 if q >= math.pi else bisect_poly_root(q - math.pi, h, cq0, cq1, cq2, cq3, -1.0, 0.0, 1.0)
+        th_m = th_p if 0.0 < th_p < 1.0 else 1.0
+        qm = qn if th_m >= 1.0 else poly(q, h, cq0, cq1, cq2, cq3, th_m)
+        if s < 0.0 and qm < 0.0:
+            return (0.0 if q <= 0.0 else bisect_poly_root(q, h, cq0, cq1, cq2, cq3, 1.0, 0.0, th_m)), EV_EXIT_LEFT
+        if s > 0.0 and qm > math.pi:
+            th = 0.0 if q >= math.pi else bisect_poly_root(q - math.pi, h, cq0, cq1, cq2, cq3, -1.0, 0.0, th_m)
             return th, EV_EXIT_RIGHT
     return 2.0, -1
 
@@ -663,7 +669,7 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
             continue
         far = positive_on_step(s * p, s * h * cp0, s * h * cp1, s * h * cp2, s * h * cp3)
         th_p = 2.0 if far else stop_root(p, h, cp0, cp1, cp2, cp3, s, fresh, guards, h > 64.0 * hmin)
-        th_x, x_kind = exit_root(watch, s, q, qn, h, cq0, cq1, cq2, cq3)
+        th_x, x_kind = exit_root(watch, s, q, qn, h, cq0, cq1, cq2, cq3, th_p)
         th_n = 2.0
         th_o = min(th_p, th_x, 1.0)
         action = ACT_SHRINK if th_p < 0.0 else ACT_NONE
