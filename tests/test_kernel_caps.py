@@ -39,9 +39,15 @@ if which == "event":
 elif which == "batch":
     b = event.solve_batch(P, F, np.array([math.pi / 2, 1.5]), np.zeros(2), t0, t1, 1e-10, 1e-12, **kw)
     out = dict(status=list(b.status), reason=list(b.reason))
-else:
-    tr = reference.solve(P, F, math.pi / 2, 0.0, t0, t1, **kw)
-    out = dict(status=tr.status, reason=tr.message, work=tr.stats["n_steps"] + tr.stats["n_stick_scan"])
+else:  # below reference.solve's input checks, which now refuse these spans up front (test below)
+    from nofall.solvers.reference import _Failed, _Model, _Run, _integrate, _parse_options
+    m = _Model(P, F)
+    o, run, reason = _parse_options(m, F, kw), _Run(), ""
+    try:
+        _integrate(m, run, o, math.pi / 2, 0.0, t0, t1, 1e-10, 1e-12, True)
+    except _Failed as exc:
+        run.status, reason = "failed", str(exc)
+    out = dict(status=run.status, reason=reason, work=run.n_steps + run.n_scan)
 print(json.dumps(out))
 """
 
@@ -86,6 +92,12 @@ def test_stick_scan_that_cannot_advance_time_fails(which):
     status = r["status"] if which != "batch" else r["status"][0]
     reason = r["reason"] if which != "batch" else r["reason"][0]
     assert status == "failed" and "step size underflow" in reason
+
+
+@pytest.mark.parametrize("t0,t1", [(0.0, 1e9), (0.0, 1e12), (1e17, 1e17 + 1000.0)])
+def test_reference_solve_refuses_unresolvable_spans_up_front(t0, t1):
+    with pytest.raises(ValueError, match="t0|t1"):
+        reference.solve(Pendulum(mu=1.0), Forcing.harmonic(1.0, 3.0), math.pi / 2, 0.0, t0, t1)
 
 
 def test_scan_intervals_are_not_counted_as_steps():
