@@ -9,6 +9,8 @@ CORES  ?= 2
 CONFIG ?= config/config.yaml
 # Debian packages the paper build and its tests need.
 DEB_PACKAGES := texlive-latex-base texlive-latex-recommended texlive-fonts-recommended latexmk poppler-utils
+# Siconos (INRIA) for the validation cross-check; runs under the system python3 (its numpy).
+DEB_PACKAGES += python3-siconos
 
 .PHONY: all setup debs test test-fast lint bench clean
 all: setup

@@ -69,6 +69,25 @@ validation:
       - {name: random_smooth, mu: 1.0, forcing: {family: random_smooth, amplitude: 12.0, max_omega: 10.0, n_modes: 8, seed: 3}}
       - {name: constant, mu: 0.3, forcing: {family: constant, a: -20.0}}
 
+  # Siconos (INRIA) cross-check: Moreau-Jean + relay in two forms against the event solver, run by
+  # /usr/bin/python3 (Debian python3-siconos). Cases: the orbit arcs above plus forced stick-slip.
+  siconos:
+    h: [1.0e-3, 1.0e-4, 1.0e-5]
+    forms: [linear, nonlinear]
+    orbit_cases: all
+    cases:
+      # slides up, stops inside the stick band and stays stuck to t1 (released only at t ~ 1.88)
+      - {name: forced_stop_stick, mu: 0.5, forcing: {family: harmonic, amplitude: 3.0, omega: 2.0}, q0: 1.0, p0: 2.0, t1: 1.5}
+      # stops, sticks, is released by the forcing, N changes sign, exits through q = pi
+      - {name: stick_release_exit, mu: 0.3, forcing: {family: harmonic, amplitude: 6.0, omega: 2.0}, q0: 1.6, p0: -1.0, t1: 2.0}
+      # A = 2 < mu g: stops inside the set of permanent equilibria [1.308, 1.833] and stays for all t
+      - {name: permanent_stick, mu: 0.5, forcing: {family: harmonic, amplitude: 2.0, omega: 3.0}, q0: 1.35, p0: 1.0, t1: 3.0}
+      # near the moving survivor of the wazewski family (mu = 0.5, 8 sin 3t; shot along p = q - pi/2):
+      # three stick-release cycles of that orbit
+      - {name: orbit_piece, mu: 0.5, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}, q0: 1.445523057739, p0: -0.125273269055, t1: 2.5}
+      # released from rest, then four stick-release episodes
+      - {name: four_stick_chain, mu: 1.0, forcing: {family: harmonic, amplitude: 9.0, omega: 8.0}, q0: 1.686, p0: 0.0, t1: 3.0}
+
 # >>> uniqueness (workflow/schemas/uniqueness.schema.yaml)
 uniqueness:
   seed: 20240611

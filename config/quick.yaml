@@ -28,6 +28,13 @@ validation:
   apriori:
     n_samples: 20000
     n_plot: 500
+  # Siconos: two steps, two arcs and two forced cases (the full ladder's 1e-5 takes minutes)
+  siconos:
+    h: [1.0e-3, 1.0e-4]
+    orbit_cases: [stop_and_stick, near_flat_stick]
+    cases:
+      - {name: stick_release_exit, mu: 0.3, forcing: {family: harmonic, amplitude: 6.0, omega: 2.0}, q0: 1.6, p0: -1.0, t1: 2.0}
+      - {name: four_stick_chain, mu: 1.0, forcing: {family: harmonic, amplitude: 9.0, omega: 8.0}, q0: 1.686, p0: 0.0, t1: 3.0}
 
 # >>> uniqueness (workflow/schemas/uniqueness.schema.yaml)
 uniqueness:

@@ -228,6 +228,7 @@ rule validation_numbers:
         orders=rules.validation_orders.output.table,
         energy=rules.validation_energy.output.table,
         apriori=rules.validation_apriori.output.table,
+        siconos=validation_path("siconos.csv"),
     output:
         numbers=report(
             validation_path("numbers.json"),
@@ -247,3 +248,149 @@ rule validation_numbers:
         NOFALL_ENV
     script:
         "../scripts/validation_numbers.py"
+
+
+# -- Siconos cross-check (issue 19) ------------------------------------------------------------------
+# Siconos (INRIA) integrates the orbit arcs and a few forced stick-slip cases by Moreau-Jean with a
+# relay, in two forms of the friction bound, under /usr/bin/python3 (a separate process that imports
+# nothing of nofall); nofall.siconos_compare compares its runs with the event solver.
+import sys as _sys
+
+try:
+    from nofall import siconos_compare as _siconos
+except ImportError:  # snakemake run outside the project venv: use the source tree
+    _sys.path.insert(0, str(Path(workflow.basedir, "src")))
+    from nofall import siconos_compare as _siconos
+
+# (the section itself is validated, with its defaults, in common.smk); cross-key checks (every h divides output_dt and each t1, known case names) before any job
+SICONOS_SPEC = _siconos.siconos_spec(
+    config["validation"]["siconos"], config["validation"]["orbit"]["cases"], config["pendulum"]["l"], config["pendulum"]["g"]
+)
+SICONOS_CASES = [c["name"] for c in SICONOS_SPEC["cases"]]
+
+
+def siconos_path(name):
+    """Path of a per-case Siconos output, e.g. siconos_path("runs_{siconos_case}.csv")."""
+    return validation_path(f"siconos/{name}")
+
+
+wildcard_constraints:
+    siconos_case="|".join(SICONOS_CASES),
+
+
+rule validation_siconos_toolchain:
+    # a job without inputs, first in line: a machine without Siconos fails at once, with the apt-get line
+    output:
+        versions=siconos_path("toolchain.json"),
+    log:
+        log_path("validation_siconos_toolchain"),
+    benchmark:
+        benchmark_path("validation_siconos_toolchain")
+    priority: 100
+    params:
+        python=_siconos.siconos_python(),
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/validation_siconos_toolchain.py"
+
+
+rule validation_siconos_cases:
+    input:
+        lib=LIBRARY_SOURCES,
+    output:
+        cases=siconos_path("cases.json"),
+    log:
+        log_path("validation_siconos_cases"),
+    benchmark:
+        benchmark_path("validation_siconos_cases")
+    params:
+        spec=SICONOS_SPEC,
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/validation_siconos_cases.py"
+
+
+rule validation_siconos_run:
+    input:
+        cases=rules.validation_siconos_cases.output.cases,
+        toolchain=rules.validation_siconos_toolchain.output.versions,
+        script=os.path.join(workflow.basedir, "workflow", "scripts", "siconos_run.py"),
+    output:
+        runs=siconos_path("runs_{siconos_case}.csv"),
+        runs_meta=siconos_path("runs_{siconos_case}.json"),
+        samples=siconos_path("samples_{siconos_case}.csv"),
+        samples_meta=siconos_path("samples_{siconos_case}.json"),
+        timing=siconos_path("{siconos_case}_timing.csv"),
+        timing_meta=siconos_path("{siconos_case}_timing.json"),
+    log:
+        log_path("validation_siconos_run_{siconos_case}"),
+    benchmark:
+        benchmark_path("validation_siconos_run_{siconos_case}")
+    params:
+        python=_siconos.siconos_python(),
+    shell:
+        "{params.python} {input.script} {input.cases} {wildcards.siconos_case} {output.runs} {output.samples}"
+        " {output.timing} > {log} 2>&1"
+
+
+rule validation_siconos_compare:
+    input:
+        lib=LIBRARY_SOURCES,
+        cases=rules.validation_siconos_cases.output.cases,
+        runs=expand(rules.validation_siconos_run.output.runs, siconos_case=SICONOS_CASES),
+        samples=expand(rules.validation_siconos_run.output.samples, siconos_case=SICONOS_CASES),
+        toolchain=rules.validation_siconos_toolchain.output.versions,
+    output:
+        table=report(
+            validation_path("siconos.csv"),
+            caption="../report/siconos_table.rst",
+            category="Validation",
+            subcategory="Tables",
+        ),
+        meta=validation_path("siconos.json"),
+    log:
+        log_path("validation_siconos_compare"),
+    benchmark:
+        benchmark_path("validation_siconos_compare")
+    params:
+        section=config["validation"]["siconos"],
+        pendulum=config["pendulum"],
+        seed=config["validation"]["seed"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/validation_siconos_compare.py"
+
+
+rule validation_figure_siconos:
+    input:
+        lib=LIBRARY_SOURCES,
+        table=rules.validation_siconos_compare.output.table,
+    output:
+        pdf=report(
+            figure_path("siconos", "pdf"),
+            caption="../report/siconos.rst",
+            category="Validation",
+            subcategory="Figures",
+        ),
+        png=figure_path("siconos", "png"),
+    log:
+        log_path("validation_figure_siconos"),
+    benchmark:
+        benchmark_path("validation_figure_siconos")
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/validation_figure_siconos.py"
+
+
+# Register the cross-check with the validation family (its table, figure and, through the figure, the paper).
+_validation_targets_without_siconos = TARGETS["validation"]
+TARGETS["validation"] = lambda: _validation_targets_without_siconos() + [
+    validation_path("siconos.csv"),
+    figure_path("siconos", "pdf"),
+    figure_path("siconos", "png"),
+]
+PAPER_FIGURES["validation"] = PAPER_FIGURES["validation"] + [figure_path("siconos", "pdf")]

@@ -251,6 +251,89 @@ properties:
             default:
               - {name: harmonic, mu: 0.5, forcing: {family: harmonic, amplitude: 3.0, omega: 2.0}}
 
+      siconos:
+        description: >
+          Section `validation.siconos` of the config: the Siconos (INRIA) cross-check (nofall.siconos_compare,
+          workflow/scripts/siconos_run.py) -> results/validation/siconos.csv. Siconos integrates each case by
+          Moreau-Jean (EulerMoreauOSI, theta method) with a relay on p, in two forms of the state-dependent
+          friction bound, at each step h; the event solver at reference_tol is the reference. Units: SI; q [rad]
+          from the horizontal, p [rad/s], a [m/s^2], t [s], h [s]. Every h must divide output_dt and every t1
+          (checked in workflow/rules/validation.smk when it is parsed).
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          h:
+            description: fixed steps [s] of the Moreau-Jean runs (at least two, for the order and the extrapolation)
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+            default: [1.0e-3, 1.0e-4, 1.0e-5]
+          forms:
+            description: >
+              linear: FirstOrderLinearTIR + RelayNSL with bounds +-(mu/l)|N| reset before every step (N explicit);
+              nonlinear: FirstOrderNonLinearR, r = (0, (mu/l)|N(t, x)| lambda), lambda in [-1, 1] (N implicit)
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {enum: [linear, nonlinear]}
+            default: [linear, nonlinear]
+          orbit_cases:
+            description: '"all", or the names of the validation.orbit arcs (constant a) that Siconos also integrates'
+            oneOf:
+              - {const: all}
+              - {type: array, items: {type: string, pattern: "^[A-Za-z0-9_]+$"}, uniqueItems: true}
+            default: all
+          cases:
+            description: forced stick-slip cases, each from (q0, p0) at t = 0 to t1 (runs stop at an exit)
+            type: array
+            items:
+              type: object
+              additionalProperties: false
+              required: [name, mu, forcing, q0, p0, t1]
+              properties:
+                name: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+                mu: {$ref: "#/$defs/friction"}
+                forcing: {$ref: "#/$defs/forcing"}
+                q0: {$ref: "#/$defs/angle"}
+                p0: {$ref: "#/$defs/velocity"}
+                t1: {type: number, exclusiveMinimum: 0, maximum: 100, description: "end time [s]"}
+            default:
+              - {name: four_stick_chain, mu: 1.0, forcing: {family: harmonic, amplitude: 9.0, omega: 8.0}, q0: 1.686, p0: 0.0, t1: 3.0}
+          theta:
+            description: theta of EulerMoreauOSI for the smooth part (0.5 trapezoidal, 1 backward Euler)
+            type: number
+            minimum: 0.5
+            maximum: 1.0
+            default: 0.5
+          stick_tol:
+            description: a Siconos step is stuck when |p| <= stick_tol [rad/s] (the relay solves p = 0 to round-off)
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1.0e-6
+            default: 1.0e-10
+          newton_tol:
+            description: tolerance of Siconos's Newton loop per step (at 1e-10 the states differ from 1e-12 by < 1e-12)
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1.0e-6
+            default: 1.0e-10
+          newton_max_iter:
+            type: integer
+            minimum: 1
+            maximum: 1000
+            default: 50
+          output_dt:
+            description: spacing [s] of the output grid on which states are recorded (end states compared)
+            type: number
+            exclusiveMinimum: 0
+            default: 0.05
+          reference_tol:
+            description: rtol = atol of the event solver the Siconos runs are compared with
+            $ref: "#/$defs/tolerance"
+            default: 1.0e-12
+
   # Each result family validates its own section against workflow/schemas/<family>.schema.yaml (in
   # its .smk file, before any job); here the section only has to be a mapping. The shared $defs above
   # are reachable from those files as "config.schema.yaml#/$defs/...".

@@ -172,3 +172,42 @@ def plot_apriori(samples: Rows, summary: Rows, paths: Iterable[str | os.PathLike
         axes[1].legend(loc="best", fontsize=6.5, markerscale=3)
         style.save(fig, paths)
     return fig
+
+
+def plot_siconos(rows: Rows, paths: Iterable[str | os.PathLike] = ()):
+    """Siconos's error against the step h, one panel per form, one line per case, slope 1 drawn.
+
+    Filled markers: the state error at the comparison time against the event solver; open markers:
+    the Richardson-extrapolated difference of each pair of consecutive steps (drawn at the finer h).
+    Errors that are round-off (an exactly reproduced stuck state) sit at ``FLOOR``.
+    """
+    import matplotlib
+
+    forms = list(dict.fromkeys(r["form"] for r in rows))
+    cases = list(dict.fromkeys(r["case"] for r in rows))
+    colours = matplotlib.colormaps["tab10"]
+    with matplotlib.rc_context(style.rcparams()):
+        fig = style.new_figure(style.WIDTH_DOUBLE, 1.2 * style.HEIGHT)
+        axes = np.atleast_1d(fig.subplots(1, max(len(forms), 1), sharey=True))
+        for ax, form in zip(axes, forms):
+            for i, case in enumerate(cases):
+                rs = sorted((r for r in rows if r["form"] == form and r["case"] == case), key=lambda r: float(r["h"]))
+                if not rs:
+                    continue
+                h = np.array([float(r["h"]) for r in rs])
+                ax.loglog(h, _floor(float(r["err"]) for r in rs), "o-", ms=3.5, lw=1.0, color=colours(i % 10),
+                          label=case if ax is axes[0] else None)
+                ax.loglog(h, _floor(float(r["extrapolated_diff"]) for r in rs), "o", ms=4, mfc="none",
+                          color=colours(i % 10))
+            hs = np.array(sorted({float(r["h"]) for r in rows if r["form"] == form}))
+            errs = [float(r["err"]) for r in rows if r["form"] == form and float(r["h"]) == hs[-1]
+                    and math.isfinite(float(r["err"])) and float(r["err"]) > 0]
+            if errs and len(hs) > 1:
+                c = float(np.exp(np.mean(np.log(errs)))) / hs[-1]
+                ax.loglog(hs, c * hs, "k--", lw=0.9, label="slope 1" if ax is axes[0] else None)
+            ax.set_title(f"Siconos, {form} form")
+            ax.set_xlabel("step h [s]")
+        axes[0].set_ylabel("max |Δq|, |Δp| vs event solver")
+        axes[0].legend(loc="lower right", fontsize=6, ncol=2)
+        style.save(fig, paths)
+    return fig

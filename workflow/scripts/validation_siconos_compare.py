@@ -1,0 +1,35 @@
+"""Snakemake script: Siconos runs against the event solver (siconos.csv)."""
+import sys
+
+import nofall
+from nofall import io
+from nofall import siconos_compare as sc
+from nofall import validation as v
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+inp, p = snakemake.input, snakemake.params  # noqa: F821
+spec = io.read_json(inp.cases)
+runs = [r for path in inp.runs for r in v.rows_from_columns(io.read_table(path))]
+samples = [r for path in inp.samples for r in v.rows_from_columns(io.read_table(path))]
+l, g, tol = spec["pendulum"]["l"], spec["pendulum"]["g"], p.section["reference_tol"]
+refs, states = {}, {}
+for case in spec["cases"]:
+    ref = sc.reference(case, l, g, tol)
+    mine = [r for r in runs if r["case"] == case["name"]]
+    grid = sorted({float(s["t"]) for s in samples if s["case"] == case["name"]})
+    ref["t_compare"] = sc.compare_time(grid, [ref["exit_time"]] + [r["exit_time"] for r in mine], case["t1"])
+    ref["q"], ref["p"] = sc.reference_state(case, ref["t_compare"], l, g, tol)
+    refs[case["name"]] = ref
+    for r in mine:
+        states[(r["case"], r["form"], float(r["h"]))] = sc.state_at(samples, r["case"], r["form"], r["h"], ref["t_compare"])
+rows = sc.compare_rows(runs, states, refs)
+toolchain = io.read_json(inp.toolchain)
+meta = v.provenance({"pendulum": p.pendulum, "validation.siconos": p.section, "siconos_cases": spec}, p.seed,
+                    nofall_version=nofall.__version__, siconos=toolchain,
+                    reference=f"nofall event solver, rtol = atol = {tol!r}",
+                    err="max(|q - q*|, |p - p*|) at t_compare [rad, rad/s]",
+                    order="log(err(h_c)/err(h))/log(h_c/h), h_c the next coarser step",
+                    extrapolated_diff="max-norm distance of (h_c x(h) - h x(h_c))/(h_c - h) from the reference")
+io.write_table(snakemake.output.table, rows, meta)  # noqa: F821
+for r in rows:
+    print({k: r[k] for k in ("case", "form", "h", "status", "n_stick", "err", "order", "extrapolated_diff")})
