@@ -111,6 +111,14 @@ def case_list(section: Mapping[str, Any], orbit_cases: Sequence[Mapping[str, Any
     return out
 
 
+def case_counts(section: Mapping[str, Any], orbit_cases: Sequence[Mapping[str, Any]]) -> dict[str, int]:
+    """How many constant-a arcs and forced cases the cross-check integrates (for the paper)."""
+    names = {c["name"] for c in orbit_cases}
+    cases = case_list(section, orbit_cases)
+    n_arcs = sum(1 for c in cases if c["name"] in names)
+    return {"siconos_n_arcs": n_arcs, "siconos_n_forced": len(cases) - n_arcs}
+
+
 def siconos_spec(section: Mapping[str, Any], orbit_cases: Sequence[Mapping[str, Any]], l: float, g: float) -> dict:
     """What workflow/scripts/siconos_run.py reads: pendulum, step sizes, forms, options and cases."""
     hs = sorted((_validate.positive("validation.siconos.h", h) for h in section["h"]), reverse=True)

@@ -229,6 +229,7 @@ rule validation_numbers:
         energy=rules.validation_energy.output.table,
         apriori=rules.validation_apriori.output.table,
         siconos=validation_path("siconos.csv"),
+        siconos_meta=validation_path("siconos.json"),
     output:
         numbers=report(
             validation_path("numbers.json"),
