@@ -268,11 +268,8 @@ SICONOS_SPEC = _siconos.siconos_spec(
     config["validation"]["siconos"], config["validation"]["orbit"]["cases"], config["pendulum"]["l"], config["pendulum"]["g"]
 )
 SICONOS_CASES = [c["name"] for c in SICONOS_SPEC["cases"]]
-
-
-def siconos_path(name):
-    """Path of a per-case Siconos output, e.g. siconos_path("runs_{siconos_case}.csv")."""
-    return validation_path(f"siconos/{name}")
+#: Directory of the per-case Siconos outputs.
+SICONOS_DIR = validation_path("siconos")
 
 
 wildcard_constraints:
@@ -282,7 +279,7 @@ wildcard_constraints:
 rule validation_siconos_toolchain:
     # a job without inputs, first in line: a machine without Siconos fails at once, with the apt-get line
     output:
-        versions=siconos_path("toolchain.json"),
+        versions=f"{SICONOS_DIR}/toolchain.json",
     log:
         log_path("validation_siconos_toolchain"),
     benchmark:
@@ -300,7 +297,7 @@ rule validation_siconos_cases:
     input:
         lib=LIBRARY_SOURCES,
     output:
-        cases=siconos_path("cases.json"),
+        cases=f"{SICONOS_DIR}/cases.json",
     log:
         log_path("validation_siconos_cases"),
     benchmark:
@@ -319,18 +316,22 @@ rule validation_siconos_run:
         toolchain=rules.validation_siconos_toolchain.output.versions,
         script=os.path.join(workflow.basedir, "workflow", "scripts", "siconos_run.py"),
     output:
-        runs=siconos_path("runs_{siconos_case}.csv"),
-        runs_meta=siconos_path("runs_{siconos_case}.json"),
-        samples=siconos_path("samples_{siconos_case}.csv"),
-        samples_meta=siconos_path("samples_{siconos_case}.json"),
-        timing=siconos_path("{siconos_case}_timing.csv"),
-        timing_meta=siconos_path("{siconos_case}_timing.json"),
+        runs=f"{SICONOS_DIR}/runs_{{siconos_case}}.csv",
+        runs_meta=f"{SICONOS_DIR}/runs_{{siconos_case}}.json",
+        samples=f"{SICONOS_DIR}/samples_{{siconos_case}}.csv",
+        samples_meta=f"{SICONOS_DIR}/samples_{{siconos_case}}.json",
+        timing=f"{SICONOS_DIR}/{{siconos_case}}_timing.csv",
+        timing_meta=f"{SICONOS_DIR}/{{siconos_case}}_timing.json",
     log:
         log_path("validation_siconos_run_{siconos_case}"),
     benchmark:
         benchmark_path("validation_siconos_run_{siconos_case}")
     params:
         python=_siconos.siconos_python(),
+    # the nofall environment documents the rest; Siconos itself is the Debian package python3-siconos
+    # under the system python (outside any conda env, like TeX for the paper)
+    conda:
+        NOFALL_ENV
     shell:
         "{params.python} {input.script} {input.cases} {wildcards.siconos_case} {output.runs} {output.samples}"
         " {output.timing} > {log} 2>&1"
