@@ -60,6 +60,13 @@ CASES: list[tuple[str, str, str, str]] = [
     ("p0_inf_yaml", "validation: {orbit: {cases: [{name: x, mu: 0.5, a: 0.0, q0: 1.0, p0: -.inf, t1: 1.0}]}}", "validation.orbit.cases[0].p0", "-inf"),
     ("case_missing_key", "validation: {orbit: {cases: [{name: x, mu: 0.5, a: 0.0, q0: 1.0, p0: 0.0}]}}", "validation.orbit.cases[0]", "'t1'"),
     ("case_bad_name", "validation: {orbit: {cases: [{name: 'a b', mu: 0.5, a: 0.0, q0: 1.0, p0: 0.0, t1: 1.0}]}}", "validation.orbit.cases[0].name", "'a b'"),
+    # -- validation.siconos (the last three are cross-key checks of nofall.siconos_compare.siconos_spec)
+    ("siconos_one_step", "validation: {siconos: {h: [1.0e-3]}}", "validation.siconos.h", "[0.001]"),
+    ("siconos_unknown_form", "validation: {siconos: {forms: [implicit]}}", "validation.siconos.forms[0]", "'implicit'"),
+    ("siconos_unknown_key", "validation: {siconos: {step: 1.0e-3}}", "validation.siconos", "step"),
+    ("siconos_h_not_dividing", "validation: {siconos: {h: [3.0e-3, 1.0e-3]}}", "validation.siconos.output_dt", "0.05"),
+    ("siconos_unknown_arc", "validation: {siconos: {orbit_cases: [no_such_arc]}}", "validation.siconos.orbit_cases", "'no_such_arc'"),
+    ("siconos_t1_off_grid", "validation: {siconos: {cases: [{name: x, mu: 0.5, forcing: {family: constant, a: 1.0}, q0: 1.0, p0: 0.0, t1: 1.00005}]}}", "t1 of case 'x'", "1.00005"),
     # -- validation.work_precision
     ("ladder_duplicates", "validation: {work_precision: {ladders: {event: [1.0e-6, 1.0e-6]}}}", "validation.work_precision.ladders.event", "[1e-06, 1e-06]"),
     ("ladder_nan_entry", "validation: {work_precision: {ladders: {event: [1.0e-6, .nan]}}}", "validation.work_precision.ladders.event[1]", "nan"),
