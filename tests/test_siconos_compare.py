@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -194,3 +195,17 @@ def test_real_siconos_run_agrees_with_the_event_solver(tmp_path):
     # the script's JSON sidecar names the Siconos build it ran
     meta = io.read_json(tmp_path / "runs.json")
     assert meta["siconos_version"] and meta["cases_sha256"]
+
+
+def test_the_workflow_fails_at_once_without_siconos(tmp_path):
+    # the venv's python stands in for a machine whose system python has no Siconos
+    env = dict(os.environ, **{sc.SICONOS_PYTHON_ENV: sys.executable})
+    snakemake = Path(sys.executable).with_name("snakemake")
+    r = subprocess.run([str(snakemake), "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path),
+                        "-j1", "results/validation/siconos.csv", "--configfile", str(ROOT / "config" / "quick.yaml")],
+                       cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
+    assert r.returncode != 0
+    log = (tmp_path / "results" / "logs" / "validation_siconos_toolchain.log").read_text()
+    assert "sudo apt-get update && sudo apt-get install -y python3-siconos" in log
+    assert not list((tmp_path / "results" / "validation").rglob("runs_*.csv"))
+    assert not (tmp_path / "results" / "validation" / "siconos.csv").exists()
