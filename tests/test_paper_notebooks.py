@@ -15,6 +15,7 @@ papermill = pytest.importorskip("papermill")
 from jupyter_client.kernelspec import KernelSpecManager, NoSuchKernel  # noqa: E402
 
 from nofall import io  # noqa: E402
+from nofall import siconos_compare as sc  # noqa: E402
 from nofall import validation as v  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -34,9 +35,26 @@ def inputs(tmp_path: Path) -> dict[str, str]:
     rows = v.orbit_errors([CASE], [v.Setting("event", 1e-12)])
     (tmp_path / "results").mkdir()
     io.write_table(tmp_path / "results" / "orbit_errors.csv", rows)
-    io.write_json(tmp_path / "results" / "numbers.json", {"numbers": v.headline_numbers(rows, [], [], [])})
+    srows = siconos_rows()
+    io.write_table(tmp_path / "results" / "siconos.csv", srows)
+    numbers = {**v.headline_numbers(rows, [], [], []), **sc.headline_numbers(srows)}
+    io.write_json(tmp_path / "results" / "numbers.json", {"numbers": numbers})
     io.write_json(tmp_path / "results" / "config.json", cfg)
-    return {"numbers": "results/numbers.json", "orbit_errors": "results/orbit_errors.csv", "config": "results/config.json"}
+    return {"numbers": "results/numbers.json", "orbit_errors": "results/orbit_errors.csv", "config": "results/config.json",
+            "siconos": "results/siconos.csv"}
+
+
+def siconos_rows() -> list[dict]:
+    """A synthetic Siconos comparison (states x* + 3h, both forms), as nofall.siconos_compare makes it."""
+    runs, states = [], {}
+    for form in sc.FORMS:
+        for h in (1e-3, 1e-4):
+            runs.append({"case": "c", "form": form, "h": h, "status": "survived", "n_stick": 1, "stick_times": "0.5",
+                         "release_times": "", "exit_time": float("nan"), "newton_max_iter": 2, "newton_unconverged": 0})
+            states[("c", form, h)] = (1.0 + 3.0 * h, 3.0 * h)
+    ref = {"status": "survived", "stick_times": [0.5], "release_times": [], "exit_time": float("nan"),
+           "t_compare": 2.0, "q": 1.0, "p": 0.0}
+    return sc.compare_rows(runs, states, {"c": ref})
 
 
 def run(tmp_path: Path, params: dict[str, str]):
@@ -57,4 +75,14 @@ def test_validation_notebook_runs_and_catches_a_tampered_row(tmp_path):
     rows[0]["error"] = float(rows[0]["error"]) + 1e-9
     io.write_table(table, rows)
     with pytest.raises(papermill.PapermillExecutionError, match="AssertionError"):
+        run(tmp_path, params)
+
+
+def test_validation_notebook_catches_a_tampered_siconos_row(tmp_path):
+    params = inputs(tmp_path)
+    table = tmp_path / "results" / "siconos.csv"
+    rows = v.rows_from_columns(io.read_table(table))
+    rows[-1]["status"] = "exit_left"  # one status that no longer agrees with numbers.json's count
+    io.write_table(table, rows)
+    with pytest.raises(papermill.PapermillExecutionError, match="siconos_status_agree"):
         run(tmp_path, params)

@@ -280,8 +280,10 @@ def headline_numbers(rows: Rows) -> dict[str, Any]:
     out["siconos_n_cases"] = len({r["case"] for r in rows})
     out["siconos_h_min"], out["siconos_h_max"] = hs[0], hs[-1]
     out["siconos_n_h"] = len(hs)
-    out["siconos_status_agree"] = sum(1 for r in rows if _truthy(r["status_agrees"]))
-    out["siconos_sticks_agree"] = sum(1 for r in rows if _truthy(r["sticks_agree"]))
+    # recounted from the raw columns (not the stored flags), so a table edited by hand shows
+    out["siconos_status_agree"] = sum(1 for r in rows if str(r["status"]) == str(r["status_nofall"]))
+    out["siconos_sticks_agree"] = sum(1 for r in rows if int(r["n_stick"]) == int(r["n_stick_nofall"])
+                                      and int(r["n_release"]) == int(r["n_release_nofall"]))
     out["siconos_newton_unconverged"] = sum(int(r["newton_unconverged"]) for r in rows)
     for form in [None] + sorted({r["form"] for r in rows}):
         sub = [r for r in finest if form is None or r["form"] == form]
@@ -296,9 +298,3 @@ def headline_numbers(rows: Rows) -> dict[str, Any]:
     out["siconos_max_event_time_err_finest"] = max(
         (float(r["event_time_err"]) for r in finest if math.isfinite(float(r["event_time_err"]))), default=math.nan)
     return out
-
-
-def _truthy(v: Any) -> bool:
-    if isinstance(v, str):
-        return v.strip().lower() == "true"
-    return bool(v)

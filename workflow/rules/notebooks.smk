@@ -15,6 +15,8 @@ NOTEBOOK_INPUTS["validation"] = {
     "orbit_errors": validation_path("orbit_errors.csv"),
     "config": NOTEBOOK_CONFIG,
 }
+# the Siconos cross-check (issue 19), redrawn and its numbers recomputed in the same notebook
+NOTEBOOK_INPUTS["validation"]["siconos"] = validation_path("siconos.csv")
 
 
 NOTEBOOK_SOURCE = os.path.join(workflow.basedir, "notebooks")
