@@ -19,7 +19,8 @@ as a Siconos FirstOrderNonLinearDS (f and its Jacobian) with a relay on y = p, i
                (N implicit: Siconos's Newton loop linearises g in x and lambda).
 
 Per run the script records the status ("survived", "exit_left" below q = 0, "exit_right" above q = pi;
-the run stops at an exit, located by linear interpolation of q in the step), the stick arrivals and
+the run stops at an exit, located by linear interpolation of q in the step; a displacement below
+h stick_tol past 0 or pi is round-off of a stuck step, not an exit), the stick arrivals and
 releases (a step is stuck when |p| <= stick_tol; a single stuck sample between opposite slips is a
 reversal resolved inside one step, counted as a crossing, not a stick), and the state on a coarse
 output grid (multiples of output_dt). Wall times go to a separate *_timing.csv table, so the result
@@ -213,7 +214,9 @@ def run_case(case, form, h, pend, opts):
         if not (math.isfinite(q_new) and math.isfinite(p_new)):
             status, message = "failed", f"non-finite state at t={t_new!r}"
             break
-        if q_new < 0.0 or q_new > math.pi:
+        # a stuck step moves q by at most h stick_tol (the relay returns p = 0 only to ~1e-19): below
+        # that, q = -1e-22 next to a rod held flat at q = 0 is round-off, not a fall
+        if q_new < -h * opts["stick_tol"] or q_new > math.pi + h * opts["stick_tol"]:
             edge = 0.0 if q_new < 0.0 else math.pi
             fr = (edge - q) / (q_new - q)
             exit_time, status = t + fr * h, ("exit_left" if q_new < 0.0 else "exit_right")

@@ -18,7 +18,9 @@ for case in spec["cases"]:
     mine = [r for r in runs if r["case"] == case["name"]]
     grid = sorted({float(s["t"]) for s in samples if s["case"] == case["name"]})
     ref["t_compare"] = sc.compare_time(grid, [ref["exit_time"]] + [r["exit_time"] for r in mine], case["t1"])
-    ref["q"], ref["p"] = sc.reference_state(case, ref["t_compare"], l, g, tol)
+    # no common time before an exit (a run that left [0, pi] at once): no end state to compare
+    ok = ref["t_compare"] == ref["t_compare"]
+    ref["q"], ref["p"] = sc.reference_state(case, ref["t_compare"], l, g, tol) if ok else (float("nan"),) * 2
     refs[case["name"]] = ref
     for r in mine:
         states[(r["case"], r["form"], float(r["h"]))] = sc.state_at(samples, r["case"], r["form"], r["h"], ref["t_compare"])
