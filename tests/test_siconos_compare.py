@@ -209,3 +209,20 @@ def test_the_workflow_fails_at_once_without_siconos(tmp_path):
     assert "sudo apt-get update && sudo apt-get install -y python3-siconos" in log
     assert not list((tmp_path / "results" / "validation").rglob("runs_*.csv"))
     assert not (tmp_path / "results" / "validation" / "siconos.csv").exists()
+
+
+def test_ladder_numbers_count_the_acceptance_levels():
+    runs, states, refs = _synthetic()
+    # a second case whose error is 5 h at 1e-3 and 1e-5 but 2 h at 1e-4 (an O(h) error whose coefficient
+    # depends on h): pairwise orders 1.40 and 0.60, a least-squares order of 1, a poor extrapolation
+    for h, c in zip(HS, (5.0, 2.0, 5.0)):
+        runs.append(_run(case="wobbly", h=h))
+        states[("wobbly", "linear", h)] = (1.0 + c * h, 0.0)
+    refs["wobbly"] = _ref()
+    nums = sc.headline_numbers(sc.compare_rows(runs, states, refs))
+    assert nums["siconos_n_ladders"] == 3 and nums["siconos_n_order_in_band"] == 2
+    assert nums["siconos_order_fit_min"] == pytest.approx(1.0, abs=1e-9)
+    assert nums["siconos_order_min"] == pytest.approx(math.log10(2e-4 / 5e-5), abs=1e-9)
+    assert nums["siconos_worst_case"] == "wobbly" and nums["siconos_n_diff_below"] == 2
+    assert nums["siconos_max_extrapolated_diff"] == pytest.approx(abs((1e-4 * 5e-5 - 1e-5 * 2e-4) / (1e-4 - 1e-5)))
+    assert nums["siconos_max_extrapolated_diff_others"] <= 1e-12

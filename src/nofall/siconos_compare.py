@@ -35,6 +35,10 @@ SICONOS_PYTHON_ENV = "NOFALL_SICONOS_PYTHON"
 SICONOS_DEB = "python3-siconos"
 #: The two ways of writing the state-dependent friction bound (see workflow/scripts/siconos_run.py).
 FORMS = ("linear", "nonlinear")
+#: Acceptance levels of the cross-check (issue 19): pairwise orders in this band, extrapolated
+#: differences at most DIFF_LEVEL; the numbers count how many ladders meet them.
+ORDER_BAND = (0.9, 1.1)
+DIFF_LEVEL = 1e-6
 #: Errors at or below this are round-off (exactly reproduced states): no order is fitted through them.
 ERROR_FLOOR = 1e-13
 
@@ -295,6 +299,33 @@ def headline_numbers(rows: Rows) -> dict[str, Any]:
         out[f"siconos_max_extrapolated_diff{tag}"] = max(diffs) if diffs else math.nan
         out[f"siconos_max_err_finest{tag}"] = max(float(r["err"]) for r in sub) if sub else math.nan
     out["siconos_n_exact"] = sum(1 for r in finest if float(r["err"]) <= ERROR_FLOOR)
+    out.update(_ladder_numbers(rows, finest))
     out["siconos_max_event_time_err_finest"] = max(
         (float(r["event_time_err"]) for r in finest if math.isfinite(float(r["event_time_err"]))), default=math.nan)
     return out
+
+
+def _ladder_numbers(rows: Rows, finest: Rows) -> dict[str, Any]:
+    """Least-squares orders over whole ladders, and how many ladders meet ORDER_BAND and DIFF_LEVEL."""
+    from nofall.validation import fit_slope
+
+    fits = []
+    for case, form in dict.fromkeys((r["case"], r["form"]) for r in rows):
+        used = [r for r in rows if r["case"] == case and r["form"] == form
+                and math.isfinite(float(r["err"])) and float(r["err"]) > ERROR_FLOOR]
+        if len(used) >= 2:
+            fits.append(fit_slope([float(r["h"]) for r in used], [float(r["err"]) for r in used]))
+    orders = [float(r["order"]) for r in finest if math.isfinite(float(r["order"]))]
+    diffs = [(float(r["extrapolated_diff"]), str(r["case"])) for r in finest if math.isfinite(float(r["extrapolated_diff"]))]
+    worst = max(diffs)[1] if diffs else ""
+    others = [d for d, c in diffs if c != worst]
+    return {
+        "siconos_order_fit_min": min(fits) if fits else math.nan,
+        "siconos_order_fit_max": max(fits) if fits else math.nan,
+        "siconos_n_ladders": len(orders),
+        "siconos_n_order_in_band": sum(1 for o in orders if ORDER_BAND[0] <= o <= ORDER_BAND[1]),
+        "siconos_n_diff_below": sum(1 for d, _ in diffs if d <= DIFF_LEVEL),
+        "siconos_n_diffs": len(diffs),
+        "siconos_worst_case": worst,
+        "siconos_max_extrapolated_diff_others": max(others) if others else math.nan,
+    }
