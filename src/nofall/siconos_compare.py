@@ -320,6 +320,8 @@ def _ladder_numbers(rows: Rows, finest: Rows) -> dict[str, Any]:
     worst = max(diffs)[1] if diffs else ""
     others = [d for d, c in diffs if c != worst]
     return {
+        "siconos_order_band_lo": ORDER_BAND[0], "siconos_order_band_hi": ORDER_BAND[1],
+        "siconos_diff_level": DIFF_LEVEL,
         "siconos_order_fit_min": min(fits) if fits else math.nan,
         "siconos_order_fit_max": max(fits) if fits else math.nan,
         "siconos_n_ladders": len(orders),
