@@ -115,12 +115,12 @@ def case_list(section: Mapping[str, Any], orbit_cases: Sequence[Mapping[str, Any
     return out
 
 
-def case_counts(section: Mapping[str, Any], orbit_cases: Sequence[Mapping[str, Any]]) -> dict[str, int]:
-    """How many constant-a arcs and forced cases the cross-check integrates (for the paper)."""
+def section_numbers(section: Mapping[str, Any], orbit_cases: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+    """How many constant-a arcs and forced cases the cross-check integrates, and its theta (for the paper)."""
     names = {c["name"] for c in orbit_cases}
     cases = case_list(section, orbit_cases)
     n_arcs = sum(1 for c in cases if c["name"] in names)
-    return {"siconos_n_arcs": n_arcs, "siconos_n_forced": len(cases) - n_arcs}
+    return {"siconos_n_arcs": n_arcs, "siconos_n_forced": len(cases) - n_arcs, "siconos_theta": float(section["theta"])}
 
 
 def siconos_spec(section: Mapping[str, Any], orbit_cases: Sequence[Mapping[str, Any]], l: float, g: float) -> dict:

@@ -11,7 +11,7 @@ inp, p = snakemake.input, snakemake.params  # noqa: F821
 tables = {k: v.rows_from_columns(io.read_table(getattr(inp, k))) for k in ("orbits", "orders", "energy", "apriori")}
 numbers = v.headline_numbers(tables["orbits"], tables["orders"], tables["energy"], tables["apriori"])
 numbers.update(siconos_compare.headline_numbers(v.rows_from_columns(io.read_table(inp.siconos))))
-numbers.update(siconos_compare.case_counts(p.validation["siconos"], p.validation["orbit"]["cases"]))
+numbers.update(siconos_compare.section_numbers(p.validation["siconos"], p.validation["orbit"]["cases"]))
 # the Siconos build the comparison ran (recorded by its toolchain check in the table's sidecar)
 numbers["siconos_version"] = io.read_json(inp.siconos_meta)["siconos"]["siconos"]
 meta = v.provenance({"pendulum": p.pendulum, "validation": p.validation}, p.seed, nofall_version=nofall.__version__)
