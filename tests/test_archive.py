@@ -254,6 +254,6 @@ def test_repository_notebooks_declare_their_registered_inputs():
     """Each notebook in notebooks/ has a parameters cell; validation's declares what notebooks.smk passes."""
     root = Path(__file__).resolve().parents[1]
     declared = archive.notebook_parameters(root / "notebooks" / "validation.ipynb")
-    assert declared == ["numbers", "orbit_errors", "config"]
+    assert declared == ["numbers", "orbit_errors", "config", "siconos"]
     nb = json.loads((root / "notebooks" / "validation.ipynb").read_text())
     assert nb["metadata"]["kernelspec"]["name"] == "nofall"
