@@ -10,7 +10,7 @@ CONFIG ?= config/config.yaml
 # Debian packages the paper build and its tests need.
 DEB_PACKAGES := texlive-latex-base texlive-latex-recommended texlive-fonts-recommended latexmk poppler-utils
 
-.PHONY: all setup debs test test-fast lint bench clean
+.PHONY: all setup debs test test-fast lint bench docs clean
 all: setup
 	$(BIN)/snakemake -j$(CORES) --configfile $(CONFIG)
 	$(BIN)/snakemake --configfile $(CONFIG) --report results/report.html
@@ -46,9 +46,12 @@ debs:
 	fi
 
 test: setup
+	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q
 
+# For iteration: ruff and every test but the slow DAG runs.
 test-fast: setup
+	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q -m "not slow"
 
 lint: setup
@@ -56,6 +59,15 @@ lint: setup
 
 bench: setup
 	$(BIN)/python benchmarks/bench_solvers.py
+
+# The API reference, generated from the docstrings into docs/api/ (not tracked).
+DOCS_STAMP := $(VENV)/.nofall-docs-installed
+$(DOCS_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[test,docs]'
+	touch $(DOCS_STAMP)
+
+docs: setup $(DOCS_STAMP)
+	$(BIN)/pdoc --docformat markdown -o docs/api nofall
 
 clean:
 	rm -rf results .snakemake

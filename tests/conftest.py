@@ -1,31 +1,27 @@
-"""Shared helpers of the DAG-level tests: the one shared quick -j2 run, running snakemake, comparing results."""
+"""Shared helpers of the DAG-level tests: the two quick DAG runs (a -j2 one and a killed-and-rerun -j1
+one), running snakemake, comparing results; the hang guard of the slow tests."""
 
 from __future__ import annotations
 
+import base64
+import json
 import os
+import re
 import shutil
+import signal
 import subprocess
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
 
+from nofall.archive import NONDETERMINISTIC, is_nondeterministic  # noqa: F401 (re-exported to the tests)
+
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 QUICK = ROOT / "config" / "quick.yaml"
-
-try:  # the archive's list (issue 6) is the single source of truth when it exists
-    from nofall.archive import NONDETERMINISTIC, is_nondeterministic
-except ImportError:  # pragma: no cover - before the archive module landed
-    import fnmatch
-
-    NONDETERMINISTIC = ("results/*_timing.csv", "results/benchmarks/*", "results/logs/*", "results/archive/*")
-
-    def is_nondeterministic(path: str, patterns=NONDETERMINISTIC) -> bool:
-        return any(fnmatch.fnmatchcase(path, p) for p in patterns)
-
 
 #: Targets of the DAG-level tests: the default target (everything) unless NOFALL_TEST_TARGETS names
 #: some (space-separated paths or rule names), e.g. to iterate locally while a family is unfinished.
@@ -61,33 +57,17 @@ def compare_results(a: Path, b: Path) -> tuple[list[str], list[str], list[str]]:
     return missing, differ, skipped
 
 
-@dataclass(frozen=True)
-class QuickRun:
-    """The shared quick run: its directory and how long ``snakemake -j2`` took (s, wall clock)."""
-
-    workdir: Path
-    elapsed: float
-
-
 @pytest.fixture(scope="session")
-def quick_run_info(tmp_path_factory) -> QuickRun:
-    """The quick DAG run once to completion with -j2, for every slow test that only reads its outputs.
+def quick_run(tmp_path_factory) -> Path:
+    """The directory of the quick DAG run once to completion with -j2, for every slow test that only reads it.
 
     Tests must not modify this directory (tests that tamper copy it first, see ``copy_run``), or
     the determinism and interruption comparisons against it would be wrong.
     """
     work = tmp_path_factory.mktemp("quick_j2")
-    start = time.perf_counter()
     r = run_snakemake(work, "-j2")
-    elapsed = time.perf_counter() - start
     assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
-    return QuickRun(work, elapsed)
-
-
-@pytest.fixture(scope="session")
-def quick_run(quick_run_info) -> Path:
-    """The directory of the shared quick -j2 run (see ``quick_run_info``)."""
-    return quick_run_info.workdir
+    return work
 
 
 def needs_outputs(workdir: Path, *paths: str) -> None:
@@ -106,3 +86,153 @@ def copy_run(src: Path, dst: Path) -> Path:
     """A copy of a finished run (results and Snakemake's metadata, mtimes kept) that a test may modify."""
     shutil.copytree(src, dst, symlinks=True)
     return dst
+
+
+#: Hang guard of a slow test (s), fixture set-up included: about 10x the quick DAG's time on a loaded
+#: machine. Not a speed budget: the fast tests keep the global timeout of pyproject.toml.
+SLOW_TIMEOUT = 3600
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if item.get_closest_marker("slow") and not item.get_closest_marker("timeout"):
+            item.add_marker(pytest.mark.timeout(SLOW_TIMEOUT))
+
+
+# ------------------------------------------------------------------ the interrupted -j1 run
+#: The job to kill: the first of these rules the workflow defines (a sweep chunk, else a
+#: work-precision ladder); each runs for seconds in the quick config, long enough to be hit.
+LONG_RULES = ("sweeps_chunk", "validation_work_precision")
+
+
+def _long_rule() -> str:
+    text = "".join(p.read_text() for p in (ROOT / "workflow" / "rules").glob("*.smk"))
+    for name in LONG_RULES:
+        if re.search(rf"^rule {name}:", text, re.M):
+            return name
+    raise AssertionError(f"none of {LONG_RULES} is a rule of the workflow")
+
+
+LONG_RULE = _long_rule()
+
+
+def incomplete_outputs(workdir: Path) -> set[str]:
+    """Outputs Snakemake marked as being written (.snakemake/incomplete holds base64 names)."""
+    d = workdir / ".snakemake" / "incomplete"
+    out = set()
+    for p in d.rglob("*") if d.exists() else ():
+        if p.is_file():
+            try:
+                out.add(base64.b64decode(p.name.replace("-", "+").replace("_", "/") + "==").decode())
+            except (ValueError, UnicodeDecodeError):
+                out.add(p.name)
+    return out
+
+
+def _descendants(pid: int) -> list[int]:
+    """Processes whose parent chain reaches ``pid`` (from /proc)."""
+    parents = {}
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                parents[int(d.name)] = int((d / "stat").read_text().rsplit(")", 1)[1].split()[1])
+            except (OSError, ValueError, IndexError):
+                pass
+    out, frontier = [], {pid}
+    while frontier:
+        kids = [p for p, pp in parents.items() if pp in frontier]
+        out += kids
+        frontier = set(kids)
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except (OSError, IndexError):
+        return False
+
+
+@dataclass(frozen=True)
+class InterruptedRun:
+    """The quick DAG run with -j1, SIGKILLed mid-job, then rerun with -j1 to completion.
+
+    ``before`` maps every complete output at the kill to its (inode, mtime_ns); ``plan`` is the dry
+    run after the kill and ``rerun`` the plain rerun (CompletedProcess of each).
+    """
+
+    workdir: Path
+    incomplete: set[str]
+    before: dict[str, tuple[int, int]]
+    plan: subprocess.CompletedProcess
+    rerun: subprocess.CompletedProcess
+    survivors: list[int] = field(default_factory=list)
+    unparseable: list[str] = field(default_factory=list)
+
+
+def _start_and_kill(work: Path, log) -> list[int]:
+    """Start the quick DAG with -j1, SIGKILL it and every job while a LONG_RULE job runs; the survivors."""
+    proc = subprocess.Popen(snakemake_cmd(work, "-j1"), cwd=work, stdout=log, stderr=subprocess.STDOUT,
+                            start_new_session=True)
+    victims: list[int] = []
+    try:
+        deadline = time.monotonic() + 1800  # a hang guard: the whole quick DAG takes minutes
+        logs = work / "results" / "logs"
+        while time.monotonic() < deadline and proc.poll() is None:
+            # a LONG_RULE job is running and some job has already finished (its benchmark is
+            # written at the end), so the rerun has something to keep and something to redo
+            running = [p for p in incomplete_outputs(work) if LONG_RULE.split("_")[0] in p]
+            done = list((work / "results" / "benchmarks").glob("*.tsv"))
+            if running and done and list(logs.glob(f"{LONG_RULE}*.log")):
+                break
+            time.sleep(0.05)
+        assert proc.poll() is None, f"the DAG ended before a {LONG_RULE} job could be killed"
+        time.sleep(0.5)  # well inside the job (it runs for seconds)
+        # Snakemake starts each job in a session of its own, so a SIGKILL to snakemake's process
+        # group alone leaves the running jobs alive (they would finish and write their outputs).
+        # A crash kills everything: stop snakemake (no new jobs), then SIGKILL its group and every
+        # descendant by pid, at once.
+        os.kill(proc.pid, signal.SIGSTOP)
+        victims = _descendants(proc.pid)
+        os.killpg(proc.pid, signal.SIGKILL)
+        for p in victims:
+            try:
+                os.kill(p, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        proc.wait(timeout=30)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+    time.sleep(0.5)
+    return [p for p in victims if _alive(p)]
+
+
+@pytest.fixture(scope="session")
+def interrupted_run(tmp_path_factory) -> InterruptedRun:
+    """The quick DAG killed mid-job and rerun, both with -j1 (see ``InterruptedRun``).
+
+    Read by test_interruption (the rerun repairs the crash) and test_determinism (its finished
+    results are the -j1 side of the -j1/-j2 comparison). Tests must not modify its directory.
+    """
+    base = tmp_path_factory.mktemp("interrupted_j1")
+    work = base / "run"
+    work.mkdir()
+    with open(base / "first.log", "w") as log:
+        survivors = _start_and_kill(work, log)
+    incomplete = incomplete_outputs(work)
+    files = result_files(work)
+    before = {rel: (p.stat().st_ino, p.stat().st_mtime_ns) for rel, p in files.items()
+              if rel not in incomplete and not rel.startswith(("results/logs/", "results/benchmarks/"))}
+    unparseable = []
+    for rel, p in files.items():
+        if rel.endswith(".json") and rel not in incomplete:
+            try:
+                json.loads(p.read_text())
+            except ValueError:
+                unparseable.append(rel)
+    plan = run_snakemake(work, "-n", "-j1")
+    # The plain rerun, as a reviewer would type it: the default profile turns the directory lock off,
+    # so the killed run's stale lock does not stop it (workflow/profiles/default/config.yaml).
+    rerun = run_snakemake(work, "-j1")
+    return InterruptedRun(work, incomplete, before, plan, rerun, survivors, unparseable)

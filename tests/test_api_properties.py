@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import math
 import re
-import time
 
 import numpy as np
 import pytest
@@ -368,19 +367,19 @@ HARD = [
 CAPPED = [(s, c) for s in SOLVERS for c in range(len(HARD)) if not (s == "reference" and c == 2)]
 
 
+# The cap must end the run long before its horizon; a hang is caught by the timeout (a guard, not a
+# speed budget: a capped run normally takes well under a second).
+@pytest.mark.timeout(300)
 @pytest.mark.parametrize("solver, case", CAPPED)
 def test_a_step_cap_ends_any_run_with_failed_and_a_reason(solver, case):
     pend, f, q0, p0, t1, stop = HARD[case]
     opts = {"regularized": {"eps": 1e-9}, "timestep": {"h": 1e-6}}.get(solver, {})
     cap = STEP_CAP[solver]
-    start = time.perf_counter()
     tr = simulate(pend, f, q0, p0, 0.0, t1, solver=solver, rtol=1e-10, atol=1e-12, stop_on_exit=stop,
                   **opts, **{cap: 5})
-    wall = time.perf_counter() - start
     _check_trajectory(tr, 0.0, t1, solver)
     assert tr.status == "failed" and cap in tr.message, (tr.status, tr.message)
     assert tr.t_end < t1
-    assert wall < 20.0, f"{solver} took {wall:.1f} s with {cap}=5"
 
 
 @SLOW

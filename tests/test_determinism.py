@@ -1,5 +1,8 @@
 """A rerun gives the same answer: the quick DAG with -j1 and with -j2, in separate directories.
 
+The -j2 side is the shared run (conftest.quick_run); the -j1 side is conftest.interrupted_run, a -j1
+run killed mid-job and completed by a -j1 rerun, so one DAG run serves this test and test_interruption.
+
 Every file under results/ must be byte-identical, except the files that record times, dates or the
 machine (``nofall.archive.NONDETERMINISTIC``: *_timing.csv, benchmarks, logs, notebooks' execution
 metadata, the paper PDF and its build files, the archive itself). Those must exist in both runs.
@@ -11,8 +14,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-
-from conftest import NONDETERMINISTIC, TARGETS, compare_results, is_nondeterministic, result_files, run_snakemake
+from conftest import NONDETERMINISTIC, TARGETS, compare_results, is_nondeterministic, result_files
 
 #: The result tables the family tests used to compare between their own -j1 and -j2 runs; the one
 #: whole-DAG comparison here replaces those runs, so it must cover them.
@@ -31,13 +33,16 @@ def _manifest(workdir: Path) -> dict[str, str] | None:
 
 
 @pytest.mark.slow
-def test_j1_and_j2_runs_are_byte_identical(quick_run, tmp_path):
-    r = run_snakemake(tmp_path, "-j1")
+def test_j1_and_j2_runs_are_byte_identical(quick_run, interrupted_run):
+    # the -j1 side is the run conftest.interrupted_run killed and completed (test_interruption checks
+    # the repair itself); a result that depended on -j1 vs -j2 or on the restart shows up here
+    r = interrupted_run.rerun
     assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
-    missing, differ, skipped = compare_results(quick_run, tmp_path)
+    j1 = interrupted_run.workdir
+    missing, differ, skipped = compare_results(quick_run, j1)
     assert not missing, f"files produced by only one of the runs: {missing}"
     assert not differ, f"files that differ between -j2 and -j1 (not in NONDETERMINISTIC): {differ}"
-    files = result_files(tmp_path)
+    files = result_files(j1)
     compared = [f for f in files if not is_nondeterministic(f)]
     # the comparison is not vacuous: tables, sidecars, numbers and figures are all compared
     assert any(f.endswith(".csv") for f in compared) and any(f.endswith("numbers.json") for f in compared)
@@ -52,7 +57,7 @@ def test_j1_and_j2_runs_are_byte_identical(quick_run, tmp_path):
     assert all(is_nondeterministic(f, NONDETERMINISTIC) for f in skipped)
     assert any(f.endswith("_timing.csv") for f in skipped)
 
-    ma, mb = _manifest(quick_run), _manifest(tmp_path)
+    ma, mb = _manifest(quick_run), _manifest(j1)
     if ma is not None or mb is not None:
         assert ma is not None and mb is not None, "only one run built the archive"
         assert set(ma) == set(mb), sorted(set(ma) ^ set(mb))

@@ -8,8 +8,7 @@ import re
 import numpy as np
 import pytest
 
-from nofall import Forcing, Pendulum, simulate
-from nofall import analytic
+from nofall import Forcing, Pendulum, analytic, simulate
 from nofall import equilibria as eq
 
 G = 9.81

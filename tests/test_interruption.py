@@ -1,82 +1,28 @@
 """A crash does not leave results that look complete, and a rerun repairs it.
 
-1. (slow) The quick DAG is started with -j2 in its own process group and SIGKILLed (the group and,
+1. (slow) The quick DAG is started with -j1 in its own process group and SIGKILLed (the group and,
    since Snakemake runs each job in a session of its own, every job process) while a long job
-   (LONG_RULE) runs. The plain rerun of ``snakemake -j2`` (the default profile sets ``nolock``, so the
-   killed run's stale lock does not block it) must complete, must not redo any job whose
-   outputs were complete (their files keep inode and mtime), must redo the killed one, and must end
-   with results identical to an uninterrupted run (outside nofall.archive.NONDETERMINISTIC).
+   (LONG_RULE) runs (conftest.interrupted_run). The plain rerun of ``snakemake -j1`` (the default
+   profile sets ``nolock``, so the killed run's stale lock does not block it) must complete, must not
+   redo any job whose outputs were complete (their files keep inode and mtime), must redo the killed
+   one, and must end with results identical to the shared uninterrupted -j2 run (outside
+   nofall.archive.NONDETERMINISTIC). The same finished directory is the -j1 side of
+   test_determinism, so the suite runs the quick DAG twice, not three times.
 2. (fast) ``nofall.io.atomic_write`` / ``write_table`` / ``write_json``: a writer killed or failing in
    the middle leaves the old file (or none) at the target path, never a partial one.
 """
 
 from __future__ import annotations
 
-import base64
 import json
-import os
 import re
-import signal
 import subprocess
 import sys
 import time
 from pathlib import Path
 
 import pytest
-
-from conftest import ROOT, compare_results, result_files, run_snakemake, snakemake_cmd
-
-#: The job to kill: the first of these rules the workflow defines (a sweep chunk, else a
-#: work-precision ladder); each runs for seconds in the quick config, long enough to be hit.
-LONG_RULES = ("sweeps_chunk", "validation_work_precision")
-
-
-def _long_rule() -> str:
-    text = "".join(p.read_text() for p in (ROOT / "workflow" / "rules").glob("*.smk"))
-    for name in LONG_RULES:
-        if re.search(rf"^rule {name}:", text, re.M):
-            return name
-    raise AssertionError(f"none of {LONG_RULES} is a rule of the workflow")
-
-
-LONG_RULE = _long_rule()
-
-
-def _incomplete(workdir: Path) -> set[str]:
-    """Outputs Snakemake marked as being written (.snakemake/incomplete holds base64 names)."""
-    d = workdir / ".snakemake" / "incomplete"
-    out = set()
-    for p in d.rglob("*") if d.exists() else ():
-        if p.is_file():
-            try:
-                out.add(base64.b64decode(p.name.replace("-", "+").replace("_", "/") + "==").decode())
-            except (ValueError, UnicodeDecodeError):
-                out.add(p.name)
-    return out
-
-
-def _descendants(pid: int) -> list[int]:
-    """Processes whose parent chain reaches ``pid`` (from /proc)."""
-    parents = {}
-    for d in Path("/proc").iterdir():
-        if d.name.isdigit():
-            try:
-                parents[int(d.name)] = int((d / "stat").read_text().rsplit(")", 1)[1].split()[1])
-            except (OSError, ValueError, IndexError):
-                pass
-    out, frontier = [], {pid}
-    while frontier:
-        kids = [p for p, pp in parents.items() if pp in frontier]
-        out += kids
-        frontier = set(kids)
-    return out
-
-
-def _state(pid: int) -> str:
-    try:
-        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
-    except (OSError, IndexError):
-        return "X"
+from conftest import LONG_RULE, compare_results, result_files, run_snakemake
 
 
 def _job_count(output: str) -> int | None:
@@ -86,74 +32,31 @@ def _job_count(output: str) -> int | None:
 
 
 @pytest.mark.slow
-def test_sigkill_mid_job_then_rerun_completes_and_matches(quick_run, tmp_path):
-    work = tmp_path / "run"
-    work.mkdir()
-    cmd = snakemake_cmd(work, "-j2")
-    log = open(tmp_path / "first.log", "w")
-    proc = subprocess.Popen(cmd, cwd=work, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-    victims: list[int] = []
-    try:
-        deadline = time.monotonic() + 900
-        logs = work / "results" / "logs"
-        while time.monotonic() < deadline and proc.poll() is None:
-            # a LONG_RULE job is running and some job has already finished (its benchmark is
-            # written at the end), so the rerun has something to keep and something to redo
-            running = [p for p in _incomplete(work) if LONG_RULE.split("_")[0] in p]
-            done = list((work / "results" / "benchmarks").glob("*.tsv"))
-            if running and done and list(logs.glob(f"{LONG_RULE}*.log")):
-                break
-            time.sleep(0.05)
-        assert proc.poll() is None, f"the DAG ended before a {LONG_RULE} job could be killed"
-        time.sleep(0.5)  # well inside the job (it runs for seconds)
-        # Snakemake starts each job in a session of its own, so a SIGKILL to snakemake's process
-        # group alone leaves the running jobs alive (they would finish and write their outputs).
-        # A crash kills everything: stop snakemake (no new jobs), then SIGKILL its group and every
-        # descendant by pid, at once.
-        os.kill(proc.pid, signal.SIGSTOP)
-        victims = _descendants(proc.pid)
-        os.killpg(proc.pid, signal.SIGKILL)
-        for p in victims:
-            try:
-                os.kill(p, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
-        proc.wait(timeout=30)
-    finally:
-        if proc.poll() is None:
-            os.killpg(proc.pid, signal.SIGKILL)
-        log.close()
-    time.sleep(0.5)
-    assert not [p for p in victims if Path(f"/proc/{p}").exists() and _state(p) != "Z"], "a job survived the kill"
+def test_sigkill_mid_job_then_rerun_completes_and_matches(quick_run, interrupted_run, tmp_path):
+    # the kill and the rerun are done by conftest.interrupted_run (shared with the -j1/-j2 comparison)
+    run = interrupted_run
+    assert not run.survivors, f"a job survived the kill: {run.survivors}"
+    assert run.incomplete, "no job was marked incomplete: the kill did not hit a running job"
+    assert any(LONG_RULE.split("_")[0] in p for p in run.incomplete), run.incomplete
+    assert run.before, "no job had finished before the kill"
+    # No reader saw a half-written table: every JSON present after the kill was complete and parseable.
+    assert not run.unparseable, run.unparseable
+    assert run.plan.returncode == 0, run.plan.stdout[-3000:] + run.plan.stderr[-3000:]
 
-    incomplete = _incomplete(work)
-    assert incomplete, "no job was marked incomplete: the kill did not hit a running job"
-    assert any(LONG_RULE.split("_")[0] in p for p in incomplete), incomplete
-    before = {rel: (p.stat().st_ino, p.stat().st_mtime_ns) for rel, p in result_files(work).items()
-              if rel not in incomplete and not rel.startswith(("results/logs/", "results/benchmarks/"))}
-    assert before, "no job had finished before the kill"
-    # No reader sees a half-written table: every CSV/JSON present is complete and parseable.
-    for rel, p in result_files(work).items():
-        if rel.endswith(".json") and rel not in incomplete:
-            json.loads(p.read_text())
-    plan = run_snakemake(work, "-n", "-j2")
-    assert plan.returncode == 0, plan.stdout[-3000:] + plan.stderr[-3000:]
-
-    # The plain rerun, as a reviewer would type it: the default profile turns the directory lock off,
-    # so the killed run's stale lock does not stop it (workflow/profiles/default/config.yaml).
-    r = run_snakemake(work, "-j2")
-    out = r.stdout + r.stderr
-    assert r.returncode == 0, out[-4000:]
+    out = run.rerun.stdout + run.rerun.stderr
+    assert run.rerun.returncode == 0, out[-4000:]
+    work = run.workdir
     after = result_files(work)
-    redone = [rel for rel, st in before.items() if rel in after and
+    redone = [rel for rel, st in run.before.items() if rel in after and
               (after[rel].stat().st_ino, after[rel].stat().st_mtime_ns) != st]
     reasons = sorted({ln.strip() for ln in out.splitlines() if ln.strip().startswith("reason:")})
     assert not redone, f"the rerun rewrote outputs that were complete: {redone}; its reasons: {reasons}"
-    assert all(rel in after for rel in incomplete if rel.startswith("results/")), "killed outputs not rebuilt"
+    assert all(rel in after for rel in run.incomplete if rel.startswith("results/")), "killed outputs not rebuilt"
     # the rerun ran exactly the jobs its dry run planned, fewer than a full run
     (tmp_path / "plan_full").mkdir()
-    full = run_snakemake(tmp_path / "plan_full", "-n", "-j2")
-    n_plan, n_run, n_full = _job_count(plan.stdout + plan.stderr), _job_count(out), _job_count(full.stdout + full.stderr)
+    full = run_snakemake(tmp_path / "plan_full", "-n", "-j1")
+    n_plan, n_run = _job_count(run.plan.stdout + run.plan.stderr), _job_count(out)
+    n_full = _job_count(full.stdout + full.stderr)
     assert n_plan is not None and n_plan == n_run and n_run < n_full, (n_plan, n_run, n_full)
 
     missing, differ, _ = compare_results(quick_run, work)

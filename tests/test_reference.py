@@ -12,8 +12,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from nofall import Forcing, Pendulum, simulate
-from nofall import model
+from nofall import Forcing, Pendulum, model, simulate
 from nofall.solvers.reference import solve
 
 L, G = 1.0, 9.81

@@ -3,12 +3,24 @@
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 import pytest
+from scipy.optimize import brentq
 
-from nofall import Forcing, Pendulum
-from nofall.wazewski import ExitMap, LinearCurve, exit_map
+from nofall import Forcing, Pendulum, analytic, simulate
+from nofall.wazewski import (
+    KINDS,
+    ExitMap,
+    LinearCurve,
+    Survivor,
+    _confirm,
+    exit_map,
+    parallel_lines,
+    shoot,
+    survivor_family,
+)
 
 
 def test_linear_curve_ends_and_values():
@@ -59,13 +71,6 @@ def test_exit_map_rejects_bad_horizon_and_grid():
 # ---------------------------------------------------------------------------------------------
 # shoot
 # ---------------------------------------------------------------------------------------------
-import warnings
-
-from scipy.optimize import brentq
-
-from nofall import analytic, simulate
-from nofall.wazewski import KINDS, Survivor, _confirm, parallel_lines, shoot, survivor_family
-
 
 def _stable_manifold_s(pend, a, curve):
     """s where the curve meets the saddle's stable manifold, mu = 0 and constant a (independent).

@@ -8,7 +8,6 @@ import sys
 from pathlib import Path
 
 import pytest
-
 from conftest import copy_run, needs_outputs, snakemake_cmd
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -18,8 +18,7 @@ from numpy.typing import ArrayLike
 
 from nofall import _validate
 from nofall.forcing import Forcing
-from nofall.model import Pendulum
-from nofall.model import STICK
+from nofall.model import STICK, Pendulum
 from nofall.simulation import simulate, simulate_batch
 from nofall.solvers.trajectory import Trajectory
 

@@ -15,7 +15,7 @@ ARCHIVE_INPUTS = sorted(set(
 
 rule archive:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/archive_build.py"),
         files=ARCHIVE_INPUTS,
     output:
         archive=ARCHIVE,

@@ -1,4 +1,5 @@
 # Helpers shared by all the .smk files: config validation (before any job) and output paths.
+import functools
 from pathlib import Path
 
 from snakemake.utils import validate
@@ -40,9 +41,107 @@ VALIDATION = f"{RESULTS}/validation"
 LOGS = f"{RESULTS}/logs"
 BENCHMARKS = f"{RESULTS}/benchmarks"
 
-#: The library's modules: an input of every rule, so that a change to the numerics reruns what depends
-#: on it (Snakemake tracks a rule's own script and parameters, not the modules the script imports).
-LIBRARY_SOURCES = sorted(str(p) for p in Path(workflow.basedir, "src", "nofall").rglob("*.py"))
+#: The library's modules. Snakemake tracks a rule's own script and parameters, not the modules the
+#: script imports, so every rule lists ``library_sources(<its script>)`` as its input ``lib``, the
+#: modules its script imports, directly or not (editing a figure module reruns no numerics).
+LIBRARY = Path(workflow.basedir, "src", "nofall")
+#: Every library module (for code this helper cannot read).
+LIBRARY_SOURCES = sorted(str(p) for p in LIBRARY.rglob("*.py"))
+
+
+def _module_files(name):
+    """Files executed by ``import name`` for a module of the library (its packages' __init__ first)."""
+    parts = name.split(".")
+    if parts[0] != "nofall":
+        return []
+    files = []
+    for i in range(1, len(parts) + 1):
+        base = LIBRARY.joinpath(*parts[1:i])
+        for f in (base / "__init__.py", base.with_suffix(".py")):
+            if f.is_file():
+                files.append(f)
+                break
+    return files
+
+
+def _imported_names(tree, module):
+    """Modules a parsed file imports anywhere (function bodies too): ``from a import b`` gives a and
+    a.b (b may be a submodule); ``importlib.import_module(f"pkg.{x}")`` gives every module of pkg."""
+    import ast
+
+    names = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:  # relative: resolved against the importing module's package
+                pkg = module.split(".")[: len(module.split(".")) - node.level]
+                base = ".".join(pkg + ([base] if base else []))
+            names.add(base)
+            names.update(f"{base}.{a.name}" for a in node.names)
+        elif (isinstance(node, ast.Call) and getattr(node.func, "attr", None) == "import_module" and node.args):
+            arg = node.args[0]
+            if isinstance(arg, ast.Constant):
+                names.add(arg.value)
+            elif isinstance(arg, ast.JoinedStr) and arg.values and isinstance(arg.values[0], ast.Constant):
+                # a computed name: all modules of the package its constant prefix names
+                pkg = arg.values[0].value.rstrip(".")
+                names.update(_package_modules(pkg))
+    return names
+
+
+def _package_modules(pkg):
+    """Dotted names of every module under library package ``pkg``."""
+    root = LIBRARY.joinpath(*pkg.split(".")[1:])
+    return [".".join(["nofall", *f.relative_to(LIBRARY).with_suffix("").parts]) for f in root.rglob("*.py")]
+
+
+def _source_text(path):
+    """Python source of a script, or the code cells of a notebook (.ipynb)."""
+    import json
+
+    text = Path(path).read_text()
+    if str(path).endswith(".ipynb"):
+        cells = json.loads(text)["cells"]
+        text = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
+    return text
+
+
+def _module_name(f):
+    rel = f.relative_to(LIBRARY).with_suffix("").parts
+    return ".".join(["nofall", *(rel[:-1] if rel[-1] == "__init__" else rel)])
+
+
+@functools.cache
+def _closure(path):
+    import ast
+
+    todo = sorted(_imported_names(ast.parse(_source_text(path)), "__main__"))
+    seen = set()
+    while todo:
+        for f in _module_files(todo.pop()):
+            if f not in seen:
+                seen.add(f)
+                todo += sorted(_imported_names(ast.parse(f.read_text()), _module_name(f)))
+    return tuple(sorted(str(f) for f in seen))
+
+
+def library_sources(*scripts):
+    """The library modules (paths) that ``scripts`` import, directly or through other modules.
+
+    Each script is given as in the script directive of a rule (relative to workflow/rules/), or as
+    a path relative to the repository; a notebook (.ipynb) counts its code cells.
+    """
+    files = set()
+    for s in scripts:
+        path = Path(workflow.basedir, "workflow", "rules", s).resolve()
+        if not path.is_file():
+            path = Path(workflow.basedir, s)
+        if not path.is_file():
+            raise ValueError(f"library_sources: no script {s!r} (relative to workflow/rules/ or the repository)")
+        files.update(_closure(str(path)))
+    return sorted(files)
 
 #: The software environment of every rule (relative to the rule files in workflow/rules/).
 NOFALL_ENV = "../envs/nofall.yaml"

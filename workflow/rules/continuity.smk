@@ -25,7 +25,7 @@ CONTINUITY_OUTPUTS = [f"{CONTINUITY}/figures/{f}.{ext}" for f in CONTINUITY_FIGU
 
 rule continuity_eps_delta:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/continuity_eps_delta.py"),
     output:
         table=report(
             f"{CONTINUITY}/eps_delta.csv",
@@ -52,7 +52,7 @@ rule continuity_eps_delta:
 
 rule continuity_exit_map:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/continuity_exit_map.py"),
     output:
         table=report(
             f"{CONTINUITY}/exit_map.csv",
@@ -81,7 +81,7 @@ rule continuity_exit_map:
 
 rule continuity_figure_eps_delta:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/continuity_figure_eps_delta.py"),
         table=rules.continuity_eps_delta.output.table,
     output:
         pdf=report(
@@ -105,7 +105,7 @@ rule continuity_figure_eps_delta:
 
 rule continuity_figure_exit_map:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/continuity_figure_exit_map.py"),
         table=rules.continuity_exit_map.output.table,
         jumps=rules.continuity_exit_map.output.jumps,
     output:
@@ -128,7 +128,7 @@ rule continuity_figure_exit_map:
 
 rule continuity_numbers:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/continuity_numbers.py"),
         table=rules.continuity_eps_delta.output.table,
         slopes=rules.continuity_eps_delta.output.slopes,
         summary=rules.continuity_exit_map.output.summary,

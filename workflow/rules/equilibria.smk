@@ -41,7 +41,7 @@ EQUILIBRIA_OUTPUTS = (
 
 rule equilibria_stick_sets:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/equilibria_stick_sets.py"),
     output:
         table=report(
             f"{EQUILIBRIA}/stick_sets.csv",
@@ -66,7 +66,7 @@ rule equilibria_stick_sets:
 
 rule equilibria_sweep:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/equilibria_sweep.py"),
     output:
         table=report(
             f"{EQUILIBRIA}/sweep.csv",
@@ -96,7 +96,7 @@ rule equilibria_sweep:
 
 rule equilibria_default:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/equilibria_default.py"),
     output:
         table=report(
             f"{EQUILIBRIA}/default_intervals.csv",
@@ -123,7 +123,7 @@ rule equilibria_default:
 
 rule equilibria_survivors:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/equilibria_survivors.py"),
         intervals=rules.equilibria_default.output.table,
     output:
         fan=report(
@@ -157,7 +157,7 @@ rule equilibria_survivors:
 
 rule equilibria_figure_stick_sets:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/equilibria_figure_stick_sets.py"),
         table=rules.equilibria_stick_sets.output.table,
     output:
         pdf=report(
@@ -181,7 +181,7 @@ rule equilibria_figure_stick_sets:
 
 rule equilibria_figure_sweep:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/equilibria_figure_sweep.py"),
         table=rules.equilibria_sweep.output.table,
     output:
         pdf=report(
@@ -203,7 +203,7 @@ rule equilibria_figure_sweep:
 
 rule equilibria_figure_trajectories:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/equilibria_figure_trajectories.py"),
         intervals=rules.equilibria_default.output.table,
         samples=rules.equilibria_survivors.output.samples,
         summary=rules.equilibria_survivors.output.summary,
@@ -229,7 +229,7 @@ rule equilibria_figure_trajectories:
 
 rule equilibria_numbers:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/equilibria_numbers.py"),
         sweep=rules.equilibria_sweep.output.table,
         intervals=rules.equilibria_default.output.table,
         fan=rules.equilibria_survivors.output.fan,

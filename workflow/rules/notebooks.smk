@@ -35,7 +35,7 @@ wildcard_constraints:
 
 rule notebook_config:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/notebook_config.py"),
     output:
         config=NOTEBOOK_CONFIG,
     log:
@@ -52,7 +52,7 @@ rule notebook_config:
 
 rule notebook_run:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=lambda wc: library_sources("../scripts/notebook_run.py", f"notebooks/{wc.notebook}.ipynb"),
         notebook=os.path.join(NOTEBOOK_SOURCE, "{notebook}.ipynb"),
         data=lambda wc: list(NOTEBOOK_INPUTS[wc.notebook].values()),
     output:
@@ -74,7 +74,7 @@ rule notebook_run:
 
 rule notebook_html:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/notebook_html.py"),
         notebook=rules.notebook_run.output.notebook,
     output:
         html=report(

@@ -47,7 +47,7 @@ rule paper_toolchain:
 
 rule paper_numbers:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/paper_numbers.py"),
         numbers=[NUMBERS[f] for f in PAPER_FAMILIES],
     output:
         numbers=f"{PAPER}/numbers.tex",
@@ -70,7 +70,7 @@ rule paper_numbers:
 
 rule paper_buildinfo:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/paper_buildinfo.py"),
         # every result job has finished (its benchmark file exists) before the run time is summed
         results=FAMILY_TARGETS,
         toolchain=rules.paper_toolchain.output.versions,
@@ -95,7 +95,7 @@ rule paper_buildinfo:
 
 rule paper_pdf:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/paper_build.py"),
         main=os.path.join(PAPER_SOURCE, "nofall.tex"),
         bib=os.path.join(PAPER_SOURCE, "references.bib"),
         # a registered family whose section is not written yet fails this job (with its name), not

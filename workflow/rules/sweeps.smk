@@ -28,7 +28,7 @@ wildcard_constraints:
 
 rule sweeps_chunk:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/sweeps_chunk.py"),
     output:
         table=f"{SWEEPS_DIR}/chunks/{{sweep}}/mu{{i_mu}}.csv",
         meta=f"{SWEEPS_DIR}/chunks/{{sweep}}/mu{{i_mu}}.json",
@@ -51,7 +51,7 @@ rule sweeps_chunk:
 
 rule sweeps_merge:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/sweeps_merge.py"),
         chunks=lambda wildcards: sweeps_lib.chunk_paths(SWEEPS[wildcards.sweep], SWEEPS_DIR),
         timings=lambda wildcards: sweeps_lib.chunk_paths(SWEEPS[wildcards.sweep], SWEEPS_DIR, timing=True),
     output:
@@ -79,7 +79,7 @@ rule sweeps_merge:
 
 rule sweeps_scaling:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/sweeps_scaling.py"),
     output:
         table=report(
             f"{SWEEPS_DIR}/scaling_timing.csv",
@@ -105,7 +105,7 @@ rule sweeps_scaling:
 # One job draws every figure of the family (matplotlib's start-up dominates a small figure's cost).
 rule sweeps_figures:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/sweeps_figures.py"),
         tables=expand(f"{SWEEPS_DIR}/{{sweep}}.csv", sweep=list(SWEEPS)),
         scaling=rules.sweeps_scaling.output.table,
     output:
@@ -145,7 +145,7 @@ rule sweeps_figures:
 
 rule sweeps_numbers:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/sweeps_numbers.py"),
         tables=expand(f"{SWEEPS_DIR}/{{sweep}}.csv", sweep=list(SWEEPS)),
     output:
         numbers=report(

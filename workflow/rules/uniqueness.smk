@@ -26,7 +26,7 @@ UNIQUENESS_OUTPUTS = [f"{UNIQUENESS}/figures/{f}.{ext}" for f in UNIQUENESS_FIGU
 
 rule uniqueness_rho:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/uniqueness_rho.py"),
     output:
         table=report(
             f"{UNIQUENESS}/rho.csv",
@@ -53,7 +53,7 @@ rule uniqueness_rho:
 
 rule uniqueness_transversality:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/uniqueness_transversality.py"),
     output:
         table=report(
             f"{UNIQUENESS}/transversality.csv",
@@ -79,7 +79,7 @@ rule uniqueness_transversality:
 
 rule uniqueness_solvers:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/uniqueness_solvers.py"),
     output:
         table=report(
             f"{UNIQUENESS}/solvers.csv",
@@ -106,7 +106,7 @@ rule uniqueness_solvers:
 
 rule uniqueness_backward:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/uniqueness_backward.py"),
     output:
         table=f"{UNIQUENESS}/backward.csv",
         meta=f"{UNIQUENESS}/backward.json",
@@ -128,7 +128,7 @@ rule uniqueness_backward:
 
 rule uniqueness_figure_rho:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/uniqueness_figure_rho.py"),
         table=rules.uniqueness_rho.output.table,
     output:
         pdf=report(
@@ -150,7 +150,7 @@ rule uniqueness_figure_rho:
 
 rule uniqueness_figure_convergence:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/uniqueness_figure_convergence.py"),
         table=rules.uniqueness_solvers.output.table,
     output:
         pdf=report(
@@ -174,7 +174,7 @@ rule uniqueness_figure_convergence:
 
 rule uniqueness_figure_backward:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/uniqueness_figure_backward.py"),
         table=rules.uniqueness_backward.output.table,
         samples=rules.uniqueness_backward.output.samples,
     output:
@@ -200,7 +200,7 @@ rule uniqueness_figure_backward:
 
 rule uniqueness_numbers:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/uniqueness_numbers.py"),
         summary=rules.uniqueness_rho.output.summary,
         transversality=rules.uniqueness_transversality.output.table,
         rates=rules.uniqueness_solvers.output.rates,

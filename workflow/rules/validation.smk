@@ -9,7 +9,7 @@ wildcard_constraints:
 
 rule validation_orbits:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/validation_orbits.py"),
     output:
         table=report(
             validation_path("orbit_errors.csv"),
@@ -34,7 +34,7 @@ rule validation_orbits:
 
 rule validation_work_precision:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/validation_work_precision.py"),
     output:
         table=validation_path("work_precision_{wp_case}.csv"),
         meta=validation_path("work_precision_{wp_case}.json"),
@@ -56,7 +56,7 @@ rule validation_work_precision:
 
 rule validation_orders:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/validation_orders.py"),
         tables=expand(rules.validation_work_precision.output.table, wp_case=WP_CASES),
     output:
         table=report(
@@ -81,7 +81,7 @@ rule validation_orders:
 
 rule validation_energy:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/validation_energy.py"),
     output:
         table=report(
             validation_path("energy.csv"),
@@ -106,7 +106,7 @@ rule validation_energy:
 
 rule validation_apriori:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/validation_apriori.py"),
     output:
         table=report(
             validation_path("apriori.csv"),
@@ -133,7 +133,7 @@ rule validation_apriori:
 
 rule validation_figure_orbit_errors:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/validation_figure_orbit_errors.py"),
         table=rules.validation_orbits.output.table,
     output:
         pdf=report(
@@ -155,7 +155,7 @@ rule validation_figure_orbit_errors:
 
 rule validation_figure_work_precision:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/validation_figure_work_precision.py"),
         tables=expand(rules.validation_work_precision.output.table, wp_case=WP_CASES),
         timing=expand(rules.validation_work_precision.output.timing, wp_case=WP_CASES),
     output:
@@ -178,7 +178,7 @@ rule validation_figure_work_precision:
 
 rule validation_figure_energy:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/validation_figure_energy.py"),
         table=rules.validation_energy.output.table,
     output:
         pdf=report(
@@ -200,7 +200,7 @@ rule validation_figure_energy:
 
 rule validation_figure_apriori:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/validation_figure_apriori.py"),
         table=rules.validation_apriori.output.table,
         samples=rules.validation_apriori.output.samples,
     output:
@@ -223,7 +223,7 @@ rule validation_figure_apriori:
 
 rule validation_numbers:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/validation_numbers.py"),
         orbits=rules.validation_orbits.output.table,
         orders=rules.validation_orders.output.table,
         energy=rules.validation_energy.output.table,

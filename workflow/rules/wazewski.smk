@@ -33,7 +33,7 @@ WAZEWSKI_OUTPUTS = (
 # numba's cached kernels), so chunking would cost more than it gains on 2 cores.
 rule wazewski_shoot:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/wazewski_shoot.py"),
     output:
         survivors=report(f"{WAZEWSKI}/survivors.csv", caption="../report/wazewski_survivors_table.rst", category="Wazewski shooting", subcategory="Tables"),
         exit_maps=report(f"{WAZEWSKI}/exit_maps.csv", caption="../report/wazewski_exit_maps_table.rst", category="Wazewski shooting", subcategory="Tables"),
@@ -58,7 +58,7 @@ rule wazewski_shoot:
 
 rule wazewski_figures:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/wazewski_figures.py"),
         survivors=f"{WAZEWSKI}/survivors.csv",
         exit_maps=f"{WAZEWSKI}/exit_maps.csv",
         trajectories=f"{WAZEWSKI}/trajectories.csv",
@@ -85,7 +85,7 @@ rule wazewski_figures:
 
 rule wazewski_numbers:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/wazewski_numbers.py"),
         survivors=f"{WAZEWSKI}/survivors.csv",
         family=f"{WAZEWSKI}/family.csv",
     output:

@@ -7,9 +7,9 @@ from pathlib import Path
 
 from nofall import archive
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, out, p = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
-own = {Path(snakemake.log[0]).resolve(), Path(f"{p.benchmarks}/archive.tsv").resolve()}  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, out, p = snakemake.input, snakemake.output, snakemake.params
+own = {Path(snakemake.log[0]).resolve(), Path(f"{p.benchmarks}/archive.tsv").resolve()}
 paths = set(inp.files)
 paths |= {str(Path(f).with_suffix(".json")) for f in inp.files
           if f.endswith(".csv") and Path(f).with_suffix(".json").is_file()}

@@ -6,8 +6,8 @@ from nofall import Forcing, Pendulum, io
 from nofall.checks import continuity as C
 from nofall.validation import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 sec = p.section
 rows, slopes = [], []
 for st in sec["states"]:
@@ -28,5 +28,5 @@ meta = provenance({"pendulum": p.pendulum, "continuity.eps_delta": sec}, p.seed,
                   eps="sup over the common interval of |x_delta(t) - x(t)| (Euclidean in (q [rad], p [rad/s]))",
                   slope="least-squares slope of log eps vs log delta over delta <= fit_max_delta, eps > fit_floor")
 print(f"{sum(r['status'] == 'failed' for r in rows)} failed runs")
-io.write_table(snakemake.output.table, rows, meta)  # noqa: F821
-io.write_table(snakemake.output.slopes, slopes, meta)  # noqa: F821
+io.write_table(snakemake.output.table, rows, meta)
+io.write_table(snakemake.output.slopes, slopes, meta)

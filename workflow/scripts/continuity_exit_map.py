@@ -6,8 +6,8 @@ from nofall.checks import continuity as C
 from nofall.validation import provenance
 from nofall.wazewski import LinearCurve
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 sec = p.section
 cols, jumps, summary = {}, [], []
 for case in sec["cases"]:
@@ -26,7 +26,7 @@ for case in sec["cases"]:
     print(row)
 meta = provenance({"pendulum": p.pendulum, "continuity.exit_map": sec}, p.seed,
                   side="-1: exit through q = 0, +1: through q = pi, 0: survived to t0 + horizon (or failed)")
-io.write_table(snakemake.output.table, cols, meta)  # noqa: F821
-io.write_table(snakemake.output.jumps, jumps, meta,  # noqa: F821
+io.write_table(snakemake.output.table, cols, meta)
+io.write_table(snakemake.output.jumps, jumps, meta,
                columns=["case", "s", "s_lo", "s_hi", "width", "kind", "side_lo", "side_hi", "exit_time_lo", "exit_time_hi"])
-io.write_table(snakemake.output.summary, summary, meta)  # noqa: F821
+io.write_table(snakemake.output.summary, summary, meta)

@@ -5,12 +5,12 @@ from nofall import Forcing, Pendulum, io
 from nofall import equilibria as eq
 from nofall.validation import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 sec = p.section
 pend = Pendulum(l=p.pendulum["l"], g=p.pendulum["g"], mu=sec["mu"])
 f = Forcing.from_dict(sec["forcing"])
 rows, summary = eq.default_interval_rows(pend, f, sec["t0"], sec["t1"], sec["n_grid"], rtol=p.rtol, atol=p.atol)
 sections = {"pendulum": p.pendulum, "equilibria.default": sec, "equilibria.rtol": p.rtol, "equilibria.atol": p.atol}
-io.write_table(snakemake.output.table, rows, provenance(sections, p.seed, summary=summary))  # noqa: F821
+io.write_table(snakemake.output.table, rows, provenance(sections, p.seed, summary=summary))
 print(rows, summary)

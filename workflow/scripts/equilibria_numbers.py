@@ -2,13 +2,12 @@
 import sys
 
 import nofall
-from nofall import Forcing
+from nofall import Forcing, io
 from nofall import equilibria as eq
-from nofall import io
 from nofall.validation import provenance, rows_from_columns
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, p = snakemake.input, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, p = snakemake.input, snakemake.params
 rows = {k: rows_from_columns(io.read_table(getattr(inp, k))) for k in ("sweep", "intervals", "fan", "summary")}
 interval_summary = io.read_json(str(inp.intervals).removesuffix(".csv") + ".json")["summary"]
 sec = p.section
@@ -26,5 +25,5 @@ extra = {  # the parameters the paper quotes, so that no number is typed by hand
 }
 numbers = eq.headline_numbers(rows["sweep"], rows["intervals"], interval_summary, rows["fan"], rows["summary"], extra)
 meta = provenance({"pendulum": p.pendulum, "equilibria": p.section}, p.seed, nofall_version=nofall.__version__)
-io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})  # noqa: F821
+io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})
 print(numbers)

@@ -7,12 +7,12 @@ from nofall import equilibria as eq
 from nofall import io
 from nofall.validation import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 sec = p.section
 a_values = np.linspace(-sec["a_max"], sec["a_max"], sec["n_a"])
 rows = eq.stick_set_rows(p.pendulum["l"], p.pendulum["g"], sec["mus"], a_values)
 meta = provenance({"pendulum": p.pendulum, "equilibria.stick_sets": sec}, p.seed,
                   columns_doc="mu, a [m/s^2], branch (central | left | right), lo, hi [rad] of nofall.analytic.stick_set")
-io.write_table(snakemake.output.table, rows, meta)  # noqa: F821
+io.write_table(snakemake.output.table, rows, meta)
 print(len(rows), "rows")

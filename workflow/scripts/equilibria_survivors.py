@@ -6,12 +6,12 @@ from nofall import Forcing, Pendulum, io
 from nofall import equilibria as eq
 from nofall.validation import provenance, rows_from_columns
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 d = p.default
 pend = Pendulum(l=p.pendulum["l"], g=p.pendulum["g"], mu=d["mu"])
 f = Forcing.from_dict(d["forcing"])
-ivs = rows_from_columns(io.read_table(snakemake.input.intervals))  # noqa: F821
+ivs = rows_from_columns(io.read_table(snakemake.input.intervals))
 central = [r for r in ivs if r["source"] == "closed" and r["central"] == "true"]
 sections = {"pendulum": p.pendulum, "equilibria.default": d, "equilibria.fan": p.fan,
             "equilibria.trajectories": p.trajectories, "equilibria.rtol": p.rtol, "equilibria.atol": p.atol}
@@ -27,7 +27,7 @@ else:  # no permanent equilibrium in the default case: nothing to fan out from
     fan, samples, summary, note = [], [], [], "the default case has no permanent equilibrium"
 print(note, "| fan starts:", len(fan), "survivors:", sum(r["survivor"] for r in fan))
 meta = provenance(sections, p.seed, note=note)
-io.write_table(snakemake.output.fan, fan, meta, columns=fan_cols)  # noqa: F821
-io.write_table(snakemake.output.samples, samples, meta, columns=["id", "t", "q", "p", "mode"])  # noqa: F821
-io.write_table(snakemake.output.summary, summary, meta,  # noqa: F821
+io.write_table(snakemake.output.fan, fan, meta, columns=fan_cols)
+io.write_table(snakemake.output.samples, samples, meta, columns=["id", "t", "q", "p", "mode"])
+io.write_table(snakemake.output.summary, summary, meta,
                columns=["id", "kind", "q0", "p0", "status", "moved", "t_end", "q_end", "n_events", "message"])

@@ -9,10 +9,10 @@ from nofall import equilibria as eq
 from nofall import io
 from nofall.validation import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 sec = p.section
-numba.set_num_threads(min(int(snakemake.threads), numba.config.NUMBA_NUM_THREADS))  # noqa: F821
+numba.set_num_threads(min(int(snakemake.threads), numba.config.NUMBA_NUM_THREADS))
 axis = lambda ax: np.linspace(ax["min"], ax["max"], ax["n"])  # noqa: E731
 kw = dict(omega=sec["omega"], t0=sec["t0"], t1=sec["t1"], n_grid=sec["n_grid"], phase=sec["phase"],
           rtol=p.rtol, atol=p.atol)
@@ -23,7 +23,7 @@ wall = time.perf_counter() - start
 sections = {"pendulum": p.pendulum, "equilibria.sweep": sec, "equilibria.rtol": p.rtol, "equilibria.atol": p.atol}
 meta = provenance(sections, p.seed, pendulum=p.pendulum, sweep=sec, rtol=p.rtol, atol=p.atol, forcing="a(t) = A sin(omega t + phase), A = (A/g) g",
                   discrepancy="max |numerical end-point - closed end-point| / grid spacing (nofall.equilibria.interval_discrepancy)")
-io.write_table(snakemake.output.table, rows, meta)  # noqa: F821
-timing = [{"points": len(rows), "n_grid": sec["n_grid"], "threads": int(snakemake.threads), "wall_s": wall}]  # noqa: F821
-io.write_table(snakemake.output.timing, timing, {**meta, "note": "wall-clock time: not reproducible"})  # noqa: F821
+io.write_table(snakemake.output.table, rows, meta)
+timing = [{"points": len(rows), "n_grid": sec["n_grid"], "threads": int(snakemake.threads), "wall_s": wall}]
+io.write_table(snakemake.output.timing, timing, {**meta, "note": "wall-clock time: not reproducible"})
 print(f"{len(rows)} sweep points in {wall:.2f} s", eq.sweep_numbers(rows))

@@ -3,5 +3,5 @@ import sys
 
 from nofall import io
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-io.write_json(snakemake.output.config, dict(snakemake.params.config))  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+io.write_json(snakemake.output.config, dict(snakemake.params.config))

@@ -8,13 +8,13 @@ import sys
 import tempfile
 from pathlib import Path
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 import papermill  # noqa: E402
 from jupyter_client.kernelspec import KernelSpecManager, NoSuchKernel  # noqa: E402
 
 from nofall import archive  # noqa: E402
 
-inp, out, p = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
+inp, out, p = snakemake.input, snakemake.output, snakemake.params
 archive.check_notebook_inputs(inp.notebook, p.parameters)
 try:
     KernelSpecManager().get_kernel_spec(p.kernel)

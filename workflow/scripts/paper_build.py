@@ -10,8 +10,8 @@ from pathlib import Path
 from nofall import io
 from nofall import papernumbers as pn
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, out, p = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, out, p = snakemake.input, snakemake.output, snakemake.params
 pn.check_tex()
 missing_sections = [s for s in p.sections if not Path(s).is_file()]
 if missing_sections:
@@ -43,7 +43,7 @@ with io.atomic_write(out.tex_log) as fh:
 with io.atomic_write(out.warnings) as fh:
     fh.write("\n".join(pn.latex_warnings(log_text) + pn.latex_warnings(blg_text)) + "\n")
 if r.returncode != 0:
-    raise SystemExit(f"latexmk failed (exit {r.returncode}); see {snakemake.log[0]} and {out.tex_log}")  # noqa: F821
+    raise SystemExit(f"latexmk failed (exit {r.returncode}); see {snakemake.log[0]} and {out.tex_log}")
 problems = pn.latex_problems(log_text, blg_text)
 if problems:
     raise SystemExit("the paper has " + "; ".join(problems))

@@ -1,12 +1,11 @@
 """Snakemake script: buildinfo.tex (commit, \\figsource) and the generated reproducibility section."""
 import sys
 
-from nofall import archive
-from nofall import io
+from nofall import archive, io
 from nofall import papernumbers as pn
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, out, p = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, out, p = snakemake.input, snakemake.output, snakemake.params
 git = dict(p.git)
 meta = {
     "git": git,

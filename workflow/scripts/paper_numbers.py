@@ -5,8 +5,8 @@ import sys
 from nofall import io
 from nofall import papernumbers as pn
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-out, p = snakemake.output, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+out, p = snakemake.output, snakemake.params
 numbers = pn.load_numbers(p.numbers)
 for path, text in ((out.numbers, pn.render_numbers(numbers)), (out.table, pn.render_numbers_table(numbers)),
                    (out.families, pn.render_families(numbers))):

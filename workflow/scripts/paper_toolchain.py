@@ -4,11 +4,11 @@ import sys
 from nofall import io
 from nofall import papernumbers as pn
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 try:
     versions = pn.check_tex()
 except RuntimeError as exc:
     print(exc)
     raise SystemExit(str(exc)) from None
 print(versions)
-io.write_json(snakemake.output.versions, versions)  # noqa: F821
+io.write_json(snakemake.output.versions, versions)

@@ -7,9 +7,9 @@ import nofall
 from nofall import io, sweeps
 from nofall.validation import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-numba.set_num_threads(max(1, min(snakemake.threads, numba.config.NUMBA_NUM_THREADS)))  # noqa: F821
-p, w, out = snakemake.params, snakemake.wildcards, snakemake.output  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+numba.set_num_threads(max(1, min(snakemake.threads, numba.config.NUMBA_NUM_THREADS)))
+p, w, out = snakemake.params, snakemake.wildcards, snakemake.output
 sweep = sweeps.get_sweep(p.section, p.pendulum, w.sweep)
 i_mu = int(w.i_mu)
 rows, timing = sweeps.run_chunk(sweep, i_mu, progress=sys.stderr)

@@ -5,8 +5,8 @@ from nofall import io, sweeps
 from nofall.figures import sweeps as fig
 from nofall.validation import rows_from_columns
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, out = snakemake.input, snakemake.output  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, out = snakemake.input, snakemake.output
 tables = {}
 for path in inp.tables:
     rows = sweeps.read_rows(path)

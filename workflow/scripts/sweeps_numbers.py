@@ -5,10 +5,10 @@ import nofall
 from nofall import io, sweeps
 from nofall.validation import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
-rows = [r for path in snakemake.input.tables for r in sweeps.read_rows(path)]  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
+rows = [r for path in snakemake.input.tables for r in sweeps.read_rows(path)]
 numbers = {**sweeps.headline_numbers(rows), **sweeps.setup_numbers(sweeps.parse_section(p.section, p.pendulum))}
 meta = provenance({"sweeps": p.section, "pendulum": p.pendulum}, p.section["seed"], nofall_version=nofall.__version__)
-io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})  # noqa: F821
+io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})
 print(numbers)

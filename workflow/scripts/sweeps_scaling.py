@@ -7,9 +7,9 @@ import nofall
 from nofall import io, sweeps
 from nofall.validation import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-numba.set_num_threads(max(1, min(snakemake.threads, numba.config.NUMBA_NUM_THREADS)))  # noqa: F821
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+numba.set_num_threads(max(1, min(snakemake.threads, numba.config.NUMBA_NUM_THREADS)))
+p = snakemake.params
 sw = sweeps.parse_section(p.section, p.pendulum)
 spec = sweeps.parse_scaling(p.section, sw)
 sweeps.run_point(spec.sweep, 0, 0)  # compile (numba cache) outside the measurements
@@ -26,5 +26,5 @@ fits = {
 meta = provenance({"sweeps.scaling": p.section.get("scaling", {}), "pendulum": p.pendulum}, p.section["seed"],
                   nofall_version=nofall.__version__, sweep=spec.sweep.name, tol_points=spec.tol_points,
                   wall_time="seconds (min over repeats); non-deterministic", **fits)
-io.write_table(snakemake.output.table, rows, meta, columns=list(sweeps.SCALING_COLUMNS))  # noqa: F821
+io.write_table(snakemake.output.table, rows, meta, columns=list(sweeps.SCALING_COLUMNS))
 print(rows, fits)

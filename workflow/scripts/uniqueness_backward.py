@@ -5,8 +5,8 @@ from nofall import Pendulum, io
 from nofall.checks import uniqueness as U
 from nofall.validation import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 sec = p.section
 pend = Pendulum(l=p.pendulum["l"], g=p.pendulum["g"], mu=sec["mu"])
 res = U.backward_pair(pend, sec["a"], sec["q_a"], sec["p_a"], sec["q_b"], sec["t1"])
@@ -21,5 +21,5 @@ for name, tr in trajs.items():
 meta = provenance({"pendulum": p.pendulum, "uniqueness.backward": sec}, p.seed,
                   t_merge="[s] max of the two stop times; after it all three solutions are (q*, 0)")
 print(res)
-io.write_table(snakemake.output.table, [res], meta)  # noqa: F821
-io.write_table(snakemake.output.samples, samples, meta)  # noqa: F821
+io.write_table(snakemake.output.table, [res], meta)
+io.write_table(snakemake.output.samples, samples, meta)

@@ -9,10 +9,10 @@ from nofall.analytic import stick_set  # noqa: E402
 from nofall.figures import uniqueness as fu  # noqa: E402
 from nofall.validation import rows_from_columns  # noqa: E402
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
-summary = rows_from_columns(io.read_table(snakemake.input.table))[0]  # noqa: F821
-samples = rows_from_columns(io.read_table(snakemake.input.samples))  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
+summary = rows_from_columns(io.read_table(snakemake.input.table))[0]
+samples = rows_from_columns(io.read_table(snakemake.input.samples))
 pend = Pendulum(l=p.pendulum["l"], g=p.pendulum["g"], mu=p.section["mu"])
 band = next((iv for iv in stick_set(pend, p.section["a"]) if iv[0] <= summary["q_star"] <= iv[1]), None)
-fu.plot_backward(samples, summary, band, [snakemake.output.pdf, snakemake.output.png])  # noqa: F821
+fu.plot_backward(samples, summary, band, [snakemake.output.pdf, snakemake.output.png])

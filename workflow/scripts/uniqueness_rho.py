@@ -5,8 +5,8 @@ from nofall import Forcing, Pendulum, io
 from nofall.checks import uniqueness as U
 from nofall.validation import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 sec = p.section
 box = U.Box.from_dict(sec["domain"])
 edges = U.distance_bins(sec["r_min"], sec["r_max"], sec["n_bins"])
@@ -24,5 +24,5 @@ for k, (named, mu, control) in enumerate(sets):
     print(summary[-1])
 meta = provenance({"pendulum": p.pendulum, "uniqueness.rho": sec}, p.seed,
                   rho="(x - y).(f(x,t) - f(y,t)) / |x - y|^2 [1/s], max per bin; L from checks.uniqueness.lipschitz_bound")
-io.write_table(snakemake.output.table, rows, meta)  # noqa: F821
-io.write_table(snakemake.output.summary, summary, meta)  # noqa: F821
+io.write_table(snakemake.output.table, rows, meta)
+io.write_table(snakemake.output.summary, summary, meta)

@@ -6,8 +6,8 @@ from nofall import Forcing, Pendulum, io
 from nofall.checks import uniqueness as U
 from nofall.validation import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 sec = p.section
 rows, rates = [], []
 for st in sec["states"]:
@@ -31,5 +31,5 @@ meta = provenance({"pendulum": p.pendulum, "uniqueness.solvers": sec}, p.seed,
                   rate="slope of log sup_error vs log rtol / h / eps, errors above fit_floor")
 failed = [r for r in rows if r["status"] == "failed"]
 print(f"{len(failed)} failed runs")
-io.write_table(snakemake.output.table, rows, meta)  # noqa: F821
-io.write_table(snakemake.output.rates, rates, meta)  # noqa: F821
+io.write_table(snakemake.output.table, rows, meta)
+io.write_table(snakemake.output.rates, rates, meta)

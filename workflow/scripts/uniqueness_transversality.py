@@ -5,8 +5,8 @@ from nofall import Forcing, Pendulum, io
 from nofall.checks import uniqueness as U
 from nofall.validation import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 rho, sec = p.rho, p.section
 box = U.Box.from_dict(rho["domain"])
 sets = [(f, mu, False) for f in rho["forcings"] for mu in rho["mus"]]
@@ -19,4 +19,4 @@ for named, mu, control in sets:
     print(rows[-1])
 meta = provenance({"pendulum": p.pendulum, "uniqueness.rho.domain": rho["domain"], "uniqueness.transversality": sec},
                   p.seed, jump="n.f+ - n.f- = -(2 mu / l)|N0| [rad/s^2]; satisfied = max <= 0")
-io.write_table(snakemake.output.table, rows, meta)  # noqa: F821
+io.write_table(snakemake.output.table, rows, meta)

@@ -4,8 +4,8 @@ import sys
 from nofall import Forcing, Pendulum, io
 from nofall import validation as v
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 sec = p.section
 summary, samples = [], {"case": [], "q": [], "p": [], "t": [], "margin": []}
 for k, case in enumerate(sec["cases"]):
@@ -21,5 +21,5 @@ for k, case in enumerate(sec["cases"]):
     print(summary[-1])
 meta = v.provenance({"pendulum": p.pendulum, "validation.apriori": sec}, p.seed,
                     margin="-sign(p) dp/dt [1/s^2], must be > 0 where p^2 > p*^2")
-io.write_table(snakemake.output.table, summary, meta)  # noqa: F821
-io.write_table(snakemake.output.samples, samples, {**meta, "note": f"first n_plot samples of each case"})  # noqa: F821
+io.write_table(snakemake.output.table, summary, meta)
+io.write_table(snakemake.output.samples, samples, {**meta, "note": "first n_plot samples of each case"})

@@ -4,8 +4,8 @@ import sys
 from nofall import io
 from nofall import validation as v
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 sec = p.section
 lg = {"l": p.pendulum["l"], "g": p.pendulum["g"]}
 settings = v.settings_from_ladders(sec["ladders"], sec["regularized_tol"])
@@ -15,4 +15,4 @@ rows += v.dissipation(d["mu"], d["a"], d["q0"], d["p0"], d["t1"], settings, **lg
 meta = v.provenance({"pendulum": p.pendulum, "validation.energy": sec}, p.seed,
                     solvers=sorted({s.solver for s in settings}),
                     value="conservation: max |E - E0|; dissipation: max(0, max E[i+1] - E[i]) [1/s^2]")
-io.write_table(snakemake.output.table, rows, meta)  # noqa: F821
+io.write_table(snakemake.output.table, rows, meta)

@@ -8,8 +8,8 @@ from nofall import io  # noqa: E402
 from nofall import validation as v  # noqa: E402
 from nofall.figures import validation as fv  # noqa: E402
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp = snakemake.input  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp = snakemake.input
 summary = v.rows_from_columns(io.read_table(inp.table))
 samples = v.rows_from_columns(io.read_table(inp.samples))
-fv.plot_apriori(samples, summary, [snakemake.output.pdf, snakemake.output.png])  # noqa: F821
+fv.plot_apriori(samples, summary, [snakemake.output.pdf, snakemake.output.png])

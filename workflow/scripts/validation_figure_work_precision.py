@@ -8,8 +8,8 @@ from nofall import io  # noqa: E402
 from nofall import validation as v  # noqa: E402
 from nofall.figures import validation as fv  # noqa: E402
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp = snakemake.input  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp = snakemake.input
 rows = [r for path in inp.tables for r in v.rows_from_columns(io.read_table(path))]
 timing = [r for path in inp.timing for r in v.rows_from_columns(io.read_table(path))]
-fv.plot_work_precision(rows, timing, [snakemake.output.pdf, snakemake.output.png])  # noqa: F821
+fv.plot_work_precision(rows, timing, [snakemake.output.pdf, snakemake.output.png])

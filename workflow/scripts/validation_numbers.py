@@ -5,10 +5,10 @@ import nofall
 from nofall import io
 from nofall import validation as v
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, p = snakemake.input, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, p = snakemake.input, snakemake.params
 tables = {k: v.rows_from_columns(io.read_table(getattr(inp, k))) for k in ("orbits", "orders", "energy", "apriori")}
 numbers = v.headline_numbers(tables["orbits"], tables["orders"], tables["energy"], tables["apriori"])
 meta = v.provenance({"pendulum": p.pendulum, "validation": p.validation}, p.seed, nofall_version=nofall.__version__)
-io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})  # noqa: F821
+io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})
 print(numbers)

@@ -4,8 +4,8 @@ import sys
 from nofall import io
 from nofall import validation as v
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 sec = p.section
 solvers = v.available_solvers(s for s in v.SOLVERS if s in sec["settings"])
 print("solvers:", solvers)
@@ -14,4 +14,4 @@ rows = v.orbit_errors(sec["cases"], settings, l=p.pendulum["l"], g=p.pendulum["g
 meta = v.provenance({"pendulum": p.pendulum, "validation.orbit": sec}, p.seed,
                     solvers=solvers, missing_solvers=sorted(set(sec["settings"]) - set(solvers)),
                     error="max over the solver's sample times of |q - q*| [rad] and |p - p*| [rad/s]")
-io.write_table(snakemake.output.table, rows, meta)  # noqa: F821
+io.write_table(snakemake.output.table, rows, meta)

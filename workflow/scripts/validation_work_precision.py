@@ -4,9 +4,9 @@ import sys
 from nofall import Forcing, Pendulum, io
 from nofall import validation as v
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
-case = snakemake.wildcards.wp_case  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
+case = snakemake.wildcards.wp_case
 sec = p.section
 c = sec[case]
 pend = Pendulum(l=p.pendulum["l"], g=p.pendulum["g"], mu=c["mu"])
@@ -28,5 +28,5 @@ meta = v.provenance({"pendulum": p.pendulum, f"validation.work_precision.{case}"
                     case=case, reference=against, q_ref=reference[0], p_ref=reference[1],
                     solvers=sorted({s.solver for s in settings}),
                     error="final state: max(|q(t1) - q*(t1)| [rad], |p(t1) - p*(t1)| [rad/s])")
-io.write_table(snakemake.output.table, rows, meta)  # noqa: F821
-io.write_table(snakemake.output.timing, timing, {**meta, "note": "wall-clock times: not reproducible"})  # noqa: F821
+io.write_table(snakemake.output.table, rows, meta)
+io.write_table(snakemake.output.timing, timing, {**meta, "note": "wall-clock times: not reproducible"})

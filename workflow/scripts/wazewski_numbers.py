@@ -5,11 +5,11 @@ import nofall
 from nofall import io, wazewski
 from nofall.validation import provenance, rows_from_columns
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, p = snakemake.input, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, p = snakemake.input, snakemake.params
 rows = rows_from_columns(io.read_table(inp.survivors))
 family = rows_from_columns(io.read_table(inp.family))
 numbers = wazewski.headline_numbers(rows, family)
 meta = provenance({"wazewski": p.section, "pendulum": p.pendulum}, p.seed, nofall_version=nofall.__version__)
-io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})  # noqa: F821
+io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})
 print(numbers)

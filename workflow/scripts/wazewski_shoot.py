@@ -1,13 +1,12 @@
 """Snakemake script: shoot every named case and every family; survivor, exit-map, trajectory, timing tables."""
 import sys
-import time
 
 import nofall
 from nofall import io, wazewski
 from nofall.validation import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-out, p = snakemake.output, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+out, p = snakemake.output, snakemake.params
 solver = {"solver": "event", "rtol": p.section["rtol"], "atol": p.section["atol"]}  # to re-simulate a row
 meta = provenance({"wazewski": p.section, "pendulum": p.pendulum}, p.seed, nofall_version=nofall.__version__,
                   pendulum=p.pendulum, solver_settings=solver)

@@ -27,7 +27,7 @@ import numpy as np
 
 from nofall import _validate
 from nofall.forcing import Forcing
-from nofall.model import STICK, Pendulum, normal_force, normal_jump, rhs, slip_accel
+from nofall.model import STICK, Pendulum, normal_jump, rhs, slip_accel
 from nofall.simulation import simulate
 from nofall.solvers.trajectory import Trajectory
 

@@ -20,10 +20,9 @@ import numpy as np
 
 from nofall import _validate
 from nofall.forcing import Forcing
-from nofall.model import Pendulum
+from nofall.model import MODE_NAMES, Pendulum
 from nofall.solvers import _event_kernel as K
 from nofall.solvers.trajectory import EVENT_KINDS, STATUSES, BatchResult, Event, Trajectory
-from nofall.model import MODE_NAMES
 
 FAIL_MESSAGES = {
     K.FAIL_NONE: "",

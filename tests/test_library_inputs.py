@@ -1,0 +1,89 @@
+"""Each rule depends on the library modules its script imports (common.smk's ``library_sources``).
+
+1. (fast) Every rule with a script takes ``lib=library_sources(<that same script>, ...)``, so the
+   import closure is computed from the code the job really runs.
+2. (slow) On a copy of the shared quick run, touching ``src/nofall/figures/style.py`` makes
+   ``snakemake -n`` plan figure, notebook, paper and archive jobs only, never a numerics job.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+from conftest import ROOT, SNAKEMAKE, TARGETS, copy_run
+
+RULES = ROOT / "workflow" / "rules"
+
+#: Rules that may (and the figure ones must) rerun after a change to the figure style: everything
+#: downstream of a figure. A numerics rule (a table, a sweep chunk, the numbers) must not.
+FIGURE_DOWNSTREAM = re.compile(r"^(\w+_figures?(_\w+)?|notebook_run|notebook_html|paper_\w+|archive|all)$")
+
+
+#: Rules with no inputs on purpose: the TeX probe runs first, so a machine without TeX fails at once.
+NO_INPUTS = {"paper_toolchain"}
+
+
+def _rule_blocks() -> list[tuple[str, str, str]]:
+    """(file, rule name, body) of every rule of the workflow."""
+    out = []
+    for f in sorted(RULES.glob("*.smk")):
+        for block in re.split(r"(?m)^(?=rule |checkpoint )", f.read_text())[1:]:
+            name = re.match(r"(?:rule|checkpoint) (\w+)", block).group(1)
+            out.append((f.name, name, block))
+    return out
+
+
+def test_every_rule_with_a_script_depends_on_that_scripts_imports():
+    checked = 0
+    for fname, name, body in _rule_blocks():
+        script = re.search(r"^\s+script:\s*\n\s+\"([^\"]+)\"", body, re.M)
+        if not script or name in NO_INPUTS:
+            continue
+        lib = re.search(r"^\s+lib=(?:lambda \w+: )?library_sources\(\"([^\"]+)\"", body, re.M)
+        assert lib, f"{fname}: rule {name} has no lib=library_sources({script.group(1)!r})"
+        assert lib.group(1) == script.group(1), f"{fname}: rule {name}: lib names {lib.group(1)}, runs {script.group(1)}"
+        checked += 1
+    assert checked >= 40, checked  # the check is not vacuous: the workflow has ~47 script rules
+    assert "LIBRARY_SOURCES" not in "".join(b for *_, b in _rule_blocks()), "a rule depends on every module"
+
+
+def _planned_rules(output: str) -> set[str]:
+    """Rule names of the jobs a dry run lists ("rule NAME:" / "localrule NAME:" lines)."""
+    return set(re.findall(r"^(?:local)?(?:rule|checkpoint) (\w+):", output, re.M))
+
+
+def _dry_run(snakefile: Path, work: Path) -> subprocess.CompletedProcess:
+    # only modification times count, as after a plain `touch`: the copy's absolute paths differ from
+    # the original run's, which the default "input" trigger would see as changed inputs
+    cmd = [str(SNAKEMAKE), "--snakefile", str(snakefile), "--directory", str(work), *TARGETS, "-n",
+           "--rerun-triggers", "mtime", "--configfile", str(snakefile.parent / "config" / "quick.yaml")]
+    return subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=1800)
+
+
+@pytest.mark.slow
+def test_touching_the_figure_style_reruns_no_numerics(quick_run, tmp_path):
+    # a copy of the repository (mtimes kept), so the checkout under test is not touched
+    repo = tmp_path / "repo"
+    shutil.copytree(ROOT, repo, symlinks=True, ignore=shutil.ignore_patterns(
+        ".git", ".venv", "results", ".snakemake", ".pytest_cache", ".hypothesis", ".ruff_cache", "__pycache__"))
+    work = copy_run(quick_run, tmp_path / "run")
+
+    before = _dry_run(repo / "Snakefile", work)
+    assert before.returncode == 0, before.stdout[-3000:] + before.stderr[-3000:]
+    assert not _planned_rules(before.stdout), f"the finished run is not up to date: {_planned_rules(before.stdout)}"
+
+    style = repo / "src" / "nofall" / "figures" / "style.py"
+    newest = max(p.stat().st_mtime for p in (work / "results").rglob("*") if p.is_file())
+    os.utime(style, (newest + 10, newest + 10))
+    after = _dry_run(repo / "Snakefile", work)
+    assert after.returncode == 0, after.stdout[-3000:] + after.stderr[-3000:]
+    planned = _planned_rules(after.stdout)
+    numerics = sorted(r for r in planned if not FIGURE_DOWNSTREAM.match(r))
+    assert not numerics, f"touching figures/style.py reruns numerics jobs: {numerics}"
+    # not vacuous: the figures themselves, and what includes them, are planned
+    assert {"validation_figure_orbit_errors", "paper_pdf", "archive"} <= planned, sorted(planned)
