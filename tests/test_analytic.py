@@ -1,4 +1,4 @@
-"""The closed forms of DESIGN.md §2 against sympy, mpmath and brute force (scipy solve_ivp, grids).
+"""The closed forms of docs/closed-forms.md against sympy, mpmath and brute force (scipy solve_ivp, grids).
 
 These are the accuracy reference of every solver, so they are checked independently of each other:
 the u(q) law symbolically, its numerics (roots, quadratures) against 40-digit mpmath, and the whole
@@ -32,7 +32,7 @@ def _restore_mpmath_precision():
 
 # ---------------------------------------------------------------------------------------------
 # A direct integration of equation (1): DOP853 at rtol 1e-12 on each smooth arc, terminal events at
-# p = 0, sigma N = 0, q = 0 and q = pi, and the stick test of DESIGN.md §1 at p = 0.
+# p = 0, sigma N = 0, q = 0 and q = pi, and the stick test of docs/model.md §3 at p = 0.
 # ---------------------------------------------------------------------------------------------
 def reference_chain(pend, a, q0, p0, t1, rtol=1e-12, atol=1e-14):
     l, g, mu = pend.l, pend.g, pend.mu
@@ -110,7 +110,7 @@ def reference_state(pieces, t):
 
 
 # (pendulum, a, q0, p0, expected kinds): each branch of the chain logic, including the pitfalls of
-# DESIGN.md §3 (N changing sign on a fast motion, stops that stick on q = 0 / pi when mu|a| >= g).
+# docs/solvers.md §3 (N changing sign on a fast motion, stops that stick on q = 0 / pi when mu|a| >= g).
 CASES = {
     "stop_stick": (Pendulum(mu=0.3), 1.0, 1.2, 0.5, ["stick"]),
     "climb_stick": (Pendulum(mu=0.3), 1.0, 0.9, 2.0, ["stick"]),

@@ -363,7 +363,7 @@ HARD = [
     (Pendulum(l=1.0, mu=0.0), Forcing.constant(0.0), 1.0, 8.0, 100.0, False),
 ]
 #: The reference solver caps events and arcs only (max_events), not the steps inside one arc: a run
-#: with few events, like case 2, cannot be capped (see the report of issue 7).
+#: with few events, like case 2, cannot be capped.
 CAPPED = [(s, c) for s in SOLVERS for c in range(len(HARD)) if not (s == "reference" and c == 2)]
 
 

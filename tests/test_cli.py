@@ -226,7 +226,7 @@ def test_plot_stick_spans_cover_the_stick_events(tmp_path):
     for a, b in spans:
         assert a <= b
         inside = (traj.t > a) & (traj.t <= b)
-        assert np.all(traj.p[inside] == 0.0)  # stuck samples have p exactly 0 (DESIGN §1: q frozen)
+        assert np.all(traj.p[inside] == 0.0)  # stuck samples have p exactly 0 (docs/model.md §3: q frozen)
     with pytest.raises(ValueError, match="figure path"):
         plot_trajectory(traj, tmp_path / "x.svg")
     assert files_under(tmp_path) == []

@@ -1,5 +1,5 @@
 """The compiled event-driven solver: accuracy against closed forms, and one test per pitfall of
-DESIGN.md §3. Where a pitfall guard can be switched off (the private ``_guards`` option), the test
+docs/solvers.md §3. Where a pitfall guard can be switched off (the private ``_guards`` option), the test
 also shows the run going wrong without it, so the guard is known to be load-bearing.
 """
 
@@ -59,7 +59,7 @@ def test_matches_closed_form(name, mu, a, q0, p0, t1):
 
 
 def test_held_flat_at_q0():
-    # mu |a| >= g: the pendulum lying at q = 0 is held by friction (DESIGN.md §1) and counts as survived.
+    # mu |a| >= g: the pendulum lying at q = 0 is held by friction (docs/model.md §3) and counts as survived.
     pend = Pendulum(1.0, G, 0.5)
     tr = simulate(pend, Forcing.constant(25.0), 0.0, 0.0, 0.0, 5.0)
     assert tr.status == "survived" and tr.mode_end == "stick" and tr.q_end == 0.0 and tr.p_end == 0.0

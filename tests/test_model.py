@@ -1,4 +1,4 @@
-"""Identities of the vector field and the Filippov set (DESIGN.md §1), and Pendulum validation."""
+"""Identities of the vector field and the Filippov set (docs/model.md), and Pendulum validation."""
 
 from __future__ import annotations
 

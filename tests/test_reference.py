@@ -1,6 +1,6 @@
 """Tests of the reference solver (scipy solve_ivp DOP853 per arc, stick logic in Python).
 
-Closed forms from DESIGN.md §2 are recomputed here independently of the solver: the linear ODE of
+Closed forms from docs/closed-forms.md are recomputed here independently of the solver: the linear ODE of
 u = p^2 in q under constant a, the stick-release instant at q = pi/2 under harmonic forcing, energy.
 """
 
@@ -22,7 +22,7 @@ TIGHT = dict(rtol=1e-12, atol=1e-13)
 
 
 def u_closed(q, q0, u0, a, mu, sigma, s, l=L, g=G):
-    """u = p^2 on an arc with fixed s = sign(p), sigma = sign(N) under constant a (DESIGN.md §2)."""
+    """u = p^2 on an arc with fixed s = sign(p), sigma = sign(N) under constant a (docs/closed-forms.md §3)."""
     m = mu * sigma * s
     alpha = -(2.0 / l) * (g * (1.0 - 2.0 * m * m) + 3.0 * m * a) / (1.0 + 4.0 * m * m)
     beta = (2.0 / l) * (3.0 * m * g - a * (1.0 - 2.0 * m * m)) / (1.0 + 4.0 * m * m)

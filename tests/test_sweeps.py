@@ -284,7 +284,7 @@ def test_real_shoot_prop_two_point_has_positive_margin(real_sweep):
 
 
 def test_real_shoot_equilibrium_region_gives_a_surviving_interval(real_sweep):
-    # mu = 1, A/g = 0.5 <= mu: the rod can stick for all t near pi/2 (DESIGN.md §2), so a whole interval
+    # mu = 1, A/g = 0.5 <= mu: the rod can stick for all t near pi/2 (docs/closed-forms.md §2), so a whole interval
     # of starts survives and the survivor is an equilibrium.
     row, _ = sweeps.run_point(real_sweep, 1, 0)
     assert row["equilibria_exist"] and row["found"]

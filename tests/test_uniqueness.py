@@ -118,7 +118,7 @@ def test_dense_interpolant_matches_runs_that_end_at_the_query_times():
 
 
 def test_all_solvers_converge_to_the_event_solution_at_first_order():
-    # stop_and_stick: the time-stepping and regularised errors are O(h) and O(eps) (DESIGN.md §3); the
+    # stop_and_stick: the time-stepping and regularised errors are O(h) and O(eps) (docs/solvers.md §1); the
     # slope of two points a decade apart is within 0.15 of 1 (measured 1.00 for both)
     lad = {"event": [1e-6, 1e-12], "timestep": [1e-3, 1e-4], "regularized": [1e-3, 1e-4]}
     rows, ref = U.solver_convergence(Pendulum(mu=0.5), Forcing.constant(0.0), 1.2, 1.0, 0.0, 1.0, lad)

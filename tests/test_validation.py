@@ -49,7 +49,7 @@ def test_reference_orbit_error_stop_and_stick():
 
 
 def test_event_solver_orbit_acceptance():
-    # Acceptance of the event solver (DESIGN.md §3): <= 1e-9 absolute in state and event times at
+    # Acceptance of the event solver (docs/solvers.md §4): <= 1e-9 absolute in state and event times at
     # rtol = atol = 1e-12 on every case. Its global error at that tolerance is ~1e-11 (Dormand-Prince
     # 5(4), events located to round-off on the dense output), so 1e-9 fails on any missed event.
     rows = v.orbit_errors(CASES, [v.Setting("event", 1e-12)])

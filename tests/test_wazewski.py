@@ -128,7 +128,7 @@ def test_interval_case_matches_the_stick_set():
     assert sv.bracket is None and sv.interval is not None
     (q_lo, q_hi), = analytic.stick_set(pend, 0.0)
     # A start with p0 != 0 first slides: the interval's left end is the start whose slide stops
-    # exactly at q_lo (closed-form arc, DESIGN.md §2); by symmetry the right end is pi minus it.
+    # exactly at q_lo (closed-form arc, docs/closed-forms.md §3); by symmetry the right end is pi minus it.
     def stop_minus_edge(s):
         q0, p0 = curve(s)
         return analytic.arc_end(pend, 0.0, float(q0), float(p0)).q_end - q_lo

@@ -1,10 +1,10 @@
-"""Closed forms of DESIGN.md §2: the primary accuracy reference for every solver.
+"""Closed forms (docs/closed-forms.md): the primary accuracy reference for every solver.
 
 Conventions as in :mod:`nofall.model`: SI units, q [rad] from the horizontal (0 and pi horizontal,
 pi/2 upright), p = dq/dt [rad/s], constant pivot acceleration a [m/s^2], t [s].
 
 Under a constant a the motion is a chain of *arcs*. On an arc s = sign(p) and sigma = sign(N) are fixed
-and u = p^2 obeys a linear ODE in q (DESIGN.md §2, re-derived symbolically in tests/test_analytic.py):
+and u = p^2 obeys a linear ODE in q (docs/closed-forms.md §3, re-derived symbolically in tests/test_analytic.py):
 
     du/dq = (2/l)(a sin q - g cos q) - (2 m / l)(a cos q + g sin q - l u),      m = mu sigma s
     u(q)  = u_p(q) + (u0 - u_p(q0)) exp(2 m (q - q0)),   u_p = alpha sin q + beta cos q
@@ -116,7 +116,7 @@ def permanent_stick_set(pend: Pendulum, a_min: float, a_max: float) -> list[tupl
 
 
 def permanent_stick_interval(pend: Pendulum, a_min: float, a_max: float) -> tuple[float, float] | None:
-    """Equilibria for all t (DESIGN.md §2), the branch near pi/2, clipped to [0, pi]; None if empty.
+    """Equilibria for all t (docs/closed-forms.md §2), the branch near pi/2, clipped to [0, pi]; None if empty.
 
     q in [pi/2 - atan(a_min/g) - atan mu, pi/2 - atan(a_max/g) + atan mu]; non-empty iff
     atan(a_max/g) - atan(a_min/g) <= 2 atan mu (for a symmetric amplitude A: iff A <= mu g).

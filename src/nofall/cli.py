@@ -1,4 +1,4 @@
-"""The ``nofall`` command line: ``nofall simulate ...``, ``nofall verify ...`` (later: ``shoot``, ``equilibria``).
+"""The ``nofall`` command line: ``nofall simulate ...``, ``nofall verify ...``.
 
 Conventions as in the library: SI units, q [rad] from the horizontal (q = 0 and q = pi horizontal,
 pi/2 upright), p = dq/dt [rad/s], t [s], pivot acceleration a(t) [m/s^2].

@@ -3,7 +3,7 @@
 Conventions as in :mod:`nofall.model`: SI units, q [rad] from the horizontal (pi/2 upright), p = dq/dt
 [rad/s], pivot acceleration a(t) [m/s^2], t [s]. An interval is a pair (lo, hi) of angles [rad].
 
-The closed forms are those of :mod:`nofall.analytic` (DESIGN.md §2), re-exported here unchanged:
+The closed forms are those of :mod:`nofall.analytic` (docs/closed-forms.md §2), re-exported here unchanged:
 ``stick_set(pend, a)`` (constant a, all branches) and ``permanent_stick_set(pend, a_min, a_max)`` (the q
 that stick for every a in the range). A state (q, 0) stays at rest on [t0, t1] iff q sticks for every
 value a(t) takes there, and a continuous a(t) takes exactly the values of [min a, max a] on [t0, t1];

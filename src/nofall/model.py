@@ -1,6 +1,6 @@
 """The pendulum, its vector field and the Filippov set at p = 0.
 
-Conventions (DESIGN.md §1): SI units, q in radians measured from the horizontal (q = 0 and q = pi
+Conventions (docs/model.md): SI units, q in radians measured from the horizontal (q = 0 and q = pi
 are the horizontal positions, q = pi/2 is upright), p = dq/dt in rad/s, pivot acceleration a in m/s^2.
 
     N(q, p, t) = a cos q + g sin q - l p^2        (signed normal force per unit mass)
@@ -92,7 +92,7 @@ def stick_margin(pend: Pendulum, q: ArrayLike, a: ArrayLike) -> np.ndarray:
 
 
 def sticks(pend: Pendulum, q: ArrayLike, a: ArrayLike) -> np.ndarray:
-    """True where 0 lies in the Filippov set at p = 0 (the stick inequality of DESIGN.md §1)."""
+    """True where 0 lies in the Filippov set at p = 0 (the stick inequality of docs/model.md §3)."""
     return stick_margin(pend, q, a) >= 0.0
 
 

@@ -7,7 +7,7 @@ the curve p = slope (q - pi/2) whose solution stays in [0, pi] up to t0 + horizo
 
 "Amplitude" means the bound sup|a| <= A of ``Forcing.bound()``: for the harmonic family the exact
 maximum, for the others sum |A_k| (so mu A < g is sufficient for Proposition 2's hypothesis
-mu sup|a| < g, and A <= mu g for the equilibria of DESIGN.md §2).
+mu sup|a| < g, and A <= mu g for the equilibria of docs/closed-forms.md §2).
 
 A sweep is cut into *chunks*, one mu row each (``run_chunk``), so that every chunk can be a separate
 Snakemake job; ``merge_chunks`` puts them back together. Rows depend only on (sweep, i_mu, i_amp),
@@ -45,7 +45,7 @@ COLUMNS: dict[str, type] = {
     "amplitude": float,           # A [m/s^2], the bound of sup|a|
     "mu_amp_over_g": float,       # mu A / g: Proposition 2 needs < 1
     "prop_two": bool,             # mu A < g
-    "equilibria_exist": bool,     # A <= mu g (DESIGN.md §2, symmetric amplitude)
+    "equilibria_exist": bool,     # A <= mu g (docs/closed-forms.md §2, symmetric amplitude)
     "status": str,                # "ok" or "failed" (shoot raised; see reason)
     "reason": str,
     "found": bool,                # a survivor was returned (Proposition 1 predicts always)

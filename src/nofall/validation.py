@@ -1,4 +1,4 @@
-"""Integrator validation (DESIGN.md §2-3): pure functions returning plain rows (lists of dicts).
+"""Integrator validation (docs/closed-forms.md, docs/solvers.md §4): pure functions returning plain rows (lists of dicts).
 
 Checks, each against something known independently of the solver under test:
 
@@ -12,7 +12,7 @@ Checks, each against something known independently of the solver under test:
   solver alike (their sample times differ) and it needs no interpolation between samples, which
   would cap the measured order at that of the interpolant.
 - ``energy_drift`` and ``dissipation``: E = p^2/2 + (g sin q + a cos q)/l is conserved for mu = 0
-  and non-increasing for mu > 0 under constant a (DESIGN.md §2).
+  and non-increasing for mu > 0 under constant a (docs/closed-forms.md §4).
 - ``apriori_check``: the paper's bound p^2 > p*^2 = (g + max|a|)(1 + 1/mu)/l => -sign(p) dp/dt > 0.
 
 Wall-clock times are returned in separate rows (``timing``), never mixed into the result rows, so the
@@ -121,7 +121,7 @@ def provenance(sections: Mapping[str, Any], seed: int, **extra: Any) -> dict[str
 
 # -- exact solution -------------------------------------------------------------------------------
 def exact_constant_a(pend: Pendulum, a: float, q0: float, p0: float, t1: float):
-    """The closed-form solution of DESIGN.md §2 (``nofall.analytic.constant_a_solution``) from t0 = 0."""
+    """The closed-form solution of docs/closed-forms.md §3 (``nofall.analytic.constant_a_solution``) from t0 = 0."""
     from nofall.analytic import constant_a_solution
 
     return constant_a_solution(pend, a, q0, p0, 0.0, t1)

@@ -1,4 +1,4 @@
-# Equilibria near q = pi/2 (issue 5): the stick set's closed form in the (q, a) plane, the permanent
+# Equilibria near q = pi/2: the stick set's closed form in the (q, a) plane, the permanent
 # equilibria of the default case against a numerical enumeration, the sweep over (mu, A/g), and a fan
 # of starts just outside the equilibrium set (non-constant survivors) -> results/equilibria/.
 # Wall times only go to sweep_timing.csv and results/benchmarks/; every other table is byte-identical

@@ -9,7 +9,7 @@ NOTEBOOKS = f"{RESULTS}/notebooks"
 #: here (any notebook may take it as an input).
 NOTEBOOK_CONFIG = f"{NOTEBOOKS}/config.json"
 
-# The validation family's notebook (validation.smk stays as the foundation left it).
+# The validation family's notebook (registered here: validation.smk defines no notebook inputs).
 NOTEBOOK_INPUTS["validation"] = {
     "numbers": NUMBERS["validation"],
     "orbit_errors": validation_path("orbit_errors.csv"),

@@ -1,4 +1,4 @@
-# Parameter sweeps of the Ważewski shooting over (mu, A/g) (issue 4): every named grid of the config is
+# Parameter sweeps of the Ważewski shooting over (mu, A/g): every named grid of the config is
 # cut into one job per mu row (sweeps_chunk), merged into results/sweeps/<sweep>.csv (sweeps_merge),
 # drawn as phase diagrams and summarised in results/sweeps/numbers.json. Wall times only go to
 # *_timing.csv tables and results/benchmarks/; every other table is byte-identical for any -j and

@@ -1,4 +1,4 @@
-# Right-uniqueness (paper §2, DESIGN.md §3): inequality (4) sampled with its explicit bound L and an
+# Right-uniqueness (paper §2, docs/solvers.md §4): inequality (4) sampled with its explicit bound L and an
 # anti-friction control that must violate it, the transversality condition, one solution computed by
 # three solvers at decreasing tolerance, and a pair of starts that merge in a stick (backward
 # non-uniqueness). Tables, figures and numbers.json under results/uniqueness/.

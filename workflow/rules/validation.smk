@@ -1,4 +1,4 @@
-# Integrator validation (DESIGN.md §2-3): every solver against closed forms, work-precision and
+# Integrator validation (docs/solvers.md §4): every solver against closed forms, work-precision and
 # observed orders, energy, the paper's a-priori bound; tables, figures and headline numbers under
 # results/validation/. Wall-clock times go only to *_timing.csv tables and results/benchmarks/.
 

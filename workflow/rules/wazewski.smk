@@ -1,4 +1,4 @@
-# Ważewski shooting (issue 4, DESIGN.md §3): exit maps along lines p = slope (q - pi/2) + offset, the
+# Ważewski shooting (docs/solvers.md §4): exit maps along lines p = slope (q - pi/2) + offset, the
 # survivor each bisection brackets (refreshed at intermediate times), confirmed with the reference
 # solver; named single cases and families of disjoint lines -> results/wazewski/.
 # Wall times only go to *_timing.csv; every other table is byte-identical for any -j.

@@ -87,7 +87,7 @@ properties:
       g: {$ref: "#/$defs/positive", default: 9.81, description: "gravity [m/s^2]"}
 
   validation:
-    description: integrator validation (DESIGN.md §2-3) -> results/validation/
+    description: integrator validation (docs/solvers.md §4) -> results/validation/
     type: object
     additionalProperties: false
     default: {}

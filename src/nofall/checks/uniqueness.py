@@ -1,4 +1,4 @@
-"""Right-uniqueness of the Filippov inclusion, checked numerically (paper §2, DESIGN.md §3).
+"""Right-uniqueness of the Filippov inclusion, checked numerically (paper §2, docs/solvers.md §4).
 
 Four checks, each a pure function over numpy arrays:
 
@@ -104,7 +104,7 @@ def lipschitz_bound(pend: Pendulum, forcing: Forcing, box: Box) -> float:
     rho |x - y|^2 = (x - y).(f^+(x) - f^+(c)) + (x - y).(f^-(c) - f^-(y)) + (x - y).(f^+(c) - f^-(c)).
     The first two terms are at most L |x - y| (|x - c| + |c - y|) = L |x - y|^2 (x, c, y are collinear);
     the last is (p_x - p_y) (n.f^+ - n.f^-) = -(2 mu / l)|N0(q_c)| (p_x - p_y), <= 0 when mu >= 0
-    (the transversality of DESIGN.md §1). So rho <= L, the paper's argument with an explicit constant.
+    (the transversality of docs/model.md §4). So rho <= L, the paper's argument with an explicit constant.
     For mu < 0 the last term is positive and of order |x - y|: rho can grow like
     (2 |mu| / l) max|N0| / |x - y| (``control_coefficient``).
     """

@@ -4,7 +4,7 @@ Every function takes rows as ``nofall.sweeps.read_rows`` returns them (one dict 
 one figure in the project style, saves it to ``paths`` (PDF and/or PNG, atomically) and returns it.
 Each panel shows the two curves of the paper's conditions: mu A = g (Proposition 2 needs mu A < g,
 below the hyperbola A/g = 1/mu) and A = mu g (the rod has equilibria for all t where A <= mu g, below
-the diagonal A/g = mu, i.e. to its right: DESIGN.md §2).
+the diagonal A/g = mu, i.e. to its right: docs/closed-forms.md §2).
 """
 
 from __future__ import annotations

@@ -11,7 +11,7 @@ dense output: s p = 0 (stop: stick or cross), sigma N = 0 (normal flip), q = 0 /
 stick arcs end at release, m(t) < 0. The state is carried as scalars (q, p) so that no array is
 allocated inside the stepping loop; only the optional recording writes to caller-owned buffers.
 
-The defences against the known pitfalls (DESIGN.md §3) are marked PITFALL in the code.
+The defences against the known pitfalls (docs/solvers.md §3) are marked PITFALL in the code.
 """
 
 from __future__ import annotations
@@ -48,7 +48,7 @@ N_SAMPLES = 8  # dense-output samples per step for the sign and minimum tests of
 BISECT_ITERS = 60  # bisection on [0, 1] in theta: 2^-60 < machine epsilon
 STICK_SAMPLES_PER_PERIOD = 64.0  # minima between samples are found from dm/dt sign changes
 
-# Pitfall guards (DESIGN.md §3), all on by default. Tests switch one off at a time to show that each
+# Pitfall guards (docs/solvers.md §3), all on by default. Tests switch one off at a time to show that each
 # is load-bearing: the same run then fails, loops into the event cap, or loses accuracy.
 G_TOUCH = 1  # look for interior minima of s p on the dense output (p touching 0 inside a step)
 G_FRESH = 2  # an arc starting on p = 0: skip the root at its start, shrink the first step if needed

@@ -1,6 +1,6 @@
 """Reference solver: scipy ``solve_ivp`` (DOP853) on each smooth arc, events and stick logic in Python.
 
-Slow, simple and independent of the compiled event solver, whose cross-check it is (DESIGN.md §1, §3).
+Slow, simple and independent of the compiled event solver, whose cross-check it is (docs/solvers.md §1).
 Conventions: SI units, q [rad] from the horizontal (q = 0, pi horizontal), p = dq/dt [rad/s], t [s].
 
 Modes: slip+ (p > 0), slip- (p < 0), stick (p = 0, q frozen).
