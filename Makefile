@@ -66,8 +66,11 @@ $(DOCS_STAMP): $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[test,docs]'
 	touch $(DOCS_STAMP)
 
+# nofall.__all__ names the public API only, so its modules and subpackages are listed explicitly.
+DOC_MODULES = $(shell cd src && ls nofall/*.py nofall/*/__init__.py nofall/solvers/*.py | grep -v __main__ | sed 's,/__init__\.py$$,,; s,\.py$$,,; s,/,.,g' | sort -u)
 docs: setup $(DOCS_STAMP)
-	$(BIN)/pdoc --docformat markdown -o docs/api nofall
+	rm -rf docs/api
+	$(BIN)/pdoc --docformat markdown -o docs/api $(DOC_MODULES)
 
 clean:
 	rm -rf results .snakemake

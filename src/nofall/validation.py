@@ -50,22 +50,6 @@ EXPECTED_ORDER: dict[str, tuple[str, float]] = {
 }
 
 
-def available_solvers(candidates: Iterable[str] = SOLVERS) -> list[str]:
-    """The solvers among ``candidates`` whose module imports (others are being written in parallel)."""
-    import importlib
-
-    out = []
-    for name in candidates:
-        if name not in SOLVERS:
-            raise ValueError(f"solver must be one of {SOLVERS}, got {name!r}")
-        try:
-            importlib.import_module(f"nofall.solvers.{name}")
-        except ImportError:
-            continue
-        out.append(name)
-    return out
-
-
 @dataclass(frozen=True)
 class Setting:
     """One solver at one accuracy parameter ``value`` (rtol = atol, step h [s] or eps [rad/s])."""
@@ -96,8 +80,8 @@ class Setting:
 def settings_from_ladders(
     ladders: Mapping[str, Sequence[float]], inner_tol: float = 1e-10, solvers: Iterable[str] | None = None
 ) -> list[Setting]:
-    """Flatten ``{solver: [values...]}`` into settings, keeping only ``solvers`` (default: all available)."""
-    keep = set(available_solvers() if solvers is None else solvers)
+    """Flatten ``{solver: [values...]}`` into settings, keeping only ``solvers`` (default: all)."""
+    keep = set(SOLVERS if solvers is None else solvers)
     return [Setting(s, v, inner_tol) for s in SOLVERS if s in ladders and s in keep for v in ladders[s]]
 
 
@@ -267,8 +251,8 @@ def exact_final_state(pend: Pendulum, a: float, q0: float, p0: float, t1: float)
 def reference_final_state(
     pend: Pendulum, forcing: Forcing, q0: float, p0: float, t1: float, tol: float = 1e-13
 ) -> tuple[tuple[float, float], str]:
-    """(q(t1), p(t1)) of a tight run: the event solver if it is available, else the reference solver."""
-    solver = "event" if "event" in available_solvers(("event",)) else "reference"
+    """(q(t1), p(t1)) of a tight run of the event solver, and the solver's name."""
+    solver = "event"
     traj, _ = run(pend, forcing, q0, p0, t1, Setting(solver, tol))
     return (traj.q_end, traj.p_end), solver
 

@@ -774,34 +774,6 @@ def headline_numbers(rows: list[dict], family_rows: list[dict]) -> dict:
     }
 
 
-def concat_tables(paths, out, metadata: dict | None = None) -> None:
-    """Concatenate CSV tables with one header (bytes of the rows kept) and write a JSON sidecar."""
-    from pathlib import Path
-
-    from nofall.io import atomic_write, write_json
-
-    header, lines = None, []
-    for p in paths:
-        with open(p, newline="") as fh:
-            text = fh.read().splitlines()
-        if header is None:
-            header = text[0]
-        elif text[0] != header:
-            raise ValueError(f"paths must share one header, got {text[0]!r} in {p} vs {header!r}")
-        lines.extend(text[1:])
-    if header is None:
-        raise ValueError("paths must not be empty, got []")
-    out = Path(out)
-    with atomic_write(out) as fh:
-        fh.write("\n".join([header] + lines) + "\n")
-    import nofall
-
-    meta = {"nofall_version": nofall.__version__, "columns": header.split(","), "table": out.name,
-            "merged_from": [Path(p).name for p in paths]}
-    meta.update(metadata or {})
-    write_json(out.with_suffix(".json"), meta)
-
-
 def run_section(pendulum: dict, section: dict, log=None) -> dict:
     """Every case and family of the config section ``wazewski``: tables as rows / columns.
 

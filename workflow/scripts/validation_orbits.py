@@ -1,4 +1,4 @@
-"""Snakemake script: every available solver against the constant-a closed form (orbit_errors.csv)."""
+"""Snakemake script: every configured solver against the constant-a closed form (orbit_errors.csv)."""
 import sys
 
 from nofall import io
@@ -7,7 +7,7 @@ from nofall import validation as v
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 p = snakemake.params
 sec = p.section
-solvers = v.available_solvers(s for s in v.SOLVERS if s in sec["settings"])
+solvers = [s for s in v.SOLVERS if s in sec["settings"]]
 print("solvers:", solvers)
 settings = [v.Setting(s, sec["settings"][s], sec["regularized_tol"]) for s in solvers]
 rows = v.orbit_errors(sec["cases"], settings, l=p.pendulum["l"], g=p.pendulum["g"])
