@@ -34,7 +34,12 @@ def snakemake_cmd(workdir: Path, *args: str, config: Path = QUICK) -> list[str]:
             "--configfile", str(config)]
 
 
-def run_snakemake(workdir: Path, *args: str, timeout: float = 1500) -> subprocess.CompletedProcess:
+#: Hang guard of one quick DAG run (s): the run takes 1-4 min on 2 cores, idle to loaded; at a load
+#: of 20 on 2 cores (several sessions at once) it took 22 min, and 1500 s cut a -j1 run short.
+DAG_TIMEOUT = 3600
+
+
+def run_snakemake(workdir: Path, *args: str, timeout: float = DAG_TIMEOUT) -> subprocess.CompletedProcess:
     return subprocess.run(snakemake_cmd(workdir, *args), cwd=workdir, capture_output=True, text=True, timeout=timeout)
 
 
@@ -88,9 +93,10 @@ def copy_run(src: Path, dst: Path) -> Path:
     return dst
 
 
-#: Hang guard of a slow test (s), fixture set-up included: about 10x the quick DAG's time on a loaded
-#: machine. Not a speed budget: the fast tests keep the global timeout of pyproject.toml.
-SLOW_TIMEOUT = 3600
+#: Hang guard of a slow test (s), fixture set-up included (the first one may start both DAG runs):
+#: over 10x their time on a loaded machine, and CI's own limit. Not a speed budget: the fast tests
+#: keep the global timeout of pyproject.toml.
+SLOW_TIMEOUT = 5400
 
 
 def pytest_collection_modifyitems(config, items):
@@ -176,7 +182,7 @@ def _start_and_kill(work: Path, log) -> list[int]:
                             start_new_session=True)
     victims: list[int] = []
     try:
-        deadline = time.monotonic() + 1800  # a hang guard: the whole quick DAG takes minutes
+        deadline = time.monotonic() + DAG_TIMEOUT  # a hang guard, not a budget
         logs = work / "results" / "logs"
         while time.monotonic() < deadline and proc.poll() is None:
             # a LONG_RULE job is running and some job has already finished (its benchmark is
