@@ -64,7 +64,7 @@ def _module_files(name):
     return files
 
 
-def _imported_names(tree, module):
+def _imported_names(tree, module, is_package=False):
     """Modules a parsed file imports anywhere (function bodies too): ``from a import b`` gives a and
     a.b (b may be a submodule); ``importlib.import_module(f"pkg.{x}")`` gives every module of pkg."""
     import ast
@@ -76,7 +76,8 @@ def _imported_names(tree, module):
         elif isinstance(node, ast.ImportFrom):
             base = node.module or ""
             if node.level:  # relative: resolved against the importing module's package
-                pkg = module.split(".")[: len(module.split(".")) - node.level]
+                parts = module.split(".")  # a package (its __init__) is named by its own path
+                pkg = parts[: len(parts) - node.level + 1] if is_package else parts[: len(parts) - node.level]
                 base = ".".join(pkg + ([base] if base else []))
             names.add(base)
             names.update(f"{base}.{a.name}" for a in node.names)
@@ -123,7 +124,7 @@ def _closure(path):
         for f in _module_files(todo.pop()):
             if f not in seen:
                 seen.add(f)
-                todo += sorted(_imported_names(ast.parse(f.read_text()), _module_name(f)))
+                todo += sorted(_imported_names(ast.parse(f.read_text()), _module_name(f), f.name == "__init__.py"))
     return tuple(sorted(str(f) for f in seen))
 
 
