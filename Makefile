@@ -12,7 +12,7 @@ DEB_PACKAGES := texlive-latex-base texlive-latex-recommended texlive-fonts-recom
 # Siconos (INRIA) for the validation cross-check; runs under the system python3 (its numpy).
 DEB_PACKAGES += python3-siconos
 
-.PHONY: all setup debs test test-fast lint bench clean
+.PHONY: all setup debs test test-fast lint bench docs clean
 all: setup
 	$(BIN)/snakemake -j$(CORES) --configfile $(CONFIG)
 	$(BIN)/snakemake --configfile $(CONFIG) --report results/report.html
@@ -48,9 +48,12 @@ debs:
 	fi
 
 test: setup
+	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q
 
+# For iteration: ruff and every test but the slow DAG runs.
 test-fast: setup
+	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q -m "not slow"
 
 lint: setup
@@ -58,6 +61,18 @@ lint: setup
 
 bench: setup
 	$(BIN)/python benchmarks/bench_solvers.py
+
+# The API reference, generated from the docstrings into docs/api/ (not tracked).
+DOCS_STAMP := $(VENV)/.nofall-docs-installed
+$(DOCS_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[test,docs]'
+	touch $(DOCS_STAMP)
+
+# nofall.__all__ names the public API only, so its modules and subpackages are listed explicitly.
+DOC_MODULES = $(shell cd src && ls nofall/*.py nofall/*/__init__.py nofall/solvers/*.py | grep -v __main__ | sed 's,/__init__\.py$$,,; s,\.py$$,,; s,/,.,g' | sort -u)
+docs: setup $(DOCS_STAMP)
+	rm -rf docs/api
+	$(BIN)/pdoc --docformat markdown -o docs/api $(DOC_MODULES)
 
 clean:
 	rm -rf results .snakemake

@@ -3,12 +3,24 @@
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 import pytest
+from scipy.optimize import brentq
 
-from nofall import Forcing, Pendulum
-from nofall.wazewski import ExitMap, LinearCurve, exit_map
+from nofall import Forcing, Pendulum, analytic, simulate
+from nofall.wazewski import (
+    KINDS,
+    ExitMap,
+    LinearCurve,
+    Survivor,
+    _confirm,
+    exit_map,
+    parallel_lines,
+    shoot,
+    survivor_family,
+)
 
 
 def test_linear_curve_ends_and_values():
@@ -59,13 +71,6 @@ def test_exit_map_rejects_bad_horizon_and_grid():
 # ---------------------------------------------------------------------------------------------
 # shoot
 # ---------------------------------------------------------------------------------------------
-import warnings
-
-from scipy.optimize import brentq
-
-from nofall import analytic, simulate
-from nofall.wazewski import KINDS, Survivor, _confirm, parallel_lines, shoot, survivor_family
-
 
 def _stable_manifold_s(pend, a, curve):
     """s where the curve meets the saddle's stable manifold, mu = 0 and constant a (independent).
@@ -123,7 +128,7 @@ def test_interval_case_matches_the_stick_set():
     assert sv.bracket is None and sv.interval is not None
     (q_lo, q_hi), = analytic.stick_set(pend, 0.0)
     # A start with p0 != 0 first slides: the interval's left end is the start whose slide stops
-    # exactly at q_lo (closed-form arc, DESIGN.md §2); by symmetry the right end is pi minus it.
+    # exactly at q_lo (closed-form arc, docs/closed-forms.md §3); by symmetry the right end is pi minus it.
     def stop_minus_edge(s):
         q0, p0 = curve(s)
         return analytic.arc_end(pend, 0.0, float(q0), float(p0)).q_end - q_lo

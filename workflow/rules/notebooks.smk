@@ -9,7 +9,7 @@ NOTEBOOKS = f"{RESULTS}/notebooks"
 #: here (any notebook may take it as an input).
 NOTEBOOK_CONFIG = f"{NOTEBOOKS}/config.json"
 
-# The validation family's notebook (validation.smk stays as the foundation left it).
+# The validation family's notebook (registered here: validation.smk defines no notebook inputs).
 NOTEBOOK_INPUTS["validation"] = {
     "numbers": NUMBERS["validation"],
     "orbit_errors": validation_path("orbit_errors.csv"),
@@ -37,7 +37,7 @@ wildcard_constraints:
 
 rule notebook_config:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/notebook_config.py"),
     output:
         config=NOTEBOOK_CONFIG,
     log:
@@ -54,7 +54,7 @@ rule notebook_config:
 
 rule notebook_run:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=lambda wc: library_sources("../scripts/notebook_run.py", f"notebooks/{wc.notebook}.ipynb"),
         notebook=os.path.join(NOTEBOOK_SOURCE, "{notebook}.ipynb"),
         data=lambda wc: list(NOTEBOOK_INPUTS[wc.notebook].values()),
     output:
@@ -76,7 +76,7 @@ rule notebook_run:
 
 rule notebook_html:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/notebook_html.py"),
         notebook=rules.notebook_run.output.notebook,
     output:
         html=report(
