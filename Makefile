@@ -10,7 +10,7 @@ CONFIG ?= config/config.yaml
 # Debian packages the paper build and its tests need.
 DEB_PACKAGES := texlive-latex-base texlive-latex-recommended texlive-fonts-recommended latexmk poppler-utils
 
-.PHONY: all setup debs test test-fast lint bench clean
+.PHONY: all setup debs test test-fast lint bench clean setup-slurm slurm-test
 all: setup
 	$(BIN)/snakemake -j$(CORES) --configfile $(CONFIG)
 	$(BIN)/snakemake --configfile $(CONFIG) --report results/report.html
@@ -45,11 +45,26 @@ debs:
 	  fi; \
 	fi
 
-test: setup
+test: setup setup-slurm
 	$(BIN)/python -m pytest -q
 
 test-fast: setup
-	$(BIN)/python -m pytest -q -m "not slow"
+	$(BIN)/python -m pytest -q -m "not slow and not slurm"
+
+# The SLURM executor plugin (pyproject's [slurm] extra): `make setup-slurm`, or `make setup SLURM=1`.
+SLURM_STAMP := $(VENV)/.nofall-slurm-installed
+setup-slurm: $(SLURM_STAMP)
+$(SLURM_STAMP): $(STAMP) pyproject.toml
+	$(BIN)/python -m pip install --quiet -e '.[test,slurm]'
+	touch $(SLURM_STAMP)
+ifeq ($(SLURM),1)
+setup: setup-slurm
+endif
+
+# The quick DAG on a local single-node SLURM cluster against a local run, table by table
+# (workflow/slurm/slurm_test.py; starts the cluster as root and stops it unless it was running).
+slurm-test: setup setup-slurm
+	$(BIN)/python workflow/slurm/slurm_test.py
 
 lint: setup
 	$(BIN)/snakemake --lint

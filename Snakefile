@@ -21,6 +21,8 @@ include: "workflow/rules/equilibria.smk"
 include: "workflow/rules/paper.smk"
 include: "workflow/rules/notebooks.smk"
 include: "workflow/rules/archive.smk"
+# After every rule: which rules a cluster executor runs on the submitting host.
+include: "workflow/rules/localrules.smk"
 
 
 rule all:

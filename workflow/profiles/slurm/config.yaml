@@ -1,31 +1,49 @@
-# Run the same DAG on a SLURM cluster with the Snakemake SLURM executor plugin (Snakemake >= 8):
-#   pip install snakemake-executor-plugin-slurm          # into the project venv, on the login node
+# Run the DAG on a SLURM cluster with the Snakemake SLURM executor plugin (pyproject's [slurm] extra):
+#   make setup-slurm                                  # plugin into the project venv, on the login node
 #   .venv/bin/snakemake --workflow-profile workflow/profiles/slurm [--configfile config/quick.yaml]
-# Every rule becomes one sbatch job; the sweeps are cut into one job per mu row (rule sweeps_chunk), so
-# a sweep spreads over as many nodes as it has rows. The working directory must be on a file system
-# shared by the login and compute nodes (results/, .snakemake/ and the venv are read from there).
-# Results are identical to a local run: every table is independent of where and in which order jobs ran.
+# Each job becomes one sbatch job, except the tiny ones (every *_numbers rule, the sweeps' merges, the
+# paper, the notebook config and the archive: workflow/rules/localrules.smk), which run on the
+# submitting host because queueing them would cost more than running them. The jobs that scale are the
+# sweeps' chunks (rule sweeps_chunk, one per mu row): a wider grid means more of them side by side.
+# Tables are identical to a local run (`make slurm-test` checks it on a local single-node cluster).
+#
+# ---- For the admin of a real cluster ----------------------------------------------------------------
+# * Account and partition: uncomment slurm_account and slurm_partition under default-resources. Without
+#   an account the plugin guesses one from sacct and else submits without (fine where accounting is off,
+#   as on workflow/slurm/local-cluster.sh); without a partition jobs go to the cluster's default one.
+# * Shared file system: run from a directory that the login and the compute nodes see at the same path.
+#   Each job runs `.venv/bin/python -m snakemake` on the compute node, reading the repository, the venv,
+#   results/ and .snakemake/ from there; the tiny local jobs also need TeX (make setup) on the login node.
+# * Job states come from squeue (slurm-status-command below): it needs no slurmdbd, and it is reliable
+#   while MinJobAge in slurm.conf is at least 3 x slurm-init-seconds-before-status-checks (default
+#   MinJobAge is 300 s). With accounting you may use sacct instead.
+# * Limits: runtime is a wall-time limit in minutes, mem_mb in MB per job; the values below come from
+#   the measured needs (results/benchmarks/*.tsv: the largest max_rss of any job of the quick config is
+#   0.34 GB, notebooks included) with ample room; raise runtime for wider sweeps or longer horizons.
 executor: slurm
 jobs: 100                 # jobs queued or running at once
 latency-wait: 60          # [s] shared file systems can be slow to show a job's outputs
-retries: 1                # resubmit a job once (e.g. after a node failure)
+retries: 1                # resubmit a failed or cancelled job once (node failure, scancel, preemption)
 rerun-incomplete: true
 printshellcmds: true
 show-failed-logs: true
 keep-going: true          # one failed job does not stop independent ones
-# Account and partition of your cluster (the plugin can guess the account; the partition it cannot):
+# As in profiles/default: a killed run's directory lock would block the plain rerun (see README).
+nolock: true
+slurm-status-command: squeue
+slurm-init-seconds-before-status-checks: 5   # [s] first poll, and again after every finished job
 default-resources:
   # slurm_account: "my_account"
   # slurm_partition: "short"
   runtime: 30             # [min] wall-time limit of one job
-  mem_mb: 2000
-  cpus_per_task: 1
+  mem_mb: 1000            # [MB] per job (measured: at most 0.34 GB, papermill notebooks)
 set-resources:
-  sweeps_chunk:           # one mu row: ~16 shootings, each well under a second on one core
+  sweeps_chunk:           # one mu row of a sweep: its shootings, each about 0.5 s on one core
     runtime: 20
-    mem_mb: 1500
-  sweeps_scaling:
-    runtime: 20
+    mem_mb: 600           # measured 0.21 GB
+  equilibria_sweep:       # threads: 2 (numba), so the plugin asks for 2 CPUs
+    runtime: 30
+    mem_mb: 1500          # measured 0.31 GB on the quick grid; the full grid holds 2501 x 2001 end states
 set-threads:
   sweeps_chunk: 1
   sweeps_scaling: 1
