@@ -215,7 +215,12 @@ def test_scancel_of_a_running_sweep_chunk_is_retried_and_tables_match(quick_run,
     jobid = fault["cancelled"]["jobid"]
     log = Path(s["slurm"]["log"]).read_text()
     assert f"SLURM jobid {jobid}" in log
-    # either the profile's retry resubmitted it or the plain rerun completed the DAG
-    assert fault["finished_by_retry"] or fault["rerun"]["returncode"] == 0
+    # Snakemake saw the cancellation as a failed job ...
+    assert re.search(rf"SLURM-job '{jobid}' failed, SLURM status is: 'CANCELLED'", log), "cancellation not seen"
+    # ... and either the profile's retry resubmitted it or the plain rerun completed the DAG
+    if fault["finished_by_retry"]:
+        assert re.search(r"^Trying to restart job \d+\.", log, re.M)
+    else:
+        assert fault["rerun"]["returncode"] == 0
     assert s["comparison"]["identical"], s["comparison"]
     assert r.stdout.strip().splitlines()[-1].startswith("tables identical")

@@ -80,7 +80,7 @@ def run_dag(cmd: list[str], workdir: Path, log: Path, fault=None) -> tuple[int, 
 class Canceller:
     """Cancels the first ``FAULT_RULE`` job of this run's directory once it has run for ``after`` s."""
 
-    def __init__(self, after: float = 2.0, timeout: float = 3600.0):
+    def __init__(self, after: float = 1.0, timeout: float = 3600.0):
         self.after, self.timeout = after, timeout
         self.cancelled: dict | None = None
 
