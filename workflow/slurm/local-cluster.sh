@@ -29,12 +29,14 @@ PACKAGES="slurm-wlm munge"
 log() { echo "local-cluster: $*" >&2; }
 die() { log "error: $*"; exit 1; }
 
-pid_alive() {  # pid_alive FILE: the pid in FILE names a live, non-zombie process
+pid_alive() {  # pid_alive FILE NAME: FILE holds the pid of a live, non-zombie process called NAME
   local pid
   [ -s "$1" ] || return 1
   pid=$(cat "$1")
   [[ $pid =~ ^[0-9]+$ ]] || return 1
   [ -d "/proc/$pid" ] || return 1
+  # a stale pid file (machine restarted, daemon crashed) may name a recycled pid: check what it runs
+  [ "$(cat "/proc/$pid/comm" 2>/dev/null)" = "$2" ] || return 1
   ! grep -q '^State:[[:space:]]*Z' "/proc/$pid/status" 2>/dev/null
 }
 
@@ -130,7 +132,7 @@ start_munge() {
   chown munge:munge /run/munge /var/lib/munge /var/log/munge "$STATE/munge"
   runuser -u munge -- munged --pid-file="$STATE/munge/munged.pid"
   for _ in $(seq 50); do
-    if pid_alive "$STATE/munge/munged.pid"; then touch "$STATE/munged.ours"; break; fi
+    if pid_alive "$STATE/munge/munged.pid" munged; then touch "$STATE/munged.ours"; break; fi
     sleep 0.1
   done
   munge -n | unmunge >/dev/null || die "munged does not answer"
@@ -138,10 +140,10 @@ start_munge() {
 
 start_daemon() {  # start_daemon slurmctld|slurmd
   local name=$1
-  if pid_alive "$STATE/$name.pid"; then return 0; fi
+  if pid_alive "$STATE/$name.pid" "$name"; then return 0; fi
   if [ "$name" = slurmctld ]; then slurmctld -i; else slurmd; fi
   for _ in $(seq 100); do
-    pid_alive "$STATE/$name.pid" && { touch "$STATE/$name.ours"; return 0; }
+    pid_alive "$STATE/$name.pid" "$name" && { touch "$STATE/$name.ours"; return 0; }
     sleep 0.1
   done
   die "$name did not start; its log: $STATE/$name.log"
@@ -169,6 +171,8 @@ cmd_start() {
   install_packages
   [ "$(id -u)" = 0 ] || die "starting the daemons needs root (run: sudo $0 start)"
   mkdir -p "$STATE"
+  # whatever fails from here on, stop the daemons this call started (never leave half a cluster)
+  trap 'log "start failed: stopping the daemons it started"; cmd_stop' EXIT
   write_conf
   start_munge
   start_daemon slurmctld
@@ -177,20 +181,18 @@ cmd_start() {
   while [ $SECONDS -lt $deadline ]; do
     state=$(node_state)
     case "$state" in
-      idle*) cmd_status; return 0 ;;
+      idle*) trap - EXIT; cmd_status; return 0 ;;
       down*|drain*|unk*|"") scontrol update nodename=ALL state=resume >/dev/null 2>&1 || true ;;
     esac
     sleep 1
   done
-  log "the node did not become idle within $WAIT_S s (state: ${state:-none}); logs in $STATE"
-  cmd_stop
-  exit 1
+  die "the node did not become idle within $WAIT_S s (state: ${state:-none}); logs in $STATE"
 }
 
 stop_one() {  # stop_one NAME PIDFILE: SIGTERM the pid in PIDFILE if this script started NAME
   local name=$1 pidfile=$2 pid
   [ -e "$STATE/$name.ours" ] || return 0
-  if pid_alive "$pidfile"; then
+  if pid_alive "$pidfile" "$name"; then
     pid=$(cat "$pidfile")
     kill -TERM "$pid" 2>/dev/null || true
     for _ in $(seq 100); do [ -d "/proc/$pid" ] || break; sleep 0.1; done
@@ -202,7 +204,7 @@ stop_one() {  # stop_one NAME PIDFILE: SIGTERM the pid in PIDFILE if this script
 
 cmd_stop() {
   # jobs still running would keep their slurmstepd alive after slurmd: cancel them first
-  if [ -e "$STATE/slurmctld.ours" ] && pid_alive "$STATE/slurmctld.pid"; then
+  if [ -e "$STATE/slurmctld.ours" ] && pid_alive "$STATE/slurmctld.pid" slurmctld; then
     scancel --partition="$PARTITION" --full >/dev/null 2>&1 || true
     for _ in $(seq 60); do
       [ -z "$(squeue -h -t RUNNING,COMPLETING,PENDING -o %i 2>/dev/null)" ] && break
