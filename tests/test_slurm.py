@@ -158,7 +158,7 @@ def _driver(tmp_path: Path, local_run: Path, *extra: str) -> tuple[subprocess.Co
     summary = tmp_path / "summary.json"
     r = subprocess.run([sys.executable, str(DRIVER), "--scratch", str(tmp_path / "scratch"),
                         "--local-run", str(local_run), "--summary-json", str(summary), *extra],
-                       capture_output=True, text=True, timeout=5400)
+                       capture_output=True, text=True, timeout=3600)
     data = json.loads(summary.read_text()) if summary.exists() else {}
     return r, data
 
