@@ -12,7 +12,7 @@ DEB_PACKAGES := texlive-latex-base texlive-latex-recommended texlive-fonts-recom
 # Siconos (INRIA) for the validation cross-check; runs under the system python3 (its numpy).
 DEB_PACKAGES += python3-siconos
 
-.PHONY: all setup debs test test-fast lint bench docs clean
+.PHONY: all setup debs test test-fast lint bench docs clean setup-slurm slurm-test
 all: setup
 	$(BIN)/snakemake -j$(CORES) --configfile $(CONFIG)
 	$(BIN)/snakemake --configfile $(CONFIG) --report results/report.html
@@ -47,14 +47,29 @@ debs:
 	  fi; \
 	fi
 
-test: setup
+test: setup setup-slurm
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q
 
 # For iteration: ruff and every test but the slow DAG runs.
 test-fast: setup
 	$(BIN)/ruff check .
-	$(BIN)/python -m pytest -q -m "not slow"
+	$(BIN)/python -m pytest -q -m "not slow and not slurm"
+
+# The SLURM executor plugin (pyproject's [slurm] extra): `make setup-slurm`, or `make setup SLURM=1`.
+SLURM_STAMP := $(VENV)/.nofall-slurm-installed
+setup-slurm: $(SLURM_STAMP)
+$(SLURM_STAMP): $(STAMP) pyproject.toml
+	$(BIN)/python -m pip install --quiet -e '.[test,slurm]'
+	touch $(SLURM_STAMP)
+ifeq ($(SLURM),1)
+setup: setup-slurm
+endif
+
+# The quick DAG on a local single-node SLURM cluster against a local run, table by table
+# (workflow/slurm/slurm_test.py; starts the cluster as root and stops it unless it was running).
+slurm-test: setup setup-slurm
+	$(BIN)/python workflow/slurm/slurm_test.py
 
 lint: setup
 	$(BIN)/snakemake --lint
