@@ -10,7 +10,6 @@ import json
 import re
 
 import pytest
-
 from conftest import needs_outputs
 
 TARGET = "results/certificates/numbers.json"

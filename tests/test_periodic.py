@@ -17,8 +17,14 @@ import numpy as np
 import pytest
 
 from nofall import Forcing, Pendulum, simulate
-from nofall.periodic import (PeriodicOrbit, departure_time, find_periodic, orbit_state, stick_episodes,
-                             variational_monodromy)
+from nofall.periodic import (
+    PeriodicOrbit,
+    departure_time,
+    find_periodic,
+    orbit_state,
+    stick_episodes,
+    variational_monodromy,
+)
 from nofall.wazewski import LinearCurve, shoot
 
 G = 9.81

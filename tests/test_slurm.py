@@ -27,7 +27,6 @@ from pathlib import Path
 
 import pytest
 import yaml
-
 from conftest import ROOT
 
 from nofall.runcompare import compare_runs, local_rule_jobs, result_files, slurm_job_ids

@@ -7,8 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from nofall import Forcing, Pendulum, simulate, simulate_batch
-from nofall import survivors
+from nofall import Forcing, Pendulum, simulate, simulate_batch, survivors
 from nofall.wazewski import LinearCurve, _chain_resolved, shoot
 
 G = 9.81

@@ -13,7 +13,6 @@ from nofall.model import Pendulum
 from nofall.solvers import get_solver
 from nofall.solvers.trajectory import BatchResult, Trajectory
 
-
 #: Kept importable from here; the checks live in ``nofall._validate`` so the solvers need not import this module.
 check_run = _validate.check_run
 

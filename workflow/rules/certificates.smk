@@ -26,7 +26,7 @@ CERTIFICATES_OUTPUTS = (
 
 rule certificates_case:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/certificates_case.py"),
     output:
         record=f"{CERTIFICATES}/{{name}}.json",
         timing=f"{CERTIFICATES}/timing/{{name}}_timing.csv",
@@ -49,7 +49,7 @@ rule certificates_case:
 
 rule certificates_summary:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/certificates_summary.py"),
         records=[f"{CERTIFICATES}/{n}.json" for n in CERTIFICATE_CASES],
     output:
         summary=report(

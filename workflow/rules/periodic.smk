@@ -26,7 +26,7 @@ PERIODIC_OUTPUTS = (
 
 rule periodic_orbits:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/periodic_orbits.py"),
     output:
         orbits=report(f"{PERIODIC}/orbits.csv", caption="../report/periodic_orbits_table.rst", category="Periodic orbits", subcategory="Tables"),
         orbits_meta=f"{PERIODIC}/orbits.json",
@@ -51,7 +51,7 @@ rule periodic_orbits:
 # One job: a few grid points at a few horizons (the longest dominates the cost).
 rule periodic_horizon:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/periodic_horizon.py"),
     output:
         table=report(f"{SWEEPS_DIR}/horizon.csv", caption="../report/periodic_horizon_table.rst", category="Periodic orbits", subcategory="Tables"),
         meta=f"{SWEEPS_DIR}/horizon.json",
@@ -72,7 +72,7 @@ rule periodic_horizon:
 
 rule periodic_figures:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/periodic_figures.py"),
         sweeps=[f"{SWEEPS_DIR}/{name}.csv" for name in SWEEPS],
         horizon=f"{SWEEPS_DIR}/horizon.csv",
     output:
@@ -92,7 +92,7 @@ rule periodic_figures:
 
 rule periodic_numbers:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/periodic_numbers.py"),
         orbits=f"{PERIODIC}/orbits.csv",
         horizon=f"{SWEEPS_DIR}/horizon.csv",
     output:

@@ -295,7 +295,7 @@ rule validation_siconos_toolchain:
 
 rule validation_siconos_cases:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/validation_siconos_cases.py"),
     output:
         cases=f"{SICONOS_DIR}/cases.json",
     log:
@@ -339,7 +339,7 @@ rule validation_siconos_run:
 
 rule validation_siconos_compare:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/validation_siconos_compare.py"),
         cases=rules.validation_siconos_cases.output.cases,
         runs=expand(rules.validation_siconos_run.output.runs, siconos_case=SICONOS_CASES),
         samples=expand(rules.validation_siconos_run.output.samples, siconos_case=SICONOS_CASES),
@@ -368,7 +368,7 @@ rule validation_siconos_compare:
 
 rule validation_figure_siconos:
     input:
-        lib=LIBRARY_SOURCES,
+        lib=library_sources("../scripts/validation_figure_siconos.py"),
         table=rules.validation_siconos_compare.output.table,
     output:
         pdf=report(

@@ -40,7 +40,6 @@ import tempfile
 import time
 
 import numpy as np
-import siconos
 import siconos.kernel as sk
 
 FORMS = ("linear", "nonlinear")

@@ -2,8 +2,7 @@
 import sys
 
 import nofall
-from nofall import io
-from nofall import siconos_compare
+from nofall import io, siconos_compare
 from nofall import validation as v
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)

@@ -30,8 +30,16 @@ import nofall
 from nofall.forcing import Forcing
 from nofall.io import atomic_write
 from nofall.model import Pendulum
-from nofall.rigorous.balls import (ArbModel, CertificationFailed, ball_str, decimal_forcing, decimal_pendulum,
-                                   law_text, parse_ball, sign)
+from nofall.rigorous.balls import (
+    ArbModel,
+    CertificationFailed,
+    ball_str,
+    decimal_forcing,
+    decimal_pendulum,
+    law_text,
+    parse_ball,
+    sign,
+)
 from nofall.rigorous.enclose import ORDER, Enclosure, enclose
 
 METHOD = ("validated Taylor integration in arb (order {order}, first-order Picard a-priori enclosure, "
