@@ -25,7 +25,7 @@ FIGURE_DOWNSTREAM = re.compile(r"^(\w+_figures?(_\w+)?|notebook_run|notebook_htm
 
 
 #: Rules with no inputs on purpose: the TeX probe runs first, so a machine without TeX fails at once.
-NO_INPUTS = {"paper_toolchain"}
+NO_INPUTS = {"paper_toolchain", "validation_siconos_toolchain"}
 
 
 def _rule_blocks() -> list[tuple[str, str, str]]:

@@ -49,10 +49,11 @@ def test_bad_paper_config_fails_before_any_job(tmp_path):
 
 @pytest.mark.skipif(not Path("/usr/bin/env").exists(), reason="needs /usr/bin/env")
 def test_missing_tex_fails_at_once_with_the_apt_get_line(tmp_path):
-    # a PATH with the venv and the basic tools but none of TeX's programs
+    # a PATH with the venv and the basic tools but none of TeX's programs ("which": the SLURM executor
+    # plugin, when installed, runs `which sacct` as snakemake loads it)
     bindir = tmp_path / "bin"
     bindir.mkdir()
-    for tool in ("git", "sh", "bash", "env", "uname"):
+    for tool in ("git", "sh", "bash", "env", "uname", "which"):
         if shutil.which(tool):
             os.symlink(shutil.which(tool), bindir / tool)
     env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{bindir}")
