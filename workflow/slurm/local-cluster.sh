@@ -141,7 +141,9 @@ start_munge() {
 start_daemon() {  # start_daemon slurmctld|slurmd
   local name=$1
   if pid_alive "$STATE/$name.pid" "$name"; then return 0; fi
-  if [ "$name" = slurmctld ]; then slurmctld -i; else slurmd; fi
+  # -c: a fresh controller starts with no jobs; a run killed before it could stop the cluster (a
+  # SIGKILLed test, a session that ended) must not leave its queued jobs to be resumed by the next one.
+  if [ "$name" = slurmctld ]; then slurmctld -c -i; else slurmd; fi
   for _ in $(seq 100); do
     pid_alive "$STATE/$name.pid" "$name" && { touch "$STATE/$name.ours"; return 0; }
     sleep 0.1
