@@ -28,6 +28,7 @@ include: "workflow/rules/localrules.smk"
 
 
 rule all:
+    "The default target: every output the families registered in TARGETS (workflow/rules/common.smk)."
     default_target: True
     input:
         all_targets(),

@@ -25,6 +25,7 @@ PERIODIC_OUTPUTS = (
 
 
 rule periodic_orbits:
+    "Periodic orbits that the Wazewski survivors shadow, with their table and figure."
     input:
         lib=library_sources("../scripts/periodic_orbits.py"),
     output:
@@ -50,6 +51,7 @@ rule periodic_orbits:
 
 # One job: a few grid points at a few horizons (the longest dominates the cost).
 rule periodic_horizon:
+    "Horizon study: sweep points re-shot at longer horizons (results/sweeps/horizon.csv)."
     input:
         lib=library_sources("../scripts/periodic_horizon.py"),
     output:
@@ -71,6 +73,7 @@ rule periodic_horizon:
 
 
 rule periodic_figures:
+    "Figures of the survivor classes and of the horizon study (PDF and PNG)."
     input:
         lib=library_sources("../scripts/periodic_figures.py"),
         sweeps=[f"{SWEEPS_DIR}/{name}.csv" for name in SWEEPS],
@@ -91,6 +94,7 @@ rule periodic_figures:
 
 
 rule periodic_numbers:
+    "Headline numbers of the periodic-orbit family (numbers.json for the paper)."
     input:
         lib=library_sources("../scripts/periodic_numbers.py"),
         orbits=f"{PERIODIC}/orbits.csv",
