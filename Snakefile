@@ -23,6 +23,7 @@ include: "workflow/rules/periodic.smk"
 include: "workflow/rules/paper.smk"
 include: "workflow/rules/notebooks.smk"
 include: "workflow/rules/archive.smk"
+include: "workflow/rules/summary.smk"
 # After every rule: which rules a cluster executor runs on the submitting host.
 include: "workflow/rules/localrules.smk"
 
