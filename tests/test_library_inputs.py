@@ -24,8 +24,8 @@ RULES = ROOT / "workflow" / "rules"
 FIGURE_DOWNSTREAM = re.compile(r"^(\w+_figures?(_\w+)?|notebook_run|notebook_html|paper_\w+|archive|summary|all)$")
 
 
-#: Rules with no inputs on purpose: the TeX probe runs first, so a machine without TeX fails at once.
-NO_INPUTS = {"paper_toolchain"}
+#: Rules with no inputs on purpose: the TeX and Siconos probes run first, so a machine without them fails at once.
+NO_INPUTS = {"paper_toolchain", "validation_siconos_toolchain"}
 
 
 def _rule_blocks() -> list[tuple[str, str, str]]:

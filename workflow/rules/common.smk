@@ -22,7 +22,8 @@ def validate(data, schema, set_default=True):
 
         # the family sections validate config[family]: find which one for the key path
         prefix = "" if data is config else next((k for k, v in config.items() if v is data), "")
-        raise WorkflowError(describe(cause, prefix, list(workflow.overwrite_configfiles or []))) from None
+        raise WorkflowError("Error validating config file.",
+                            describe(cause, prefix, list(workflow.overwrite_configfiles or []))) from None
 
 
 # Fills in the schema's defaults and rejects unknown keys and out-of-range values before the DAG is
