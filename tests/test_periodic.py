@@ -295,3 +295,32 @@ def test_orbit_row_and_figure(tmp_path, moving_orbit, moving_survivor):
     assert (tmp_path / "o.png").stat().st_size > 1000 and (tmp_path / "o.pdf").stat().st_size > 1000
     with pytest.raises(ValueError, match="panels"):
         fp.periodic_orbits_figure([])
+
+
+def test_figure_panels_survive_the_tables(tmp_path, moving_orbit, moving_survivor):
+    """The figure job draws from orbits.csv + orbit_trajectories.csv: the panels read back are the ones written."""
+    from nofall import io
+    from nofall.periodic import orbit_row, shadowing_distance
+    from nofall.periodic_study import ORBIT_COLUMNS, TRAJECTORY_COLUMNS, panels_from_tables, trajectory_columns
+    from nofall.validation import rows_from_columns
+
+    tr, o = moving_survivor.trajectory, moving_orbit
+    panel = dict(orbit_t=o.trajectory.t, orbit_q=o.trajectory.q, orbit_p=o.trajectory.p, survivor_t=tr.t,
+                 survivor_q=tr.q, survivor_p=tr.p, distance=shadowing_distance(o, tr))
+    row = {k: math.nan for k in ORBIT_COLUMNS}
+    row.update(orbit_row(o), name="moving", found=True, t_departure=departure_time(o, tr, 1e-6))
+    lost = {**row, "name": "lost", "found": False}
+    io.write_table(tmp_path / "orbits.csv", [row, lost], columns=list(ORBIT_COLUMNS))
+    io.write_table(tmp_path / "traj.csv", trajectory_columns([panel], ["moving"]), columns=list(TRAJECTORY_COLUMNS))
+    back = panels_from_tables(rows_from_columns(io.read_table(tmp_path / "orbits.csv")),
+                              io.read_table(tmp_path / "traj.csv"), [{"name": "moving", "label": "M"}], 1e-6)
+    assert len(back) == 1 and back[0]["label"] == "M" and back[0]["threshold"] == 1e-6
+    for k in ("orbit_q", "orbit_p", "survivor_t", "survivor_q", "survivor_p", "distance"):
+        np.testing.assert_array_equal(back[0][k], np.asarray(panel[k], float), err_msg=k)  # repr round-trips floats
+    assert back[0]["t_departure"] == row["t_departure"] or math.isnan(row["t_departure"])
+    with pytest.raises(ValueError, match="no survivor rows"):
+        io.write_table(tmp_path / "t2.csv", {**trajectory_columns([panel], ["moving"]),
+                                             "what": ["orbit"] * len(trajectory_columns([panel], ["moving"])["what"])})
+        panels_from_tables([row], io.read_table(tmp_path / "t2.csv"), [], 1e-6)
+    with pytest.raises(ValueError, match="one name per panel"):
+        trajectory_columns([panel], [])

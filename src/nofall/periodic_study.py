@@ -78,6 +78,61 @@ def case_orbit(pendulum: Mapping[str, Any], case: Mapping[str, Any], horizon: fl
     return row, panel
 
 
+#: Columns of results/periodic/orbit_trajectories.csv: one period of each orbit and the survivor's run,
+#: with the survivor's distance |q - q_orbit| [rad] (NaN on the orbit's own rows).
+TRAJECTORY_COLUMNS = ("name", "what", "t", "q", "p", "distance")
+
+
+def trajectory_columns(panels: Sequence[Mapping[str, Any]], names: Sequence[str]) -> dict[str, list]:
+    """The figure panels of ``case_orbit`` (case ``names[i]`` for ``panels[i]``) as table columns."""
+    if len(panels) != len(names):
+        raise ValueError(f"one name per panel: {len(panels)} panels, {len(names)} names")
+    out: dict[str, list] = {c: [] for c in TRAJECTORY_COLUMNS}
+    for name, panel in zip(names, panels):
+        for what in ("orbit", "survivor"):
+            t = np.asarray(panel[f"{what}_t"], float)
+            dist = np.asarray(panel["distance"], float) if what == "survivor" else np.full(t.shape, math.nan)
+            out["name"] += [name] * t.size
+            out["what"] += [what] * t.size
+            for k, v in (("t", t), ("q", panel[f"{what}_q"]), ("p", panel[f"{what}_p"]), ("distance", dist)):
+                out[k] += [float(x) for x in np.asarray(v, float)]
+    return out
+
+
+def panels_from_tables(orbits: Sequence[Mapping[str, Any]], trajectories: Mapping[str, np.ndarray],
+                       cases: Sequence[Mapping[str, Any]], threshold: float) -> list[dict]:
+    """Rebuild the figure panels from orbits.csv rows and orbit_trajectories.csv columns.
+
+    Panels come in the order of ``orbits`` (cases with ``found`` only); ``cases`` (the config's)
+    give the labels. The figure job draws from the tables, so a change of style reruns no numerics.
+    """
+    labels = {c["name"]: c.get("label") or c["name"] for c in cases}
+    names = np.asarray(trajectories["name"]).astype(str)
+    what = np.asarray(trajectories["what"]).astype(str)
+    panels = []
+    for row in orbits:
+        if not _truth(row["found"]):
+            continue
+        name = str(row["name"])
+        panel: dict[str, Any] = {"label": labels.get(name, name), "t_departure": float(row["t_departure"]),
+                                 "threshold": float(threshold)}
+        for w in ("orbit", "survivor"):
+            sel = (names == name) & (what == w)
+            if not sel.any():
+                raise ValueError(f"orbit_trajectories has no {w} rows for case {name!r}")
+            for k in ("t", "q", "p"):
+                panel[f"{w}_{k}"] = np.asarray(trajectories[k], float)[sel]
+            if w == "survivor":
+                panel["distance"] = np.asarray(trajectories["distance"], float)[sel]
+        panels.append(panel)
+    return panels
+
+
+def _truth(v: Any) -> bool:
+    """A boolean cell: True/False as written, or "true"/"false" as read back from a table."""
+    return v if isinstance(v, bool) else str(v).strip().lower() == "true"
+
+
 def _direct_run(pend, f, sv, horizon, shoot_options):
     from nofall.simulation import simulate
 
@@ -113,10 +168,7 @@ def horizon_rows(sweep, mus: Sequence[float], amps: Sequence[float], horizons: S
 
 def headline_numbers(orbit_rows: Sequence[Mapping[str, Any]], horizon: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     """numbers.json of the family (keys [a-z][a-z0-9_]*): the orbits and the horizon study."""
-    def truth(v):
-        return v if isinstance(v, bool) else str(v).strip().lower() == "true"
-
-    out: dict[str, Any] = {"n_cases": len(orbit_rows), "n_orbits": sum(truth(r["found"]) for r in orbit_rows)}
+    out: dict[str, Any] = {"n_cases": len(orbit_rows), "n_orbits": sum(_truth(r["found"]) for r in orbit_rows)}
     for r in orbit_rows:
         key = r["name"]
         for col in ("residual", "max_multiplier", "q_min", "q_max", "n_stick", "period", "t_departure", "t_direct"):
@@ -131,7 +183,7 @@ def headline_numbers(orbit_rows: Sequence[Mapping[str, Any]], horizon: Sequence[
         at = [r for r in horizon if float(r["horizon"]) == T]
         out[f"horizon_{label}_all_time"] = sum(r["survivor_class"] in ("permanent_equilibrium", "periodic", "boundary")
                                               for r in at)
-        out[f"horizon_{label}_reached"] = sum(truth(r["reached_horizon"]) for r in at)
+        out[f"horizon_{label}_reached"] = sum(_truth(r["reached_horizon"]) for r in at)
         out[f"horizon_{label}_interval_width"] = float(sum(float(r["interval_width"]) for r in at))
     out["horizon_class_changes"] = _class_changes(horizon)
     return out

@@ -32,8 +32,6 @@ rule periodic_orbits:
         orbits_meta=f"{PERIODIC}/orbits.json",
         trajectories=f"{PERIODIC}/orbit_trajectories.csv",
         trajectories_meta=f"{PERIODIC}/orbit_trajectories.json",
-        figure=report(f"{PERIODIC}/figures/orbits.pdf", caption="../report/periodic_orbits.rst", category="Periodic orbits", subcategory="Figures"),
-        figure_png=f"{PERIODIC}/figures/orbits.png",
     log:
         log_path("periodic_orbits"),
     benchmark:
@@ -46,6 +44,27 @@ rule periodic_orbits:
         NOFALL_ENV
     script:
         "../scripts/periodic_orbits.py"
+
+
+# Drawn from the tables, so a change of figure style reruns no orbit search.
+rule periodic_orbits_figure:
+    input:
+        lib=library_sources("../scripts/periodic_orbits_figure.py"),
+        orbits=f"{PERIODIC}/orbits.csv",
+        trajectories=f"{PERIODIC}/orbit_trajectories.csv",
+    output:
+        figure=report(f"{PERIODIC}/figures/orbits.pdf", caption="../report/periodic_orbits.rst", category="Periodic orbits", subcategory="Figures"),
+        figure_png=f"{PERIODIC}/figures/orbits.png",
+    log:
+        log_path("periodic_orbits_figure"),
+    benchmark:
+        benchmark_path("periodic_orbits_figure")
+    params:
+        section=config["periodic"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/periodic_orbits_figure.py"
 
 
 # One job: a few grid points at a few horizons (the longest dominates the cost).

@@ -1,9 +1,8 @@
-"""Snakemake script: the periodic orbit of every case's survivor; orbit table, trajectories, figure."""
+"""Snakemake script: the periodic orbit of every case's survivor; the orbit table and trajectories."""
 import sys
 
 import nofall
 from nofall import io, periodic_study
-from nofall.figures import periodic as fig
 from nofall.validation import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
@@ -11,7 +10,7 @@ out, p = snakemake.output, snakemake.params  # noqa: F821
 sec = p.section
 meta = provenance({"periodic": sec, "pendulum": p.pendulum}, sec["seed"], nofall_version=nofall.__version__,
                   pendulum=p.pendulum, shoot_settings=dict(p.shoot))
-rows, panels, traj = [], [], {"name": [], "what": [], "t": [], "q": [], "p": []}
+rows, panels, names = [], [], []
 for case in sec["cases"]:
     row, panel = periodic_study.case_orbit(p.pendulum, case, sec["horizon"], sec["departure_threshold"], p.shoot)
     rows.append(row)
@@ -19,15 +18,11 @@ for case in sec["cases"]:
           f"max multiplier {row['max_multiplier']}, leaves at t = {row['t_departure']} s")
     if panel is not None:
         panels.append(panel)
-        for what in ("orbit", "survivor"):
-            t, q, pp = (panel[f"{what}_{k}"] for k in ("t", "q", "p"))
-            traj["name"] += [case["name"]] * len(t)
-            traj["what"] += [what] * len(t)
-            traj["t"] += list(t)
-            traj["q"] += list(q)
-            traj["p"] += list(pp)
+        names.append(case["name"])
 if not panels:
     raise RuntimeError("no case gave a periodic orbit: nothing to draw")
 io.write_table(out.orbits, rows, meta, columns=list(periodic_study.ORBIT_COLUMNS))
-io.write_table(out.trajectories, traj, {**meta, "what": "orbit: one period of the orbit; survivor: the single run from the reported start"})
-fig.plot_periodic_orbits(panels, [out.figure, out.figure_png])
+io.write_table(out.trajectories, periodic_study.trajectory_columns(panels, names),
+               {**meta, "what": "orbit: one period of the orbit; survivor: the single run from the reported start; "
+                                "distance: the survivor's |q - q_orbit| [rad]"},
+               columns=list(periodic_study.TRAJECTORY_COLUMNS))
