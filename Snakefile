@@ -23,11 +23,13 @@ include: "workflow/rules/periodic.smk"
 include: "workflow/rules/paper.smk"
 include: "workflow/rules/notebooks.smk"
 include: "workflow/rules/archive.smk"
+include: "workflow/rules/summary.smk"
 # After every rule: which rules a cluster executor runs on the submitting host.
 include: "workflow/rules/localrules.smk"
 
 
 rule all:
+    "The default target: every output the families registered in TARGETS (workflow/rules/common.smk)."
     default_target: True
     input:
         all_targets(),

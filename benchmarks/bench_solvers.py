@@ -293,7 +293,7 @@ def print_report(rows: list[dict], refs: list[dict | None], fresh: dict | None, 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--n", type=int, default=10000, help="batch size N (default: %(default)s)")
-    ap.add_argument("--rounds", type=int, default=5, help="interleaved rounds, medians reported (default: %(default)s)")
+    ap.add_argument("--rounds", type=int, default=7, help="interleaved rounds, medians reported (default: %(default)s, as measured in the README)")
     ap.add_argument("--ref-sample", type=int, default=100, metavar="M",
                     help="starts run through the reference solver, evenly spread; 0 skips (default: %(default)s)")
     ap.add_argument("--fresh-runs", type=int, default=3, help="warm fresh processes timed, median reported; 0 skips (default: 3)")

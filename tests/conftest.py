@@ -16,10 +16,18 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
 
 from nofall.archive import NONDETERMINISTIC, is_nondeterministic  # noqa: F401 (re-exported to the tests)
 
 ROOT = Path(__file__).resolve().parents[1]
+
+# Property tests draw the same examples on every run ("ci"), so a red CI run is one anybody can
+# reproduce; NOFALL_HYPOTHESIS=explore draws fresh ones (how the p0 = 1e-13 step-floor defect of
+# test_kernel_caps was found). The per-test max_examples stay as the tests set them.
+settings.register_profile("ci", derandomize=True)
+settings.register_profile("explore", derandomize=False)
+settings.load_profile(os.environ.get("NOFALL_HYPOTHESIS", "ci"))
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 QUICK = ROOT / "config" / "quick.yaml"
 

@@ -340,3 +340,38 @@ def test_the_finite_check_reaches_every_depth(tmp_path):
                        ({"z": [[0.0, float("inf")]]}, "z[0][1]")):
         with pytest.raises(ValueError, match=re.escape(f"config {where} must be a finite number")):
             check(bad)
+
+
+# -- one short message (issue 18): a misspelt key, section or top-level key, and a swallowed target ----
+SHORT_CASES = [
+    # (id, YAML, text the message must hold, closest valid name it must suggest)
+    ("misspelt_key", "pendulum: {lenght: 1.0}", "pendulum.lenght", "'pendulum.l'"),
+    ("misspelt_section_key", "sweeps: {gridz: []}", "sweeps.gridz", "'sweeps.grids'"),
+    ("misspelt_top_level", "sweps: {grids: []}", "'sweps'", "'sweeps'"),
+    ("misspelt_choice", "validation: {work_precision: {forced: {forcing: {family: harmnic, amplitude: 9.0, omega: 8.0}}}}",
+     "validation.work_precision.forced.forcing.family", "'harmonic'"),
+]
+
+
+@pytest.mark.parametrize("case", SHORT_CASES, ids=[c[0] for c in SHORT_CASES])
+def test_a_misspelt_name_gives_one_short_message(tmp_path, case):
+    _, text, where, guess = case
+    argv, work = _argv("short", text, tmp_path, dry=True)
+    r = subprocess.run([str(SNAKEMAKE), *argv], cwd=work, capture_output=True, text=True, timeout=300)
+    out = r.stdout + r.stderr
+    assert r.returncode != 0, out
+    assert len(out.splitlines()) <= 15, f"{len(out.splitlines())} lines:\n{out}"
+    assert where in out and f"did you mean {guess}" in out, out
+    assert "Failed validating" not in out  # jsonschema's dump of the schema is gone
+
+
+def test_a_target_after_configfile_is_explained(tmp_path):
+    # `--configfile quick.yaml results/x/numbers.json` reads the target as a second config file
+    target = tmp_path / "numbers.json"
+    target.write_text(json.dumps({"numbers": {"a": 1}, "metadata": {}}))
+    r = subprocess.run([str(SNAKEMAKE), "--snakefile", str(ROOT / "Snakefile"), "-n", "--configfile",
+                        str(ROOT / "config" / "quick.yaml"), str(target)], cwd=tmp_path, capture_output=True,
+                       text=True, timeout=300)
+    out = r.stdout + r.stderr
+    assert r.returncode != 0 and len(out.splitlines()) <= 15, out
+    assert "unknown key 'numbers'" in out and "put the targets before it, or write --configfile=FILE" in out, out

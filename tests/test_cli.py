@@ -247,3 +247,33 @@ def test_failed_solver_run_exits_1_and_keeps_outputs(tmp_path, capsys, monkeypat
     meta = read_json(tmp_path / "f.json")
     assert meta["status"] == "failed" and meta["message"] == "max_steps reached"
     assert (tmp_path / "f_events.csv").read_text() == "t,kind,q,p\n"
+
+
+def test_plot_title_names_mu_the_forcing_and_the_end(tmp_path, monkeypatch):
+    from nofall.figures import trajectory as tfig
+
+    assert tfig.simulate_title("event", "exited", 0.3, {"family": "harmonic", "amplitude": 2.0, "omega": 3.0},
+                               1.7654) == "event, μ = 0.3, forcing harmonic(amplitude=2, omega=3): exited at t = 1.765 s"
+    assert tfig.simulate_title("event", "survived", 1.0, {"family": "constant", "a": -1.5}) == (
+        "event, μ = 1, forcing constant(a=-1.5): survived")
+    seen = {}
+    monkeypatch.setattr(tfig, "plot_trajectory", lambda traj, paths, title=None: seen.setdefault("title", title))
+    assert main(argv(tmp_path / "t.csv", tmp_path / "t.png")) == 0
+    assert "μ = 0.3" in seen["title"] and "forcing harmonic(amplitude=2, omega=3" in seen["title"], seen
+
+
+def test_readme_simulate_example_prints_what_the_readme_says(tmp_path, capsys, monkeypatch):
+    # the README's example is chosen to show stick-slip and survival to t1: run it as written
+    import shlex
+
+    text = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    sec = text[text.index("### Command line"):]
+    cmd = re.search(r"\.venv/bin/nofall (simulate .*?--plot traj\.png)", sec, re.S).group(1)
+    printed = re.search(r"\n```\n(status:.*?)\n```", sec, re.S).group(1).splitlines()
+    monkeypatch.chdir(tmp_path)
+    assert main(shlex.split(cmd.replace("\\\n", " "))) == 0
+    out = capsys.readouterr().out.splitlines()
+    for want in printed:
+        if want.startswith(("status:", "exit time:", "t_end:", "events:")):
+            assert want in out, (want, out)
+    assert "survived" in printed[0] and (tmp_path / "traj.png").is_file()

@@ -167,3 +167,19 @@ def test_batch_result_rejects_a_code_outside_its_table():
     with pytest.raises(ValueError, match="fail_code"):
         BatchResult(np.array(["failed"]), z, z, z, np.array(["slip+"]), z, z, z, z, fail_code=np.array([3]),
                     fail_reasons=("", "x"))
+
+
+# Found by test_api_properties (hypothesis): p0 = 1e-13 at q = 0 with t0 = 5 s stops after ~1.7e-14 s,
+# below the step floor 16 eps |t|; the starting-step estimate fell under it and the run failed with
+# "step size underflow" before any step. The stop is resolved by the smallest step instead.
+@pytest.mark.parametrize("t0", [1.0, 5.0, 100.0, 1e4])
+@pytest.mark.parametrize("p0", [1e-14, 1e-13, 3e-13])
+def test_a_stop_within_the_step_floor_is_resolved(t0, p0):
+    pend, f = Pendulum(l=1.0, g=1.0, mu=1.0), Forcing.constant(a=5.0)
+    tr = event.solve(pend, f, 0.0, p0, t0, t0 + 2.0, rtol=1e-8, atol=1e-10)
+    assert tr.status == "survived", tr.message
+    stick = [e for e in tr.events if e.kind == "stick"]
+    assert len(stick) == 1 and stick[0].t - t0 <= 16 * 2.3e-16 * abs(t0) + p0  # stops at once
+    # at q = 0 the deceleration is g + mu a = 6: the stop angle p0^2 / 12, to round-off
+    assert stick[0].q == pytest.approx(p0 * p0 / 12.0, rel=1e-6)
+    assert tr.q[-1] == stick[0].q and tr.p[-1] == 0.0

@@ -21,10 +21,10 @@ RULES = ROOT / "workflow" / "rules"
 
 #: Rules that may (and the figure ones must) rerun after a change to the figure style: everything
 #: downstream of a figure. A numerics rule (a table, a sweep chunk, the numbers) must not.
-FIGURE_DOWNSTREAM = re.compile(r"^(\w+_figures?(_\w+)?|notebook_run|notebook_html|paper_\w+|archive|all)$")
+FIGURE_DOWNSTREAM = re.compile(r"^(\w+_figures?(_\w+)?|notebook_run|notebook_html|paper_\w+|archive|summary|all)$")
 
 
-#: Rules with no inputs on purpose: the TeX probe runs first, so a machine without TeX fails at once.
+#: Rules with no inputs on purpose: the TeX and Siconos probes run first, so a machine without them fails at once.
 NO_INPUTS = {"paper_toolchain", "validation_siconos_toolchain"}
 
 

@@ -86,6 +86,16 @@ def test_quick_dag_builds_paper_notebooks_and_a_verifiable_archive(quick_run, tm
     text = subprocess.run(["pdftotext", "-layout", str(res / "paper" / "nofall.pdf"), "-"],
                           capture_output=True, text=True, check=True).stdout
     flat = _flat(text)
+
+    # the PDF's document information: title, author and subject set through hyperref, A4 on purpose
+    info = subprocess.run(["pdfinfo", str(res / "paper" / "nofall.pdf")], capture_output=True, text=True,
+                          check=True).stdout
+    fields = dict(line.split(":", 1) for line in info.splitlines() if ":" in line)
+    fields = {k.strip(): v.strip() for k, v in fields.items()}
+    assert fields["Title"].startswith("Motions without falling of a dry-friction inverted pendulum"), info
+    assert fields["Author"] == "The nofall developers", info
+    assert "dry friction" in fields["Subject"], info
+    assert "(A4)" in fields["Page size"], info
     for macro, family, key, value in table:
         assert f"\\{macro}{pn.plain_text(value)}" in flat, f"{family}.{key} = {value!r} ({macro}) not in the PDF"
 

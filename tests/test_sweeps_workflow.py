@@ -30,11 +30,11 @@ OK_AXIS = "{min: 0.0, max: 1.0, n: 2}"
     "body, key",
     [
         # negative mu: the schema's minimum, reported with the failing key path
-        (GRID.format(mu="{min: -0.5, max: 1.0, n: 2}", amp=OK_AXIS), "['mu']['min']"),
+        (GRID.format(mu="{min: -0.5, max: 1.0, n: 2}", amp=OK_AXIS), "sweeps.grids[0].mu.min"),
         # an empty range (max < min): parse_section
         (GRID.format(mu="{min: 1.0, max: 0.5, n: 2}", amp=OK_AXIS), "sweeps.grids[0].mu is an empty range"),
         # a curve with sigma(0) >= 0: slope <= 0 (schema)
-        ("  slope: -1.0\n" + GRID.format(mu=OK_AXIS, amp=OK_AXIS), "['slope']"),
+        ("  slope: -1.0\n" + GRID.format(mu=OK_AXIS, amp=OK_AXIS), "sweeps.slope"),
     ],
 )
 def test_bad_sweeps_config_fails_before_any_job(tmp_path, body, key):

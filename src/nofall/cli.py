@@ -264,9 +264,12 @@ def _write_files(args: argparse.Namespace, traj: Any, meta: dict) -> None:
         columns=["t", "kind", "q", "p"],
     )
     if args.plot is not None:
-        from nofall.figures.trajectory import plot_trajectory
+        from nofall.figures import style
+        from nofall.figures.trajectory import plot_trajectory, simulate_title
 
-        plot_trajectory(traj, [args.plot])
+        title = simulate_title(style.solver_style(traj.solver)["label"], traj.status, meta["pendulum"]["mu"],
+                               meta["forcing"], traj.exit_time)
+        plot_trajectory(traj, [args.plot], title=title)
 
 
 # -- verify --------------------------------------------------------------------------------------

@@ -14,6 +14,7 @@ ARCHIVE_INPUTS = sorted(set(
 
 
 rule archive:
+    "Pack the run's results with checksums and metadata (git, packages, config, wall times) into results/archive/."
     input:
         lib=library_sources("../scripts/archive_build.py"),
         files=ARCHIVE_INPUTS,

@@ -25,6 +25,7 @@ CERTIFICATES_OUTPUTS = (
 
 
 rule certificates_case:
+    "Computer-assisted proof in ball arithmetic (python-flint) of one configured case: the certificate or why it failed."
     input:
         lib=library_sources("../scripts/certificates_case.py"),
     output:
@@ -48,6 +49,7 @@ rule certificates_case:
 
 
 rule certificates_summary:
+    "Re-check every certificate from its file alone; summary table, check timings and numbers.json."
     input:
         lib=library_sources("../scripts/certificates_summary.py"),
         records=[f"{CERTIFICATES}/{n}.json" for n in CERTIFICATE_CASES],

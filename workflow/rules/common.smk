@@ -2,7 +2,28 @@
 import functools
 from pathlib import Path
 
-from snakemake.utils import validate
+from snakemake.utils import validate as _snakemake_validate
+
+
+def validate(data, schema, set_default=True):
+    """snakemake.utils.validate with one short message (key path, value, allowed, closest name)
+    instead of jsonschema's dump of the whole schema and config (nofall.configerrors)."""
+    import jsonschema
+    from snakemake.exceptions import WorkflowError
+
+    try:
+        _snakemake_validate(data, schema, set_default)
+    except WorkflowError as exc:
+        # WorkflowError flattens its arguments to text; the jsonschema error is the one it replaced
+        cause = exc.__cause__ or exc.__context__
+        if not isinstance(cause, jsonschema.ValidationError):
+            raise
+        from nofall.configerrors import describe
+
+        # the family sections validate config[family]: find which one for the key path
+        prefix = "" if data is config else next((k for k, v in config.items() if v is data), "")
+        raise WorkflowError("Error validating config file.",
+                            describe(cause, prefix, list(workflow.overwrite_configfiles or []))) from None
 
 
 # Fills in the schema's defaults and rejects unknown keys and out-of-range values before the DAG is

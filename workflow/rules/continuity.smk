@@ -24,6 +24,7 @@ CONTINUITY_OUTPUTS = [f"{CONTINUITY}/figures/{f}.{ext}" for f in CONTINUITY_FIGU
 ]
 
 rule continuity_eps_delta:
+    "Continuous dependence on initial data: eps(delta) curves for smooth-slip, stick-slip and exit states."
     input:
         lib=library_sources("../scripts/continuity_eps_delta.py"),
     output:
@@ -51,6 +52,7 @@ rule continuity_eps_delta:
 
 
 rule continuity_exit_map:
+    "Exit map along p = c (q - pi/2): exit side and time, with its jumps located and classified."
     input:
         lib=library_sources("../scripts/continuity_exit_map.py"),
     output:
@@ -80,6 +82,7 @@ rule continuity_exit_map:
 
 
 rule continuity_figure_eps_delta:
+    "Figure of the continuity eps-delta table (PDF and PNG)."
     input:
         lib=library_sources("../scripts/continuity_figure_eps_delta.py"),
         table=rules.continuity_eps_delta.output.table,
@@ -104,6 +107,7 @@ rule continuity_figure_eps_delta:
 
 
 rule continuity_figure_exit_map:
+    "Figure of the exit map and its jumps (PDF and PNG)."
     input:
         lib=library_sources("../scripts/continuity_figure_exit_map.py"),
         table=rules.continuity_exit_map.output.table,
@@ -127,6 +131,7 @@ rule continuity_figure_exit_map:
 
 
 rule continuity_numbers:
+    "Headline numbers of the continuity family (numbers.json for the paper)."
     input:
         lib=library_sources("../scripts/continuity_numbers.py"),
         table=rules.continuity_eps_delta.output.table,

@@ -40,6 +40,7 @@ EQUILIBRIA_OUTPUTS = (
 
 
 rule equilibria_stick_sets:
+    "Closed-form stick set in the (q, a) plane (where dry friction can hold the rod)."
     input:
         lib=library_sources("../scripts/equilibria_stick_sets.py"),
     output:
@@ -65,6 +66,7 @@ rule equilibria_stick_sets:
 
 
 rule equilibria_sweep:
+    "Permanent equilibria over (mu, A/g): the sweep table and its timing."
     input:
         lib=library_sources("../scripts/equilibria_sweep.py"),
     output:
@@ -95,6 +97,7 @@ rule equilibria_sweep:
 
 
 rule equilibria_default:
+    "Permanent equilibria of the default case: closed form against a numerical enumeration."
     input:
         lib=library_sources("../scripts/equilibria_default.py"),
     output:
@@ -122,6 +125,7 @@ rule equilibria_default:
 
 
 rule equilibria_survivors:
+    "A fan of starts just outside the equilibrium set: non-constant survivors to the horizon."
     input:
         lib=library_sources("../scripts/equilibria_survivors.py"),
         intervals=rules.equilibria_default.output.table,
@@ -156,6 +160,7 @@ rule equilibria_survivors:
 
 
 rule equilibria_figure_stick_sets:
+    "Figure of the stick sets (PDF and PNG)."
     input:
         lib=library_sources("../scripts/equilibria_figure_stick_sets.py"),
         table=rules.equilibria_stick_sets.output.table,
@@ -180,6 +185,7 @@ rule equilibria_figure_stick_sets:
 
 
 rule equilibria_figure_sweep:
+    "Figure of the equilibrium-interval sweep (PDF and PNG)."
     input:
         lib=library_sources("../scripts/equilibria_figure_sweep.py"),
         table=rules.equilibria_sweep.output.table,
@@ -202,6 +208,7 @@ rule equilibria_figure_sweep:
 
 
 rule equilibria_figure_trajectories:
+    "Figure of the trajectories around the equilibrium intervals (PDF and PNG)."
     input:
         lib=library_sources("../scripts/equilibria_figure_trajectories.py"),
         intervals=rules.equilibria_default.output.table,
@@ -228,6 +235,7 @@ rule equilibria_figure_trajectories:
 
 
 rule equilibria_numbers:
+    "Headline numbers of the equilibria family (numbers.json for the paper)."
     input:
         lib=library_sources("../scripts/equilibria_numbers.py"),
         sweep=rules.equilibria_sweep.output.table,

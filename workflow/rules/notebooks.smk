@@ -36,6 +36,7 @@ wildcard_constraints:
 
 
 rule notebook_config:
+    "Write the run's config for the notebooks (their papermill parameters point at it)."
     input:
         lib=library_sources("../scripts/notebook_config.py"),
     output:
@@ -53,6 +54,7 @@ rule notebook_config:
 
 
 rule notebook_run:
+    "Execute one family notebook with papermill on this run's results."
     input:
         lib=lambda wc: library_sources("../scripts/notebook_run.py", f"notebooks/{wc.notebook}.ipynb"),
         notebook=os.path.join(NOTEBOOK_SOURCE, "{notebook}.ipynb"),
@@ -75,6 +77,7 @@ rule notebook_run:
 
 
 rule notebook_html:
+    "Render one executed notebook to HTML (nbconvert)."
     input:
         lib=library_sources("../scripts/notebook_html.py"),
         notebook=rules.notebook_run.output.notebook,

@@ -31,6 +31,7 @@ PAPER_TARGETS = [f"{PAPER}/{n}" for n in ("nofall.pdf", "numbers.tex", "registry
 
 
 rule paper_toolchain:
+    "Check the TeX toolchain first and record its versions (fails at once with the apt-get line)."
     # a job without inputs, first in line: a machine without TeX fails at once, with the apt-get line
     output:
         versions=f"{PAPER}/toolchain.json",
@@ -46,6 +47,7 @@ rule paper_toolchain:
 
 
 rule paper_numbers:
+    "Turn every family's numbers.json into TeX macros, the macro table and the section list."
     input:
         lib=library_sources("../scripts/paper_numbers.py"),
         numbers=[NUMBERS[f] for f in PAPER_FAMILIES],
@@ -69,6 +71,7 @@ rule paper_numbers:
 
 
 rule paper_buildinfo:
+    "Build information of the paper: commit, toolchain, summed run times (reproducibility appendix)."
     input:
         lib=library_sources("../scripts/paper_buildinfo.py"),
         # every result job has finished (its benchmark file exists) before the run time is summed
@@ -94,6 +97,7 @@ rule paper_buildinfo:
 
 
 rule paper_pdf:
+    "Build results/paper/nofall.pdf with latexmk from the generated numbers and figures."
     input:
         lib=library_sources("../scripts/paper_build.py"),
         main=os.path.join(PAPER_SOURCE, "nofall.tex"),

@@ -25,6 +25,7 @@ PERIODIC_OUTPUTS = (
 
 
 rule periodic_orbits:
+    "Periodic orbits that the Wazewski survivors shadow: the orbit table and the trajectories."
     input:
         lib=library_sources("../scripts/periodic_orbits.py"),
     output:
@@ -48,6 +49,7 @@ rule periodic_orbits:
 
 # Drawn from the tables, so a change of figure style reruns no orbit search.
 rule periodic_orbits_figure:
+    "Figure of each periodic orbit over the survivor that shadows it (PDF and PNG), from the tables."
     input:
         lib=library_sources("../scripts/periodic_orbits_figure.py"),
         orbits=f"{PERIODIC}/orbits.csv",
@@ -69,6 +71,7 @@ rule periodic_orbits_figure:
 
 # One job: a few grid points at a few horizons (the longest dominates the cost).
 rule periodic_horizon:
+    "Horizon study: sweep points re-shot at longer horizons (results/sweeps/horizon.csv)."
     input:
         lib=library_sources("../scripts/periodic_horizon.py"),
     output:
@@ -90,6 +93,7 @@ rule periodic_horizon:
 
 
 rule periodic_figures:
+    "Figures of the survivor classes and of the horizon study (PDF and PNG)."
     input:
         lib=library_sources("../scripts/periodic_figures.py"),
         sweeps=[f"{SWEEPS_DIR}/{name}.csv" for name in SWEEPS],
@@ -110,6 +114,7 @@ rule periodic_figures:
 
 
 rule periodic_numbers:
+    "Headline numbers of the periodic-orbit family (numbers.json for the paper)."
     input:
         lib=library_sources("../scripts/periodic_numbers.py"),
         orbits=f"{PERIODIC}/orbits.csv",

@@ -27,6 +27,7 @@ wildcard_constraints:
 
 
 rule sweeps_chunk:
+    "One mu row of a sweep: Wazewski shooting at every forcing amplitude of that row."
     input:
         lib=library_sources("../scripts/sweeps_chunk.py"),
     output:
@@ -50,6 +51,7 @@ rule sweeps_chunk:
 
 
 rule sweeps_merge:
+    "Merge the mu rows of one sweep into results/sweeps/<sweep>.csv (byte-identical for any chunking)."
     input:
         lib=library_sources("../scripts/sweeps_merge.py"),
         chunks=lambda wildcards: sweeps_lib.chunk_paths(SWEEPS[wildcards.sweep], SWEEPS_DIR),
@@ -78,6 +80,7 @@ rule sweeps_merge:
 
 
 rule sweeps_scaling:
+    "Cost of the shooting against the number of grid points and the bisection tolerance."
     input:
         lib=library_sources("../scripts/sweeps_scaling.py"),
     output:
@@ -104,6 +107,7 @@ rule sweeps_scaling:
 
 # One job draws every figure of the family (matplotlib's start-up dominates a small figure's cost).
 rule sweeps_figures:
+    "Phase diagrams of every sweep and the scaling figure (PDF and PNG)."
     input:
         lib=library_sources("../scripts/sweeps_figures.py"),
         tables=expand(f"{SWEEPS_DIR}/{{sweep}}.csv", sweep=list(SWEEPS)),
@@ -144,6 +148,7 @@ rule sweeps_figures:
 
 
 rule sweeps_numbers:
+    "Headline numbers of the sweeps family (numbers.json for the paper)."
     input:
         lib=library_sources("../scripts/sweeps_numbers.py"),
         tables=expand(f"{SWEEPS_DIR}/{{sweep}}.csv", sweep=list(SWEEPS)),

@@ -25,6 +25,7 @@ UNIQUENESS_OUTPUTS = [f"{UNIQUENESS}/figures/{f}.{ext}" for f in UNIQUENESS_FIGU
 ]
 
 rule uniqueness_rho:
+    "Right-uniqueness inequality (4) sampled with its explicit bound L, and an anti-friction control that violates it."
     input:
         lib=library_sources("../scripts/uniqueness_rho.py"),
     output:
@@ -52,6 +53,7 @@ rule uniqueness_rho:
 
 
 rule uniqueness_transversality:
+    "The transversality condition of the right-uniqueness argument, sampled."
     input:
         lib=library_sources("../scripts/uniqueness_transversality.py"),
     output:
@@ -78,6 +80,7 @@ rule uniqueness_transversality:
 
 
 rule uniqueness_solvers:
+    "One solution computed by three solvers at decreasing tolerance: differences and rates."
     input:
         lib=library_sources("../scripts/uniqueness_solvers.py"),
     output:
@@ -105,6 +108,7 @@ rule uniqueness_solvers:
 
 
 rule uniqueness_backward:
+    "A pair of starts that merge in a stick (backward non-uniqueness)."
     input:
         lib=library_sources("../scripts/uniqueness_backward.py"),
     output:
@@ -127,6 +131,7 @@ rule uniqueness_backward:
 
 
 rule uniqueness_figure_rho:
+    "Figure of the sampled uniqueness inequality (PDF and PNG)."
     input:
         lib=library_sources("../scripts/uniqueness_figure_rho.py"),
         table=rules.uniqueness_rho.output.table,
@@ -149,6 +154,7 @@ rule uniqueness_figure_rho:
 
 
 rule uniqueness_figure_convergence:
+    "Figure of the solvers' convergence (PDF and PNG)."
     input:
         lib=library_sources("../scripts/uniqueness_figure_convergence.py"),
         table=rules.uniqueness_solvers.output.table,
@@ -173,6 +179,7 @@ rule uniqueness_figure_convergence:
 
 
 rule uniqueness_figure_backward:
+    "Figure of the two starts merging in a stick (PDF and PNG)."
     input:
         lib=library_sources("../scripts/uniqueness_figure_backward.py"),
         table=rules.uniqueness_backward.output.table,
@@ -199,6 +206,7 @@ rule uniqueness_figure_backward:
 
 
 rule uniqueness_numbers:
+    "Headline numbers of the uniqueness family (numbers.json for the paper)."
     input:
         lib=library_sources("../scripts/uniqueness_numbers.py"),
         summary=rules.uniqueness_rho.output.summary,

@@ -8,6 +8,7 @@ wildcard_constraints:
 
 
 rule validation_orbits:
+    "Every solver against the constant-acceleration closed form on the configured arcs."
     input:
         lib=library_sources("../scripts/validation_orbits.py"),
     output:
@@ -33,6 +34,7 @@ rule validation_orbits:
 
 
 rule validation_work_precision:
+    "Work-precision ladder of every solver on one case (constant a or harmonic forcing)."
     input:
         lib=library_sources("../scripts/validation_work_precision.py"),
     output:
@@ -55,6 +57,7 @@ rule validation_work_precision:
 
 
 rule validation_orders:
+    "Observed convergence orders of the solvers from the work-precision tables."
     input:
         lib=library_sources("../scripts/validation_orders.py"),
         tables=expand(rules.validation_work_precision.output.table, wp_case=WP_CASES),
@@ -80,6 +83,7 @@ rule validation_orders:
 
 
 rule validation_energy:
+    "Energy balance: conserved without friction, dissipated with it."
     input:
         lib=library_sources("../scripts/validation_energy.py"),
     output:
@@ -105,6 +109,7 @@ rule validation_energy:
 
 
 rule validation_apriori:
+    "Sampled trajectories against the a-priori bound on the angular velocity."
     input:
         lib=library_sources("../scripts/validation_apriori.py"),
     output:
@@ -132,6 +137,7 @@ rule validation_apriori:
 
 
 rule validation_figure_orbit_errors:
+    "Figure of the solvers' errors against the closed form (PDF and PNG)."
     input:
         lib=library_sources("../scripts/validation_figure_orbit_errors.py"),
         table=rules.validation_orbits.output.table,
@@ -154,6 +160,7 @@ rule validation_figure_orbit_errors:
 
 
 rule validation_figure_work_precision:
+    "Work-precision figure of the solvers (PDF and PNG)."
     input:
         lib=library_sources("../scripts/validation_figure_work_precision.py"),
         tables=expand(rules.validation_work_precision.output.table, wp_case=WP_CASES),
@@ -177,6 +184,7 @@ rule validation_figure_work_precision:
 
 
 rule validation_figure_energy:
+    "Figure of the energy balance (PDF and PNG)."
     input:
         lib=library_sources("../scripts/validation_figure_energy.py"),
         table=rules.validation_energy.output.table,
@@ -199,6 +207,7 @@ rule validation_figure_energy:
 
 
 rule validation_figure_apriori:
+    "Figure of the a-priori bound against the samples (PDF and PNG)."
     input:
         lib=library_sources("../scripts/validation_figure_apriori.py"),
         table=rules.validation_apriori.output.table,
@@ -222,6 +231,7 @@ rule validation_figure_apriori:
 
 
 rule validation_numbers:
+    "Headline numbers of the validation family (numbers.json for the paper)."
     input:
         lib=library_sources("../scripts/validation_numbers.py"),
         orbits=rules.validation_orbits.output.table,
@@ -277,6 +287,7 @@ wildcard_constraints:
 
 
 rule validation_siconos_toolchain:
+    "Check Siconos first and record its version (fails at once with the apt-get line)."
     # a job without inputs, first in line: a machine without Siconos fails at once, with the apt-get line
     output:
         versions=f"{SICONOS_DIR}/toolchain.json",
@@ -294,6 +305,7 @@ rule validation_siconos_toolchain:
 
 
 rule validation_siconos_cases:
+    "The cases the Siconos cross-check integrates, as one JSON file."
     input:
         lib=library_sources("../scripts/validation_siconos_cases.py"),
     output:
@@ -311,6 +323,7 @@ rule validation_siconos_cases:
 
 
 rule validation_siconos_run:
+    "Integrate one case with Siconos' time-stepping scheme (an independent nonsmooth solver)."
     input:
         cases=rules.validation_siconos_cases.output.cases,
         toolchain=rules.validation_siconos_toolchain.output.versions,
@@ -338,6 +351,7 @@ rule validation_siconos_run:
 
 
 rule validation_siconos_compare:
+    "Compare the Siconos runs with the event solver: the cross-check table."
     input:
         lib=library_sources("../scripts/validation_siconos_compare.py"),
         cases=rules.validation_siconos_cases.output.cases,
@@ -367,6 +381,7 @@ rule validation_siconos_compare:
 
 
 rule validation_figure_siconos:
+    "Figure of the Siconos cross-check (PDF and PNG)."
     input:
         lib=library_sources("../scripts/validation_figure_siconos.py"),
         table=rules.validation_siconos_compare.output.table,

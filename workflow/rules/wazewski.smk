@@ -32,6 +32,7 @@ WAZEWSKI_OUTPUTS = (
 # One job for every case and family: each shoot takes ~0.1-1 s, less than a job's start-up (Python,
 # numba's cached kernels), so chunking would cost more than it gains on 2 cores.
 rule wazewski_shoot:
+    "Wazewski shooting along lines between the exits: exit maps, bracketed survivors to the horizon, families."
     input:
         lib=library_sources("../scripts/wazewski_shoot.py"),
     output:
@@ -57,6 +58,7 @@ rule wazewski_shoot:
 
 
 rule wazewski_figures:
+    "Figures of the Wazewski shooting: exit maps and survivors (PDF and PNG)."
     input:
         lib=library_sources("../scripts/wazewski_figures.py"),
         survivors=f"{WAZEWSKI}/survivors.csv",
@@ -84,6 +86,7 @@ rule wazewski_figures:
 
 
 rule wazewski_numbers:
+    "Headline numbers of the Wazewski family (numbers.json for the paper)."
     input:
         lib=library_sources("../scripts/wazewski_numbers.py"),
         survivors=f"{WAZEWSKI}/survivors.csv",

@@ -45,6 +45,17 @@ def stick_spans(traj: Trajectory) -> list[tuple[float, float]]:
     return [(a, b) for a, b in spans if b >= a]
 
 
+def simulate_title(solver_label: str, status: str, mu: float, forcing: dict, exit_time: float = math.inf) -> str:
+    """Figure title of one run: solver, friction mu, the forcing law a(t) [m/s^2] and how the run ended.
+
+    ``forcing`` is ``Forcing.to_dict()`` (family and parameters, as the CLI's ``--forcing`` spells them).
+    """
+    params = ", ".join(f"{k}={v:g}" if isinstance(v, (int, float)) and not isinstance(v, bool) else f"{k}={v}"
+                       for k, v in forcing.items() if k != "family")
+    end = f"{status} at t = {exit_time:.4g} s" if math.isfinite(exit_time) else status
+    return f"{solver_label}, μ = {mu:g}, forcing {forcing['family']}({params}): {end}"
+
+
 def plot_trajectory(
     traj: Trajectory, paths: str | os.PathLike | Iterable[str | os.PathLike] = (), title: str | None = None
 ):

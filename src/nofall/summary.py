@@ -1,0 +1,70 @@
+"""The one-page summary ``results/summary.md``: every family's headline numbers in one Markdown table.
+
+Input is plain data: ``{family: {key: value}}`` as the families' ``numbers.json`` hold them (read with
+``nofall.papernumbers.load_numbers``) and ``{family: [figure paths]}`` as registered in
+``PAPER_FIGURES``. Families come in the paper's order (``papernumbers.family_order``), keys sorted.
+Figure links are relative to the summary's directory; a registered ``.pdf`` is linked through its
+``.png`` sibling (which browsers and Markdown viewers show), with the PDF next to it.
+"""
+
+from __future__ import annotations
+
+import math
+import posixpath
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from nofall import papernumbers as pn
+
+
+def plain_value(value: Any) -> str:
+    """A number as Markdown text: floats to 4 significant digits, booleans yes/no, NaN as n/a."""
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, str) and value.strip().lower() in ("nan", "inf", "-inf", "+inf"):
+        value = float(value)
+    if isinstance(value, float):
+        if math.isnan(value):
+            return "n/a"
+        if math.isinf(value):
+            return "∞" if value > 0 else "−∞"
+        return f"{value:.4g}"
+    if isinstance(value, str):
+        return value.replace("|", "\\|").replace("\n", " ")
+    raise ValueError(f"a number must be a float, int, bool or str, got {type(value).__name__} {value!r}")
+
+
+def _figure_links(paths: Sequence[str], base: str) -> str:
+    links = []
+    for path in paths:
+        rel = posixpath.relpath(path, base) if base else path
+        stem, ext = posixpath.splitext(rel)
+        name = posixpath.basename(stem)
+        links.append(f"[{name}]({stem}.png) ([PDF]({rel}))" if ext == ".pdf" else f"[{name}]({rel})")
+    return ", ".join(links)
+
+
+def summary_markdown(numbers: Mapping[str, Mapping[str, Any]], figures: Mapping[str, Sequence[str]],
+                     base: str = "results", title: str = "nofall: headline numbers") -> str:
+    """The summary page: a heading, one table (family, number, value, figures) and a short legend.
+
+    ``base`` is the directory the page is written to (links are relative to it); a family's figure
+    links fill the Figures cell of its first row. Raises ValueError for a family without numbers.
+    """
+    rows = ["| Family | Number | Value | Figures |", "|---|---|---|---|"]
+    for family in pn.family_order(numbers):
+        keys = sorted(numbers[family])
+        if not keys:
+            raise ValueError(f"family {family!r} has no numbers")
+        links = _figure_links(figures.get(family, []), base)
+        for i, key in enumerate(keys):
+            first = i == 0
+            rows.append(f"| {family if first else ''} | `{key}` | {plain_value(numbers[family][key])} "
+                        f"| {links if first else ''} |")
+    total = sum(len(v) for v in numbers.values())
+    intro = (f"{total} numbers of {len(numbers)} result families, read from each family's numbers.json "
+             "(the paper's macros come from the same files). A simulated survival holds to the "
+             "family's horizon only; see the paper for what each number shows.")
+    return "\n".join([f"# {title}", "", intro, "", *rows, ""])

@@ -1,0 +1,50 @@
+"""nofall.summary.summary_markdown: one table of every family's numbers, figure links relative to results/."""
+
+from __future__ import annotations
+
+import pytest
+
+from nofall.summary import plain_value, summary_markdown
+
+NUMBERS = {
+    "sweeps": {"n_survivors": 12, "amp_max": 3.0},
+    "validation": {"max_error": 1.234567e-11, "all_ok": True, "ratio": "nan"},
+    "zeta": {"label": "a|b"},
+}
+FIGURES = {"validation": ["results/validation/figures/orbit_errors.pdf", "results/validation/figures/energy.pdf"],
+           "sweeps": ["results/sweeps/figures/overview.pdf"]}
+
+
+def test_one_table_in_paper_order_with_every_number():
+    md = summary_markdown(NUMBERS, FIGURES)
+    lines = md.splitlines()
+    assert lines[0].startswith("# ")
+    table = [line for line in lines if line.startswith("|")]
+    assert table[0] == "| Family | Number | Value | Figures |" and table[1] == "|---|---|---|---|"
+    body = table[2:]
+    assert len(body) == sum(len(v) for v in NUMBERS.values())  # one row per number, one table
+    # paper order (validation before sweeps), unknown families last; keys sorted; family named once
+    assert [row.split("|")[1].strip() for row in body] == ["validation", "", "", "sweeps", "", "zeta"]
+    assert [row.split("|")[2].strip() for row in body] == [
+        "`all_ok`", "`max_error`", "`ratio`", "`amp_max`", "`n_survivors`", "`label`"]
+    assert "| `max_error` | 1.235e-11 |" in md and "| `all_ok` | yes |" in md and "| `ratio` | n/a |" in md
+    assert "a\\|b" in md  # a pipe in a string does not break the table
+    assert "6 numbers of 3 result families" in md
+
+
+def test_figure_links_are_relative_and_show_the_png():
+    md = summary_markdown(NUMBERS, FIGURES, base="results")
+    first = next(line for line in md.splitlines() if line.startswith("| validation"))
+    assert ("[orbit_errors](validation/figures/orbit_errors.png) ([PDF](validation/figures/orbit_errors.pdf)), "
+            "[energy](validation/figures/energy.png)") in first
+    rest = [line for line in md.splitlines() if line.startswith("|  | `")]
+    assert all(line.endswith("|  |") for line in rest)  # links only on a family's first row
+
+
+def test_values_and_errors():
+    assert plain_value(3) == "3" and plain_value(False) == "no" and plain_value(float("inf")) == "∞"
+    assert plain_value(0.000123456) == "0.0001235" and plain_value("-inf") == "−∞"
+    with pytest.raises(ValueError, match="list"):
+        plain_value([1])
+    with pytest.raises(ValueError, match="family 'empty' has no numbers"):
+        summary_markdown({"empty": {}}, {})

@@ -1,0 +1,31 @@
+# The one-page summary results/summary.md: every family's numbers.json (the NUMBERS registry) in one
+# Markdown table, with links to the figures of PAPER_FIGURES (their PNGs, which a browser shows).
+# Included after paper.smk (PAPER_FAMILIES, PAPER_FIGURE_FILES); not a result family, so it is
+# registered in TARGETS only after paper.smk and archive.smk have read the families from TARGETS.
+
+SUMMARY = f"{RESULTS}/summary.md"
+
+
+rule summary:
+    "results/summary.md: every family's headline numbers in one table, with links to the figures."
+    input:
+        lib=library_sources("../scripts/summary_write.py"),
+        numbers=[NUMBERS[f] for f in PAPER_FAMILIES],
+        figures=PAPER_FIGURE_FILES,
+        pngs=[os.path.splitext(p)[0] + ".png" for p in PAPER_FIGURE_FILES],
+    output:
+        summary=SUMMARY,
+    log:
+        log_path("summary"),
+    benchmark:
+        benchmark_path("summary")
+    params:
+        numbers={f: NUMBERS[f] for f in PAPER_FAMILIES},
+        figures={f: list(PAPER_FIGURES.get(f, [])) for f in PAPER_FAMILIES},
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/summary_write.py"
+
+
+TARGETS["summary"] = lambda: [SUMMARY]
