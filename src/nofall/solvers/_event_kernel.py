@@ -629,6 +629,10 @@ def arc_start(t, q, p, h, s, t1, l, g, mu, off, amp, om, ph, rtol, atol, max_ste
     if h <= 0.0:
         h = initial_step(t, q, p, dq, dp, s, sig, min(max_step, t1 - t), rtol, atol, l, g, mu, off, amp, om, ph)
         cnt[C_RHS] += 1
+        # An estimate under the step floor 16 eps |t| comes from a start that stops within round-off
+        # of t (p0 = 1e-13 at t0 = 5 s): the floor step resolves that stop.
+        if h > 0.0:
+            h = max(h, 16.0 * EPS * abs(t) + 1e-300)
     return sig, dq, dp, nn, h
 
 
@@ -642,22 +646,17 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
     s = float(mode)
     sig, dq, dp, nn, h = arc_start(t, q, p, h, s, t1, l, g, mu, off, amp, om, ph, rtol, atol, max_step, cnt)
     redo = 0
-    rejected = False  # the last trial step failed the error test (or had to shrink for an event)
     while True:
         if work_done(cnt) >= max_steps:
             return t, q, p, h, mode, fresh, watch, status, exit_time, t1, FAIL_MAX_STEPS
         # Relative to t only: events can lie ~1e-15 s after a start (e.g. p0 = 1e-14 under gravity).
         hmin = 16.0 * EPS * abs(t) + 1e-300
         h = min(h, max_step, t1 - t)
+        last = h == t1 - t  # this step lands on t1 exactly
         if not (h >= hmin):  # (not h < hmin: a NaN step size fails too)
             if t1 - t < hmin:  # round-off short of t1
                 return t1, q, p, h, mode, fresh, watch, status, exit_time, t1, FAIL_NONE
-            if rejected or not (h > 0.0):
-                return t, q, p, h, mode, fresh, watch, status, exit_time, t1, FAIL_STEP_UNDERFLOW
-            # An estimate below the floor that no error test asked for: a start so near p = 0 that it
-            # stops within round-off of t (p0 = 1e-13 at t = 5 s). The smallest step resolves that stop.
-            h = hmin
-        last = h == t1 - t  # this step lands on t1 exactly
+            return t, q, p, h, mode, fresh, watch, status, exit_time, t1, FAIL_STEP_UNDERFLOW
         (qn, pn, k7q, k7p, nn7, erq, erp, n2, n3, n4, n5,
          cq0, cq1, cq2, cq3, cp0, cp1, cp2, cp3) = dopri_step(t, h, q, p, dq, dp, s, sig, l, g, mu, off, amp, om, ph)
         cnt[C_RHS] += 6
@@ -667,12 +666,10 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
             h *= 0.1
             if h < hmin:
                 return t, q, p, h, mode, fresh, watch, status, exit_time, t1, FAIL_NONFINITE
-            rejected = True
             continue
         if err > 1.0:
             cnt[C_REJ] += 1
             h *= max(FAC_MIN, SAFETY * err ** -0.2)
-            rejected = True
             continue
         far = positive_on_step(s * p, s * h * cp0, s * h * cp1, s * h * cp2, s * h * cp3)
         th_p = 2.0 if far else stop_root(p, h, cp0, cp1, cp2, cp3, s, fresh, guards, h > 64.0 * hmin)
@@ -688,7 +685,6 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
         if action == ACT_SHRINK:
             cnt[C_REJ] += 1
             h *= 0.125
-            rejected = True
             continue
         if action == ACT_FLIP:
             sig = -sig
@@ -698,7 +694,6 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
             continue
         cnt[C_STEPS] += 1
         redo = 0
-        rejected = False
         # next step size from the controller (applies after an event too)
         fac = FAC_MAX if err == 0.0 else min(FAC_MAX, max(FAC_MIN, SAFETY * err ** -0.2))
         th_ev = min(th_n, th_p, th_x)
