@@ -9,10 +9,11 @@ from nofall import _numba_cache
 _numba_cache.repair()  # before any compiled kernel is loaded (see the module)
 
 from nofall.forcing import Forcing  # noqa: E402
+from nofall.friction import Friction  # noqa: E402
 from nofall.model import Pendulum  # noqa: E402
 from nofall.simulation import simulate, simulate_batch  # noqa: E402
 from nofall.solvers.trajectory import BatchResult, Event, Trajectory  # noqa: E402
 
 __version__ = "0.1.0"
 
-__all__ = ["Pendulum", "Forcing", "simulate", "simulate_batch", "Trajectory", "BatchResult", "Event", "__version__"]
+__all__ = ["Pendulum", "Friction", "Forcing", "simulate", "simulate_batch", "Trajectory", "BatchResult", "Event", "__version__"]

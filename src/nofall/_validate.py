@@ -133,7 +133,8 @@ def check_run(pend, forcing, q0, p0, t0, t1, rtol, atol, stop_on_exit, p_max: fl
     if stop_on_exit and not (0.0 <= q0 <= math.pi):
         raise ValueError(f"q0 must lie in [0, pi] when stop_on_exit=True, got {q0!r}")
     tau = limits.time_scale(pend.l, pend.g, pend.mu, forcing.bound(), forcing.max_omega(),
-                            abs(p0) if p_max is None else p_max)
+                            abs(p0) if p_max is None else p_max,
+                            0.0 if pend.friction is None else pend.friction.viscous)
     limits.check_time_resolution(t0, t1, tau)  # before the plain range: its message says why
     magnitude("t0", t0, limits.T_MAX)
     magnitude("t1", t1, limits.T_MAX)

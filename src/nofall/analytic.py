@@ -15,6 +15,11 @@ friction law changes branch), or at q = 0 / q = pi (an exit). Its duration is t 
 with an integrable 1/sqrt singularity at a stop (and at the start of an arc that leaves from rest),
 removed by the substitution q = q_anchor -+ x^2. Every difference u(q) - u(q_ref) is evaluated in a
 cancellation-free form (half-angle sines, expm1), so u/(q - q_ref) is accurate near its roots.
+
+Coulomb friction only: the arc formulas need a constant coefficient m (a Stribeck or viscous law makes
+the ODE for u nonlinear), so they raise ``ValueError`` for a pendulum with another ``friction`` law.
+The stick sets (``stick_set``, ``permanent_stick_set``, ``permanent_stick_interval``) use only the
+static coefficient mu_s = pend.mu and hold for every law of ``nofall.friction``.
 """
 
 from __future__ import annotations
@@ -45,9 +50,12 @@ _QUAD_EPSREL = 1e-13  # quadpack estimate (pessimistic for smooth integrands); i
 _MAX_ARCS = 1000
 
 
-def _check_pend(pend: Any) -> Pendulum:
+def _check_pend(pend: Any, coulomb_only: bool = True) -> Pendulum:
     if not isinstance(pend, Pendulum):
         raise ValueError(f"pend must be a nofall.Pendulum, got {type(pend).__name__}")
+    if coulomb_only and pend.friction is not None:
+        raise ValueError(f"the closed forms of nofall.analytic hold for Coulomb friction only, got "
+                         f"friction={pend.friction!r} (use a solver of nofall.solvers)")
     return pend
 
 
@@ -102,7 +110,7 @@ def permanent_stick_set(pend: Pendulum, a_min: float, a_max: float) -> list[tupl
     width pi - 2 atan mu > 0, so a point sticking for all a stays in one branch; the intersection is
     the union over branches k of [c(a_min) - atan mu + k pi, c(a_max) + atan mu + k pi].
     """
-    pend = _check_pend(pend)
+    pend = _check_pend(pend, coulomb_only=False)
     a_min, a_max = _check_a_range(a_min, a_max)
     if pend.mu < 0.0:
         return []
@@ -121,7 +129,7 @@ def permanent_stick_interval(pend: Pendulum, a_min: float, a_max: float) -> tupl
     q in [pi/2 - atan(a_min/g) - atan mu, pi/2 - atan(a_max/g) + atan mu]; non-empty iff
     atan(a_max/g) - atan(a_min/g) <= 2 atan mu (for a symmetric amplitude A: iff A <= mu g).
     """
-    pend = _check_pend(pend)
+    pend = _check_pend(pend, coulomb_only=False)
     a_min, a_max = _check_a_range(a_min, a_max)
     if pend.mu < 0.0:
         return None

@@ -16,6 +16,8 @@ L_RANGE = (1e-6, 1e6)
 G_RANGE = (1e-6, 1e6)
 #: Largest |mu| (friction coefficient; mu < 0 only with allow_negative_mu).
 MU_MAX = 1e6
+#: Largest viscous coefficient c [1/s] of a Stribeck law (nofall.friction).
+VISCOUS_MAX = 1e6
 #: Largest |offset|, |A_k| and bound() = |offset| + sum |A_k| of a forcing law [m/s^2].
 ACCEL_MAX = 1e8
 #: Largest angular frequency omega_k [rad/s] and |phase_k| [rad] of a forcing law.
@@ -40,15 +42,16 @@ COUNT_MAX = 10**15
 TIME_RESOLUTION = 1e-8
 
 
-def time_scale(l: float, g: float, mu: float, a_bound: float, omega_max: float, p_max: float) -> float:
+def time_scale(l: float, g: float, mu: float, a_bound: float, omega_max: float, p_max: float,
+               viscous: float = 0.0) -> float:
     """Shortest time scale [s] of the motion started with |p| <= p_max.
 
     The fastest of: sqrt of the largest acceleration (gravity and forcing, with friction up to |mu|
-    times the normal force, whose l p^2 part is included), the rotation rate |p| and the forcing's
-    highest frequency.
+    times the normal force, whose l p^2 part is included), the rotation rate |p|, the forcing's
+    highest frequency and the viscous decay rate c [1/s].
     """
     acc = (g + a_bound) * (1.0 + abs(mu)) / l + abs(mu) * p_max**2
-    rate = max(math.sqrt(acc), abs(p_max), omega_max)
+    rate = max(math.sqrt(acc), abs(p_max), omega_max, viscous)
     return 1.0 / rate
 
 

@@ -5,9 +5,11 @@ are the horizontal positions, q = pi/2 is upright), p = dq/dt in rad/s, pivot ac
 
     N(q, p, t) = a cos q + g sin q - l p^2        (signed normal force per unit mass)
     F(q, t)    = (a sin q - g cos q) / l          (dp/dt without friction)
-    dp/dt      = F - (mu / l) |N| sign(p)          for p != 0
+    dp/dt      = F - (mu / l) |N| sign(p)          for p != 0 (Coulomb)
+    dp/dt      = F - (mu(|p|) / l) |N| sign(p) - c p   for p != 0 (a ``Friction`` law, nofall.friction)
 
-At p = 0 the right-hand side is the interval [F - mu|N0|/l, F + mu|N0|/l], N0 = a cos q + g sin q.
+At p = 0 the right-hand side is the interval [F - mu|N0|/l, F + mu|N0|/l], N0 = a cos q + g sin q,
+with mu the static coefficient mu_s (``pend.mu``) for every law.
 All functions here are plain numpy and broadcast over arrays; the compiled solvers re-implement the
 same formulas and are tested against these.
 """
@@ -15,36 +17,60 @@ same formulas and are tested against these.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from nofall import _validate, limits
+from nofall.friction import COULOMB_KERNEL_ARGS, Friction
 
 #: Mode codes shared by every solver: slip with p > 0, slip with p < 0, stick (p = 0, q frozen).
 SLIP_POS, SLIP_NEG, STICK = 1, -1, 0
 MODE_NAMES = {SLIP_POS: "slip+", SLIP_NEG: "slip-", STICK: "stick"}
 
 
+class _Unset:
+    """The default of ``Pendulum.mu``: tells "not given" (use ``friction``, or 0) from any value."""
+
+    def __repr__(self) -> str:
+        return "0.0"
+
+
+_MU_UNSET: Any = _Unset()
+
+
 @dataclass(frozen=True)
 class Pendulum:
-    """An inverted pendulum of length ``l`` [m] under gravity ``g`` [m/s^2] with Coulomb friction ``mu``.
+    """An inverted pendulum of length ``l`` [m] under gravity ``g`` [m/s^2] with friction.
 
+    Give either Coulomb friction ``mu`` (default 0) or a ``friction`` law (``nofall.Friction``), not
+    both. ``mu`` is then always the static coefficient mu_s (the stick test's); ``friction`` is None
+    for Coulomb friction (however it was given) and the law otherwise; ``law`` is the law either way.
     ``allow_negative_mu=True`` admits mu < 0 (anti-friction): a non-physical control model used only
     by the right-uniqueness check, which must see inequality (4) of the paper fail.
     """
 
     l: float = 1.0
     g: float = 9.81
-    mu: float = 0.0
+    mu: float = _MU_UNSET
     allow_negative_mu: bool = False
+    friction: Friction | None = None
 
     def __post_init__(self) -> None:
         # Ranges: nofall.limits (README, "Guarantees"); positivity first, for the plainer message.
         object.__setattr__(self, "l", _validate.within("l", _validate.positive("l", self.l), *limits.L_RANGE))
         object.__setattr__(self, "g", _validate.within("g", _validate.positive("g", self.g), *limits.G_RANGE))
         negative_ok = _validate.boolean("allow_negative_mu", self.allow_negative_mu)
-        mu = _validate.finite("mu", self.mu)
+        if self.friction is not None:
+            if self.mu is not _MU_UNSET:
+                raise ValueError(f"give either mu or friction, not both (got mu={self.mu!r} and friction={self.friction!r})")
+            if not isinstance(self.friction, Friction):
+                raise ValueError(f"friction must be a nofall.Friction, got {type(self.friction).__name__}")
+            object.__setattr__(self, "mu", self.friction.mu_s)
+            if self.friction.is_coulomb:  # one representation per model: Coulomb is mu alone
+                object.__setattr__(self, "friction", None)
+        mu = _validate.finite("mu", 0.0 if self.mu is _MU_UNSET else self.mu)
         if mu < 0.0 and not negative_ok:
             raise ValueError(f"mu must be >= 0, got {self.mu!r} (anti-friction needs allow_negative_mu=True)")
         object.__setattr__(self, "mu", _validate.magnitude("mu", mu, limits.MU_MAX))
@@ -53,6 +79,30 @@ class Pendulum:
     def as_tuple(self) -> tuple[float, float, float]:
         """(l, g, mu), the order the compiled kernels take."""
         return (self.l, self.g, self.mu)
+
+    @property
+    def law(self) -> Friction:
+        """The friction law (Coulomb with coefficient mu when ``friction`` is None; needs mu >= 0)."""
+        return Friction.coulomb(self.mu) if self.friction is None else self.friction
+
+    @property
+    def is_coulomb(self) -> bool:
+        return self.friction is None
+
+    def friction_args(self) -> tuple[int, float, float, float, float, float]:
+        """(stribeck flag, mu_d, mu_s - mu_d, v_s, delta, c) for the compiled kernels (flag 0: Coulomb)."""
+        return COULOMB_KERNEL_ARGS if self.friction is None else self.friction.kernel_args()
+
+
+def slip_mu(pend: Pendulum, p: ArrayLike) -> np.ndarray:
+    """The kinetic coefficient mu(|p|) on a slip arc (pend.mu for Coulomb, also if mu < 0)."""
+    p = np.asarray(p, dtype=float)
+    return np.full_like(p, pend.mu) if pend.friction is None else pend.friction.mu_of(p)
+
+
+def viscous(pend: Pendulum) -> float:
+    """The viscous coefficient c [1/s] (0 for Coulomb)."""
+    return 0.0 if pend.friction is None else pend.friction.viscous
 
 
 def normal_force(pend: Pendulum, q: ArrayLike, p: ArrayLike, a: ArrayLike) -> np.ndarray:
@@ -68,8 +118,11 @@ def tangential(pend: Pendulum, q: ArrayLike, a: ArrayLike) -> np.ndarray:
 
 
 def slip_accel(pend: Pendulum, q: ArrayLike, p: ArrayLike, a: ArrayLike, s: ArrayLike) -> np.ndarray:
-    """dp/dt on the slip branch of direction ``s`` (+1 or -1): F - (mu/l)|N| s."""
-    return tangential(pend, q, a) - (pend.mu / pend.l) * np.abs(normal_force(pend, q, p, a)) * np.asarray(s)
+    """dp/dt on the slip branch of direction ``s`` (+1 or -1): F - (mu(|p|)/l)|N| s - c p."""
+    fr = (slip_mu(pend, p) / pend.l) * np.abs(normal_force(pend, q, p, a)) * np.asarray(s)
+    if pend.friction is None:
+        return tangential(pend, q, a) - fr
+    return tangential(pend, q, a) - fr - viscous(pend) * np.asarray(p, dtype=float)
 
 
 def rhs(pend: Pendulum, q: ArrayLike, p: ArrayLike, a: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
@@ -107,14 +160,18 @@ def normal_jump(pend: Pendulum, q: ArrayLike, a: ArrayLike) -> np.ndarray:
 def energy(pend: Pendulum, q: ArrayLike, p: ArrayLike, a: float = 0.0) -> np.ndarray:
     """E = p^2/2 + (g/l) sin q + (a/l) cos q [1/s^2] for a constant pivot acceleration a.
 
-    dE/dt = -(mu/l)|N||p| <= 0 along solutions; with mu = 0 it is conserved.
+    dE/dt = -(mu(|p|)/l)|N||p| - c p^2 <= 0 along solutions; without friction it is conserved.
     """
     q = np.asarray(q, dtype=float)
     return 0.5 * np.asarray(p, dtype=float) ** 2 + (pend.g * np.sin(q) + a * np.cos(q)) / pend.l
 
 
 def p_star(pend: Pendulum, a_max: float) -> float:
-    """The paper's a-priori speed bound: for p^2 > p*^2 = (g + max|a|)(1 + 1/mu)/l, dp/dt points back to 0."""
-    if pend.mu <= 0.0:
+    """The paper's a-priori speed bound: for p^2 > p*^2 = (g + max|a|)(1 + 1/mu)/l, dp/dt points back to 0.
+
+    For a Stribeck law mu is its smallest value mu_d (mu(v) >= mu_d; the viscous term only helps).
+    """
+    mu = pend.mu if pend.friction is None else pend.friction.mu_d
+    if mu <= 0.0:
         return float("inf")
-    return float(np.sqrt((pend.g + abs(a_max)) * (1.0 + 1.0 / pend.mu) / pend.l))
+    return float(np.sqrt((pend.g + abs(a_max)) * (1.0 + 1.0 / mu) / pend.l))

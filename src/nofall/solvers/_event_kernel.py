@@ -5,9 +5,10 @@ the vector field is smooth,
 
     q' = p,   p' = (a sin q - g cos q)/l - (mu/l) sigma s N,   N = a cos q + g sin q - l p^2,
 
-integrated with Dormand-Prince 5(4), and stick arcs (p = 0, q frozen) that last while the stick margin
-m(t) = mu |a cos q + g sin q| - |a sin q - g cos q| stays >= 0. Arcs end at events located on the
-dense output: s p = 0 (stop: stick or cross), sigma N = 0 (normal flip), q = 0 / q = pi (exit);
+(with a Stribeck law, mu(|p|) for mu and an added viscous term -c p; see ``slip_field``) integrated
+with Dormand-Prince 5(4), and stick arcs (p = 0, q frozen) that last while the stick margin
+m(t) = mu |a cos q + g sin q| - |a sin q - g cos q| stays >= 0 (mu: the static coefficient mu_s).
+Arcs end at events located on the dense output: s p = 0 (stop: stick or cross), sigma N = 0 (normal flip), q = 0 / q = pi (exit);
 stick arcs end at release, m(t) < 0. The state is carried as scalars (q, p) so that no array is
 allocated inside the stepping loop; only the optional recording writes to caller-owned buffers.
 
@@ -68,8 +69,12 @@ def accel(t, off, amp, om, ph):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph):
-    """(q', p', N) on the slip branch (s, sigma)."""
+def slip_field(t, q, p, s, sig, l, g, mu, fr, off, amp, om, ph):
+    """(q', p', N) on the slip branch (s, sigma).
+
+    ``fr`` = (stribeck flag, mu_d, mu_s - mu_d, v_s, delta, c) (nofall.friction): with flag 0 the
+    Coulomb coefficient is ``mu`` and the rest is unused, so Coulomb runs exactly the Coulomb code.
+    """
     a = accel(t, off, amp, om, ph)
     sq = math.sin(q)
     cq = math.cos(q)
@@ -77,7 +82,10 @@ def slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph):
     # 1/l is loop-invariant once this is inlined into the step loop: one division hoisted out of
     # every stage instead of two per stage (bit-identical for l = 1)
     il = 1.0 / l
-    return p, (a * sq - g * cq) * il - (mu * il) * sig * s * n, n
+    if fr[0] == 0.0:
+        return p, (a * sq - g * cq) * il - (mu * il) * sig * s * n, n
+    mu_v = fr[1] + fr[2] * math.exp(-((abs(p) / fr[3]) ** fr[4]))
+    return p, (a * sq - g * cq) * il - (mu_v * il) * sig * s * n - fr[5] * p, n
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -262,7 +270,7 @@ def err_norm(eq, ep, q, qn, p, pn, rtol, atol):
 
 
 @njit(cache=True, error_model="numpy")
-def initial_step(t, q, p, dq, dp, s, sig, direction_h, rtol, atol, l, g, mu, off, amp, om, ph):
+def initial_step(t, q, p, dq, dp, s, sig, direction_h, rtol, atol, l, g, mu, fr, off, amp, om, ph):
     """Hairer-Wanner starting step (Solving ODEs I, §II.4): one extra RHS evaluation.
 
     Returns 0.0 when no positive step can be estimated (a field so large that |y'| overflows gives
@@ -276,7 +284,7 @@ def initial_step(t, q, p, dq, dp, s, sig, direction_h, rtol, atol, l, g, mu, off
     h0 = min(h0, direction_h)
     if not (h0 > 0.0):  # 0 (d1 = inf) or NaN: dividing by it below would raise in compiled code
         return 0.0
-    dq1, dp1, _ = slip_field(t + h0, q + h0 * dq, p + h0 * dp, s, sig, l, g, mu, off, amp, om, ph)
+    dq1, dp1, _ = slip_field(t + h0, q + h0 * dq, p + h0 * dp, s, sig, l, g, mu, fr, off, amp, om, ph)
     d2 = math.sqrt(0.5 * (((dq1 - dq) / sq_) ** 2 + ((dp1 - dp) / sp_) ** 2)) / h0
     if max(d1, d2) <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
@@ -412,27 +420,28 @@ def stick_scan(t, t1, q, eta, lip_a, omega_max, g, mu, off, amp, om, ph, guards,
 
 # ---------------------------------------------------------------- one step and its events
 @njit(cache=True, error_model="numpy", inline="always")
-def dopri_step(t, h, q, p, k1q, k1p, s, sig, l, g, mu, off, amp, om, ph):
+def dopri_step(t, h, q, p, k1q, k1p, s, sig, l, g, mu, fr, off, amp, om, ph):
     """One Dormand-Prince 5(4) step of size h from (q, p), k1 = (k1q, k1p) by FSAL (6 RHS evaluations).
 
     Returns (qn, pn, k7q, k7p, N7, err_q, err_p, N2, N3, N4, N5, cq0..cq3, cp0..cp3): the new state,
     its field and normal force, the error estimate, the normal force at stages 2-5, and the
     coefficients of the quartic dense output of q and p.
     """
-    k2q, k2p, n2 = slip_field(t + C2 * h, q + h * A21 * k1q, p + h * A21 * k1p, s, sig, l, g, mu, off, amp, om, ph)
+    k2q, k2p, n2 = slip_field(t + C2 * h, q + h * A21 * k1q, p + h * A21 * k1p,
+                              s, sig, l, g, mu, fr, off, amp, om, ph)
     k3q, k3p, n3 = slip_field(t + C3 * h, q + h * (A31 * k1q + A32 * k2q), p + h * (A31 * k1p + A32 * k2p),
-                             s, sig, l, g, mu, off, amp, om, ph)
+                             s, sig, l, g, mu, fr, off, amp, om, ph)
     k4q, k4p, n4 = slip_field(t + C4 * h, q + h * (A41 * k1q + A42 * k2q + A43 * k3q),
-                             p + h * (A41 * k1p + A42 * k2p + A43 * k3p), s, sig, l, g, mu, off, amp, om, ph)
+                             p + h * (A41 * k1p + A42 * k2p + A43 * k3p), s, sig, l, g, mu, fr, off, amp, om, ph)
     k5q, k5p, n5 = slip_field(t + C5 * h, q + h * (A51 * k1q + A52 * k2q + A53 * k3q + A54 * k4q),
                              p + h * (A51 * k1p + A52 * k2p + A53 * k3p + A54 * k4p),
-                             s, sig, l, g, mu, off, amp, om, ph)
+                             s, sig, l, g, mu, fr, off, amp, om, ph)
     k6q, k6p, _ = slip_field(t + h, q + h * (A61 * k1q + A62 * k2q + A63 * k3q + A64 * k4q + A65 * k5q),
                              p + h * (A61 * k1p + A62 * k2p + A63 * k3p + A64 * k4p + A65 * k5p),
-                             s, sig, l, g, mu, off, amp, om, ph)
+                             s, sig, l, g, mu, fr, off, amp, om, ph)
     qn = q + h * (B1 * k1q + B3 * k3q + B4 * k4q + B5 * k5q + B6 * k6q)
     pn = p + h * (B1 * k1p + B3 * k3p + B4 * k4p + B5 * k5p + B6 * k6p)
-    k7q, k7p, n7 = slip_field(t + h, qn, pn, s, sig, l, g, mu, off, amp, om, ph)
+    k7q, k7p, n7 = slip_field(t + h, qn, pn, s, sig, l, g, mu, fr, off, amp, om, ph)
     erq = h * (E1 * k1q + E3 * k3q + E4 * k4q + E5 * k5q + E6 * k6q + E7 * k7q)
     erp = h * (E1 * k1p + E3 * k3p + E4 * k4p + E5 * k5p + E6 * k6p + E7 * k7p)
     cq0 = P10 * k1q
@@ -620,27 +629,28 @@ def locate_event(th_ev, th_p, th_x, x_kind, t, h, q, p, cq0, cq1, cq2, cq3, cp0,
 
 # ---------------------------------------------------------------- slip arcs and the trajectory
 @njit(cache=True, error_model="numpy")
-def arc_start(t, q, p, h, s, t1, l, g, mu, off, amp, om, ph, rtol, atol, max_step, cnt):
+def arc_start(t, q, p, h, s, t1, l, g, mu, fr, off, amp, om, ph, rtol, atol, max_step, cnt):
     """(sigma, q', p', N, h) at the start of a slip arc: sigma = sign(N), and a first step if none yet."""
     n0 = normal0(t, q, g, off, amp, om, ph) - l * p * p
     sig = 1.0 if n0 >= 0.0 else -1.0
-    dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
+    dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, fr, off, amp, om, ph)
     cnt[C_RHS] += 1
     if h <= 0.0:
-        h = initial_step(t, q, p, dq, dp, s, sig, min(max_step, t1 - t), rtol, atol, l, g, mu, off, amp, om, ph)
+        h = initial_step(t, q, p, dq, dp, s, sig, min(max_step, t1 - t), rtol, atol,
+                         l, g, mu, fr, off, amp, om, ph)
         cnt[C_RHS] += 1
     return sig, dq, dp, nn, h
 
 
 @njit(cache=True, error_model="numpy")
-def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, mu, off, amp, om, ph,
+def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, mu, fr, off, amp, om, ph,
              rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, record, cnt,
              tb, qb, pb, mb, et, ek, eq_, ep_):
     """Integrate a slip arc (s = mode) to its end: a stop at p = 0, t1, an exit that stops the run, or a
     failure; normal flips and other exits are handled inside. Returns the updated
     (t, q, p, h, mode, fresh, watch, status, exit_time, t1, fail)."""
     s = float(mode)
-    sig, dq, dp, nn, h = arc_start(t, q, p, h, s, t1, l, g, mu, off, amp, om, ph, rtol, atol, max_step, cnt)
+    sig, dq, dp, nn, h = arc_start(t, q, p, h, s, t1, l, g, mu, fr, off, amp, om, ph, rtol, atol, max_step, cnt)
     redo = 0
     rejected = False  # the last trial step failed the error test (or had to shrink for an event)
     while True:
@@ -659,7 +669,7 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
             h = hmin
         last = h == t1 - t  # this step lands on t1 exactly
         (qn, pn, k7q, k7p, nn7, erq, erp, n2, n3, n4, n5,
-         cq0, cq1, cq2, cq3, cp0, cp1, cp2, cp3) = dopri_step(t, h, q, p, dq, dp, s, sig, l, g, mu, off, amp, om, ph)
+         cq0, cq1, cq2, cq3, cp0, cp1, cp2, cp3) = dopri_step(t, h, q, p, dq, dp, s, sig, l, g, mu, fr, off, amp, om, ph)
         cnt[C_RHS] += 6
         err = err_norm(erq, erp, q, qn, p, pn, rtol, atol)
         if not (math.isfinite(err) and math.isfinite(qn) and math.isfinite(pn)):
@@ -693,7 +703,7 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
         if action == ACT_FLIP:
             sig = -sig
             redo += 1
-            dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
+            dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, fr, off, amp, om, ph)
             cnt[C_RHS] += 1
             continue
         cnt[C_STEPS] += 1
@@ -735,7 +745,7 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
                 cnt[C_STICK] += 1
             fail = FAIL_MAX_EVENTS if cnt[C_EV] >= max_events else FAIL_NONE
             return t, q, p, h, new_mode, True, watch, status, exit_time, t1, fail
-        dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, off, amp, om, ph)
+        dq, dp, nn = slip_field(t, q, p, s, sig, l, g, mu, fr, off, amp, om, ph)
         cnt[C_RHS] += 1
         if cnt[C_EV] >= max_events:
             return t, q, p, h, mode, fresh, watch, status, exit_time, t1, FAIL_MAX_EVENTS
@@ -743,7 +753,7 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
 
 @njit(cache=True, error_model="numpy")
 def integrate(
-    q0, p0, t0, t1, l, g, mu, off, amp, om, ph, lip_a, omega_max,
+    q0, p0, t0, t1, l, g, mu, fr, off, amp, om, ph, lip_a, omega_max,
     rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, record,
     tb, qb, pb, mb, et, ek, eq_, ep_,
 ):
@@ -788,7 +798,7 @@ def integrate(
                 break
             continue
         t, q, p, h, mode, fresh, watch, status, exit_time, t1, fail = slip_arc(
-            t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, mu, off, amp, om, ph,
+            t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, mu, fr, off, amp, om, ph,
             rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, record, cnt,
             tb, qb, pb, mb, et, ek, eq_, ep_)
         if fail != FAIL_NONE:
@@ -807,7 +817,7 @@ def integrate(
 
 @njit(cache=True, error_model="numpy", parallel=True)
 def integrate_batch(
-    q0s, p0s, t0, t1, l, g, mu, off, amp, om, ph, lip_a, omega_max,
+    q0s, p0s, t0, t1, l, g, mu, fr, off, amp, om, ph, lip_a, omega_max,
     rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards,
     status, t_end, q_end, p_end, mode_end, n_stick, n_events, exit_time, n_steps, n_rhs, fail, strands,
 ):
@@ -826,7 +836,7 @@ def integrate_batch(
     for c in prange(strands):
         for i in range(c, n, strands):
             r = integrate(
-                q0s[i], p0s[i], t0, t1, l, g, mu, off, amp, om, ph, lip_a, omega_max,
+                q0s[i], p0s[i], t0, t1, l, g, mu, fr, off, amp, om, ph, lip_a, omega_max,
                 rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, False,
                 dummy, dummy, dummy, dummyi, dummy, dummyi, dummy, dummy,
             )

@@ -54,6 +54,11 @@ def _options(
     return ms, _validate.integer("max_steps", max_steps, 1), _validate.integer("max_events", max_events, 1), guards
 
 
+def _friction_args(pend: Pendulum) -> tuple[float, ...]:
+    """The kernel's friction tuple (all floats, so one compiled signature serves every law)."""
+    return tuple(float(x) for x in pend.friction_args())
+
+
 def _forcing_args(forcing: Forcing):
     off, amp, om, ph = forcing.arrays()
     return off, amp, om, ph, forcing.lipschitz(), forcing.max_omega()
@@ -73,7 +78,7 @@ def solve(
         et, eq, ep = np.empty(ecap), np.empty(ecap), np.empty(ecap)
         ek = np.empty(ecap, dtype=np.int64)
         r = K.integrate(
-            q0, p0, t0, t1, pend.l, pend.g, pend.mu, off, amp, om, ph, lip, wmax,
+            q0, p0, t0, t1, pend.l, pend.g, pend.mu, _friction_args(pend), off, amp, om, ph, lip, wmax,
             rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, True,
             tb, qb, pb, mb, et, ek, eq, ep,
         )
@@ -104,7 +109,7 @@ def solve_batch(
     mode_end, n_stick, n_events, n_steps, n_rhs, fail = (np.empty(n, dtype=np.int64) for _ in range(6))
     K.integrate_batch(
         np.ascontiguousarray(q0s, dtype=np.float64), np.ascontiguousarray(p0s, dtype=np.float64),
-        t0, t1, pend.l, pend.g, pend.mu, off, amp, om, ph, lip, wmax,
+        t0, t1, pend.l, pend.g, pend.mu, _friction_args(pend), off, amp, om, ph, lip, wmax,
         rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards,
         status, t_end, q_end, p_end, mode_end, n_stick, n_events, exit_time, n_steps, n_rhs, fail,
         numba.get_num_threads(),

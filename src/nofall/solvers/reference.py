@@ -6,7 +6,8 @@ Conventions: SI units, q [rad] from the horizontal (q = 0, pi horizontal), p = d
 Modes: slip+ (p > 0), slip- (p < 0), stick (p = 0, q frozen).
 
 * Slip arc. With s = sign(p) and sigma = sign(N) held fixed, the field is smooth:
-  q' = p, p' = F - (mu/l) sigma s N, F = (a sin q - g cos q)/l, N = a cos q + g sin q - l p^2.
+  q' = p, p' = F - (mu/l) sigma s N, F = (a sin q - g cos q)/l, N = a cos q + g sin q - l p^2
+  (a Stribeck law: mu(|p|) for mu and an extra -c p on the arc; the stick logic uses mu_s = pend.mu).
   It is integrated by ``solve_ivp(method="DOP853", dense_output=True)`` with terminal events on
   g_p = s p, g_N = sigma N, g_left = q, g_right = pi - q (each positive inside the arc, an event when
   it falls to 0). solve_ivp only compares signs at step ends, so the arc's dense output is then
@@ -222,6 +223,7 @@ def _slip_arc(m: _Model, t_s: float, q_s: float, p_s: float, s: int, sigma: int,
     """Integrate the smooth field of (s, sigma) from (t_s, q_s, p_s) to its first event or t1."""
     k = m.mu / m.l * sigma * s
     l, g, a_of = m.l, m.g, m.a
+    law = m.pend.friction
 
     def rhs(t, y):
         q, p = y
@@ -230,6 +232,19 @@ def _slip_arc(m: _Model, t_s: float, q_s: float, p_s: float, s: int, sigma: int,
         a = a_of(t)
         c, sn = math.cos(q), math.sin(q)
         return [p, (a * sn - g * c) / l - k * (a * c + g * sn - l * p * p)]
+
+    if law is not None:  # Stribeck: mu(|p|) instead of mu_s on the arc, and the viscous term
+        mu_d, dmu, v_s, delta, cv = law.mu_d, law.mu_s - law.mu_d, law.v_s, law.delta, law.viscous
+        ks = sigma * s / m.l
+
+        def rhs(t, y):  # noqa: F811 (the Stribeck field replaces the Coulomb one)
+            q, p = y
+            if not (math.isfinite(q) and math.isfinite(p)):
+                raise _Failed(f"non-finite state q={q!r}, p={p!r} at t={t!r}")
+            a = a_of(t)
+            c, sn = math.cos(q), math.sin(q)
+            mu_v = mu_d + dmu * math.exp(-((abs(p) / v_s) ** delta))
+            return [p, (a * sn - g * c) / l - mu_v * ks * (a * c + g * sn - l * p * p) - cv * p]
 
     guards = _guards(m, s, sigma, watch)
     events = []

@@ -2,6 +2,7 @@
 
     q' = p
     p' = F - (mu/l) |N| tanh(p/eps),   F = (a sin q - g cos q)/l,  N = a cos q + g sin q - l p^2
+(a Stribeck law: mu(|p|) for mu and an extra viscous term -c p; the stick classification uses mu_s)
 
 The smooth system is stiff (dp'/dp ~ -mu|N|/(l eps) near p = 0), so an implicit method with the
 analytic Jacobian is used. Its solution differs from the Filippov solution by O(eps): a "stuck" state
@@ -126,6 +127,43 @@ def vector_field(pend: Pendulum, forcing: Forcing, eps: float):
         sn = math.copysign(1.0, n) if n != 0.0 else 0.0
         dq = (a * c + g * s) / l + k * sn * (a * s - g * c) * th
         dp = 2.0 * mu * sn * p * th - k * abs(n) * (1.0 - th * th) / eps
+        return np.array([[0.0, 1.0], [dq, dp]])
+
+    return (fun, jac) if pend.friction is None else _stribeck_field(pend, accel, eps)
+
+
+def _stribeck_field(pend: Pendulum, accel, eps: float):
+    """(fun, jac) for a Stribeck law: p' = F - (mu(|p|)/l)|N| tanh(p/eps) - c p."""
+    l, g = pend.l, pend.g
+    law = pend.friction
+    mu_d, dmu, v_s, delta, cv = law.mu_d, law.mu_s - law.mu_d, law.v_s, law.delta, law.viscous
+
+    def mu_and_slope(p: float) -> tuple[float, float]:
+        v = abs(p)
+        e = math.exp(-((v / v_s) ** delta))
+        # d mu(|p|)/dp; at p = 0 the term is multiplied by tanh(0) = 0, so its value there is moot
+        slope = 0.0 if v == 0.0 else -dmu * delta / v_s * (v / v_s) ** (delta - 1.0) * e * math.copysign(1.0, p)
+        return mu_d + dmu * e, slope
+
+    def fun(t: float, y: np.ndarray) -> np.ndarray:
+        q, p = float(y[0]), float(y[1])
+        a = accel(t)
+        s, c = math.sin(q), math.cos(q)
+        n = a * c + g * s - l * p * p
+        mu_v, _ = mu_and_slope(p)
+        return np.array([p, (a * s - g * c) / l - (mu_v / l) * abs(n) * math.tanh(p / eps) - cv * p])
+
+    def jac(t: float, y: np.ndarray) -> np.ndarray:
+        q, p = float(y[0]), float(y[1])
+        a = accel(t)
+        s, c = math.sin(q), math.cos(q)
+        n = a * c + g * s - l * p * p
+        th = math.tanh(p / eps)
+        sn = math.copysign(1.0, n) if n != 0.0 else 0.0
+        mu_v, slope = mu_and_slope(p)
+        dq = (a * c + g * s) / l + (mu_v / l) * sn * (a * s - g * c) * th
+        dp = (2.0 * mu_v * sn * p * th - (mu_v / l) * abs(n) * (1.0 - th * th) / eps
+              - (slope / l) * abs(n) * th - cv)
         return np.array([[0.0, 1.0], [dq, dp]])
 
     return fun, jac

@@ -9,6 +9,9 @@ Per step from (q_n, p_n, t_n) with step h_n (the last step is shortened to land 
 The one-dimensional inclusion is solved exactly: with w = p_n + h_n F and r = h_n mu |N|/l, p_{n+1} = 0 if
 |w| <= r (stick: p is exactly 0.0 and q does not change by a single bit), else p_{n+1} = w - r sign(w).
 With mu = 0 the scheme is symplectic Euler (energy error O(h), bounded for constant a).
+A Stribeck law (nofall.friction) keeps the stick test with mu_s (p_{n+1} = 0 iff |w| <= h_n mu_s |N|/l),
+takes the kinetic coefficient explicit, mu(|p_n|), and the viscous term implicit: p_{n+1} =
+(w - h_n mu(|p_n|) |N|/l sign(w)) / (1 + h_n c); since mu(v) <= mu_s the slip keeps the sign of w.
 
 Why a(t_{n+1}) and not a(t_n + h/2): both are first order, but with a(t_{n+1}) a step that starts stuck
 (p_n = 0) stays stuck exactly when |a sin q - g cos q| <= mu |a cos q + g sin q| at (q_{n+1} = q_n, t_{n+1}),
@@ -104,18 +107,22 @@ def _start_mode(q, p, a0, l, g, mu):
 
 
 @njit(cache=True)
-def _scheme_step(q, p, sq, cq, a, hs, l, g, mu):
-    """One step of the implicit-friction scheme (module docstring): (q_new, p_new)."""
+def _scheme_step(q, p, sq, cq, a, hs, l, g, mu, fr):
+    """One step of the implicit-friction scheme (module docstring): (q_new, p_new).
+
+    ``fr`` = (stribeck flag, mu_d, mu_s - mu_d, v_s, delta, c); flag 0 is Coulomb with ``mu``.
+    """
     fq = (a * sq - g * cq) / l
     nn = a * cq + g * sq - l * p * p
     w = p + hs * fq
     r = hs * mu * abs(nn) / l
     if abs(w) <= r:
         p_new = 0.0
-    elif w > 0.0:
-        p_new = w - r
+    elif fr[0] == 0.0:
+        p_new = w - r if w > 0.0 else w + r
     else:
-        p_new = w + r
+        rk = hs * (fr[1] + fr[2] * math.exp(-((abs(p) / fr[3]) ** fr[4]))) * abs(nn) / l
+        p_new = (w - rk if w > 0.0 else w + rk) / (1.0 + hs * fr[5])
     return q + hs * p_new, p_new
 
 
@@ -177,7 +184,7 @@ def _step_events(t, t_new, hs, q, p, q_new, p_new, m, m_new, n_samp, n_new, nsig
 
 
 @njit(cache=True)
-def _kernel(l, g, mu, off, amps, oms, phs, q0, p0, t0, t1, h, n_total, max_steps, record_every, stop_on_exit):
+def _kernel(l, g, mu, fr, off, amps, oms, phs, q0, p0, t0, t1, h, n_total, max_steps, record_every, stop_on_exit):
     """The stepping loop. Returns (samples[:, t q p mode], events[:, t kind q p], status, fail, n_done, t_fail)."""
     smp = np.empty((n_total // record_every + 64, 4))
     evs = np.empty((64, 4))
@@ -213,7 +220,7 @@ def _kernel(l, g, mu, off, amps, oms, phs, q0, p0, t0, t1, h, n_total, max_steps
         t_new = t0 + (i + 1) * h if i + 1 < n_total else t1
         hs = t_new - t
         a = _accel(t_new, off, amps, oms, phs)
-        q_new, p_new = _scheme_step(q, p, sq, cq, a, hs, l, g, mu)
+        q_new, p_new = _scheme_step(q, p, sq, cq, a, hs, l, g, mu, fr)
         if not (math.isfinite(q_new) and math.isfinite(p_new)):
             fail = _FAIL_NONFINITE
             break
@@ -325,7 +332,7 @@ def solve(
     off, amps, oms, phs = forcing.arrays()
     l, g, mu = pend.as_tuple()
     smp, evs, status, fail, n_done, t_last = _kernel(
-        l, g, mu, float(off), amps, oms, phs, q0, p0, t0, t1, h,
+        l, g, mu, tuple(float(x) for x in pend.friction_args()), float(off), amps, oms, phs, q0, p0, t0, t1, h,
         int(n_total), int(max_steps), int(rec), bool(stop_on_exit),
     )
     message = ""
