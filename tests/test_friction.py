@@ -122,19 +122,20 @@ def test_stribeck_with_equal_coefficients_is_coulomb_bit_for_bit(case, solver, k
         np.testing.assert_array_equal(x, y)
 
 
-@pytest.mark.parametrize("solver, kw, tol", [
-    ("reference", {"rtol": 1e-12, "atol": 1e-12}, 1e-12),
-    ("regularized", {"eps": 1e-3, "rtol": 1e-8, "atol": 1e-8}, 1e-12),
+@pytest.mark.parametrize("solver, kw", [
+    ("reference", {"rtol": 1e-12, "atol": 1e-12}),
+    ("regularized", {"eps": 1e-3, "rtol": 1e-8, "atol": 1e-8}),
 ])
-def test_stribeck_with_equal_coefficients_matches_coulomb_in_the_python_solvers(solver, kw, tol):
-    # one forced arc with a stick and a release; the Stribeck field rounds differently (mu (s/l) vs mu/l s)
+def test_stribeck_with_equal_coefficients_matches_coulomb_in_the_python_solvers(solver, kw):
+    # one forced arc with a stick and a release. The Stribeck field groups its products differently
+    # (mu (sigma s / l) against (mu / l) sigma s), so only 1e-12 is promised; with l = 1 the doubles agree (0.0)
     forcing = Forcing.harmonic(3.0, 2.0)
     c = simulate(Pendulum(1.0, G, 0.5), forcing, 1.0, 2.0, 0.0, 1.5, solver=solver, **kw)
     s = simulate(Pendulum(1.0, G, friction=Friction.stribeck(0.5, 0.5, 0.1)), forcing, 1.0, 2.0, 0.0, 1.5,
                  solver=solver, **kw)
     assert c.status == s.status and [e.kind for e in c.events] == [e.kind for e in s.events]
     tq, tp = c.sample(s.t)
-    assert np.max(np.abs(tq - s.q)) < tol * 1e3 and np.max(np.abs(tp - s.p)) < tol * 1e3
+    assert np.max(np.abs(tq - s.q)) <= 1e-12 and np.max(np.abs(tp - s.p)) <= 1e-12
 
 
 # -- viscous only: a smooth ODE ----------------------------------------------------------------------
@@ -219,7 +220,8 @@ def test_batch_end_states_equal_single_runs_under_stribeck():
 
 # -- energy --------------------------------------------------------------------------------------------
 @pytest.mark.parametrize("solver", ["event", "reference"])
-@pytest.mark.parametrize("law", [Friction.stribeck(0.5, 0.2, 0.3, viscous=0.5), Friction.stribeck(0.4, 0.1, 0.05, delta=0.7)])
+@pytest.mark.parametrize("law", [Friction.stribeck(0.5, 0.2, 0.3, viscous=0.5),
+                                 Friction.stribeck(0.4, 0.1, 0.05, delta=0.7)])
 def test_energy_never_rises_under_constant_forcing(solver, law):
     pend = Pendulum(1.0, G, friction=law)
     a = 1.5

@@ -64,7 +64,8 @@ class Pendulum:
         negative_ok = _validate.boolean("allow_negative_mu", self.allow_negative_mu)
         if self.friction is not None:
             if self.mu is not _MU_UNSET:
-                raise ValueError(f"give either mu or friction, not both (got mu={self.mu!r} and friction={self.friction!r})")
+                raise ValueError(f"give either mu or friction, not both "
+                                 f"(got mu={self.mu!r} and friction={self.friction!r})")
             if not isinstance(self.friction, Friction):
                 raise ValueError(f"friction must be a nofall.Friction, got {type(self.friction).__name__}")
             object.__setattr__(self, "mu", self.friction.mu_s)

@@ -8,9 +8,10 @@ the vector field is smooth,
 (with a Stribeck law, mu(|p|) for mu and an added viscous term -c p; see ``slip_field``) integrated
 with Dormand-Prince 5(4), and stick arcs (p = 0, q frozen) that last while the stick margin
 m(t) = mu |a cos q + g sin q| - |a sin q - g cos q| stays >= 0 (mu: the static coefficient mu_s).
-Arcs end at events located on the dense output: s p = 0 (stop: stick or cross), sigma N = 0 (normal flip), q = 0 / q = pi (exit);
-stick arcs end at release, m(t) < 0. The state is carried as scalars (q, p) so that no array is
-allocated inside the stepping loop; only the optional recording writes to caller-owned buffers.
+Arcs end at events located on the dense output: s p = 0 (stop: stick or cross), sigma N = 0
+(normal flip), q = 0 / q = pi (exit); stick arcs end at release, m(t) < 0. The state is carried as
+scalars (q, p) so that no array is allocated inside the stepping loop; only the optional recording
+writes to caller-owned buffers.
 
 The defences against the known pitfalls (docs/solvers.md §3) are marked PITFALL in the code.
 """
