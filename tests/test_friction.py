@@ -11,7 +11,7 @@ from scipy.integrate import solve_ivp
 from nofall import Forcing, Friction, Pendulum, analytic, simulate, simulate_batch
 from nofall.checks import stribeck_uniqueness as SU
 from nofall.checks import uniqueness as U
-from nofall.model import energy, slip_accel, sticks
+from nofall.model import energy, rhs, slip_accel, sticks
 
 G = 9.81
 
@@ -231,6 +231,16 @@ def test_energy_never_rises_under_constant_forcing(solver, law):
     # dE/dt = -(mu(|p|)/l)|N||p| - c p^2 <= 0; steps of the solver may only add round-off
     assert np.max(np.diff(e)) <= 1e-9 * np.max(np.abs(e))
     assert e[-1] < e[0] - 1.0
+
+
+def test_energy_rate_is_the_chain_rule_of_the_field_for_a_stribeck_law():
+    pend = Pendulum(1.0, G, friction=Friction.stribeck(0.5, 0.2, 0.3, delta=1.5, viscous=0.4))
+    Q, P = np.meshgrid(np.linspace(0.1, 3.0, 30), np.concatenate([np.linspace(-3, -0.01, 15), np.linspace(0.01, 3, 15)]))
+    a = 2.7
+    qd, pd = rhs(pend, Q, P, a)
+    dE = P * pd + (G * np.cos(Q) - a * np.sin(Q)) * qd
+    np.testing.assert_allclose(dE, analytic.energy_rate(pend, Q, P, a), rtol=1e-12, atol=1e-12)
+    assert np.all(analytic.energy_rate(pend, Q, P, a) < 0.0)
 
 
 # -- right-uniqueness --------------------------------------------------------------------------------

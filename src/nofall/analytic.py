@@ -34,7 +34,7 @@ from numpy.typing import ArrayLike
 from scipy import integrate, optimize
 
 from nofall import _validate
-from nofall.model import MODE_NAMES, SLIP_NEG, SLIP_POS, STICK, Pendulum, sticks
+from nofall.model import MODE_NAMES, SLIP_NEG, SLIP_POS, STICK, Pendulum, slip_mu, sticks
 from nofall.solvers.trajectory import EVENT_KINDS, STATUSES, Event, Trajectory
 
 #: Kinds of arc ends returned by :func:`arc_end`.
@@ -533,11 +533,16 @@ def arc_duration(pend: Pendulum, a: float, q0: float, p0: float, q1: float, sigm
 
 
 def energy_rate(pend: Pendulum, q: ArrayLike, p: ArrayLike, a: ArrayLike) -> np.ndarray:
-    """dE/dt = -(mu/l)|N||p| [1/s^3] for constant a (E as in :func:`nofall.model.energy`)."""
+    """dE/dt = -(mu/l)|N||p| [1/s^3] for constant a (E as in :func:`nofall.model.energy`).
+
+    Valid for every friction law: with a Stribeck law it is -(mu(|p|)/l)|N||p| - c p^2.
+    """
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     n = np.asarray(a) * np.cos(q) + pend.g * np.sin(q) - pend.l * p * p
-    return -(pend.mu / pend.l) * np.abs(n) * np.abs(p)
+    if pend.friction is None:
+        return -(pend.mu / pend.l) * np.abs(n) * np.abs(p)
+    return -(slip_mu(pend, p) / pend.l) * np.abs(n) * np.abs(p) - pend.friction.viscous * p * p
 
 
 # ---------------------------------------------------------------------------------------------
