@@ -296,3 +296,17 @@ def test_permanent_stick_interval_uses_mu_s_and_holds_under_stribeck():
         for solver, kw in (("event", {"rtol": 1e-10, "atol": 1e-10}), ("timestep", {"h": 1e-3})):
             tr = simulate(pend, forcing, q0, 0.0, 0.0, 10.0, solver=solver, **kw)
             assert tr.status == "survived" and tr.count("release") == 0 and np.all(tr.q == q0)
+
+
+def test_no_chattering_at_stops_when_static_and_kinetic_coefficients_differ():
+    # the sticky batch of benchmarks/bench_solvers.py (mu = 1, A = 2) on 200 starts. Chattering at a stop
+    # (stick/release cycles that move nothing) would run into the event cap and fail the run; with the
+    # stick test and the release both at mu_s the event counts stay those of Coulomb friction at mu_s
+    # (measured: max 19 against 20 over 20 s).
+    q0s, p0s = np.linspace(0.2, 2.9, 200), np.full(200, 0.5)
+    forcing = Forcing.harmonic(2.0, 3.0)
+    coulomb = simulate_batch(Pendulum(1.0, G, 1.0), forcing, q0s, p0s, 0.0, 20.0, rtol=1e-8, atol=1e-10)
+    for law in (Friction.stribeck(1.0, 0.6, 0.1), Friction.stribeck(1.0, 0.6, 0.01, delta=0.5, viscous=0.3)):
+        b = simulate_batch(Pendulum(1.0, G, friction=law), forcing, q0s, p0s, 0.0, 20.0, rtol=1e-8, atol=1e-10)
+        assert not np.any(b.status == "failed")
+        assert b.n_events.max() <= 2 * coulomb.n_events.max() and b.n_stick.max() >= 1
