@@ -310,3 +310,15 @@ def test_no_chattering_at_stops_when_static_and_kinetic_coefficients_differ():
         b = simulate_batch(Pendulum(1.0, G, friction=law), forcing, q0s, p0s, 0.0, 20.0, rtol=1e-8, atol=1e-10)
         assert not np.any(b.status == "failed")
         assert b.n_events.max() <= 2 * coulomb.n_events.max() and b.n_stick.max() >= 1
+
+
+def test_wazewski_shooting_finds_a_survivor_to_the_horizon_under_stribeck():
+    # the seed's closing claim, on one case: A = 8 > mu_s g (no permanent equilibrium), shot along
+    # p = q - pi/2. Opposite exit sides along the curve bracket a start that stays in [0, pi] to the
+    # horizon (survival to the horizon only), confirmed by the reference solver.
+    from nofall import wazewski as W
+
+    pend = Pendulum(1.0, G, friction=Friction.stribeck(0.5, 0.3, 0.1, viscous=0.5))
+    sv = W.shoot(pend, Forcing.harmonic(8.0, 3.0), W.parallel_lines(1.0, [0.0])[0], 0.0, 10.0, 1e-12,
+                 classify=False, confirm=True)
+    assert sv.t_survived == 10.0 and sv.confirmed and sv.kind == "moving" and sv.bracket is not None
