@@ -26,7 +26,7 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from nofall import _validate
+from nofall import _validate, io
 from nofall.analytic import permanent_stick_interval, permanent_stick_set, stick_set
 from nofall.forcing import Forcing
 from nofall.model import Pendulum
@@ -445,7 +445,7 @@ def sweep_numbers(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     if not rows:
         raise ValueError("rows must not be empty, got []")
     d = np.array([float(r["discrepancy_grid"]) for r in rows])
-    agree = np.array([str(r["agree"]).strip().lower() == "true" if isinstance(r["agree"], str) else bool(r["agree"]) for r in rows])
+    agree = np.array([io.flag(r["agree"]) for r in rows])
     nonempty = np.array([float(r["closed_width"]) >= 0.0 for r in rows])
     return {
         "sweep_points": int(len(rows)),
@@ -522,9 +522,9 @@ def pick_survivors(fan_rows: Sequence[Mapping[str, Any]], n: int) -> list[dict[s
     """Up to n non-constant survivors of a fan, for the trajectory figure: alternately one that comes to
     rest inside the equilibrium interval and one that does not (each group by increasing offset, then q0)."""
     n = _validate.integer("n", n, minimum=0)
-    surv = [r for r in fan_rows if _truth(r["survivor"])]
+    surv = [r for r in fan_rows if io.flag(r["survivor"])]
     key = lambda r: (float(r["offset"]), float(r["q0"]), float(r["p0"]))  # noqa: E731
-    groups = [sorted((r for r in surv if _truth(r["ends_in_set"]) == flag), key=key) for flag in (True, False)]
+    groups = [sorted((r for r in surv if io.flag(r["ends_in_set"]) == flag), key=key) for flag in (True, False)]
     out: list[dict[str, Any]] = []
     while len(out) < n and any(groups):
         for gr in groups:
@@ -623,10 +623,6 @@ def default_interval_rows(
     return rows, summary
 
 
-def _truth(v: Any) -> bool:
-    return v.strip().lower() == "true" if isinstance(v, str) else bool(v)
-
-
 def headline_numbers(
     sweep_rows: Sequence[Mapping[str, Any]],
     interval_rows: Sequence[Mapping[str, Any]],
@@ -646,7 +642,7 @@ def headline_numbers(
         out[k] = v
     out.update(sweep_numbers(sweep_rows))
     nan = math.nan
-    cen = {r["source"]: r for r in interval_rows if _truth(r["central"])}
+    cen = {r["source"]: r for r in interval_rows if io.flag(r["central"])}
     c, n = cen.get("closed"), cen.get("numerical")
     out.update({
         "default_a_min": float(interval_summary["a_min"]),
@@ -662,12 +658,12 @@ def headline_numbers(
         "default_intervals": int(sum(1 for r in interval_rows if r["source"] == "closed")),
         "default_failed": int(interval_summary["n_failed"]),
     })
-    surv = [r for r in fan_rows if _truth(r["survivor"])]
+    surv = [r for r in fan_rows if io.flag(r["survivor"])]
     out.update({
         "fan_starts": int(len(fan_rows)),
         "fan_failed": int(sum(1 for r in fan_rows if r["status"] == "failed")),
         "survivors_moving": int(len(surv)),
-        "survivors_end_in_set": int(sum(1 for r in surv if _truth(r["ends_in_set"]))),
+        "survivors_end_in_set": int(sum(1 for r in surv if io.flag(r["ends_in_set"]))),
         "survivors_slipping_at_end": int(sum(1 for r in surv if r["mode_end"] != "stick")),
         "fan_rest_starts": int(sum(1 for r in fan_rows if float(r["p0"]) == 0.0)),
         "fan_rest_fallen": int(sum(1 for r in fan_rows if float(r["p0"]) == 0.0 and r["status"] in ("exit_left", "exit_right"))),

@@ -90,6 +90,15 @@ def write_json(path: str | os.PathLike, data: Mapping[str, Any]) -> None:
         fh.write("\n")
 
 
+def provenance(sections: Mapping[str, Any], seed: int, **extra: Any) -> dict[str, Any]:
+    """Sidecar metadata of a result: config hash of the ``sections`` used, the seed, ``extra``.
+
+    ``sections`` maps a config path (e.g. "validation.orbit") to that section's (default-filled)
+    content; the hash covers exactly those, so an unrelated config change leaves it unchanged.
+    """
+    return {"config_hash": config_hash(dict(sections)), "config_sections": sorted(sections), "seed": int(seed), **extra}
+
+
 def read_json(path: str | os.PathLike) -> dict:
     with open(path) as fh:
         return json.load(fh)
@@ -152,3 +161,58 @@ def read_table(path: str | os.PathLike) -> dict[str, np.ndarray]:
         except ValueError:
             out[c] = np.array(col)
     return out
+
+
+# -- typed rows ------------------------------------------------------------------------------------
+_BOOL_TEXT = {"true": True, "false": False}  # exactly what ``_fmt`` writes
+
+
+def parse_cell(kind: type, text: str) -> Any:
+    """One CSV cell as ``kind`` (bool from "true"/"false" only, int, float incl. 'nan'/'inf', str)."""
+    if kind is bool:
+        if text not in _BOOL_TEXT:
+            raise ValueError(f"boolean cell must be 'true' or 'false', got {text!r}")
+        return _BOOL_TEXT[text]
+    if kind is int:
+        return int(text)
+    if kind is float:
+        return float(text)  # repr round-trips exactly
+    return text
+
+
+def _column_kind(cells: Sequence[str]) -> type:
+    """float if every cell parses as one, bool if every cell is "true"/"false", else str."""
+    try:
+        for c in cells:
+            float(c)
+        return float
+    except ValueError:
+        pass
+    if cells and all(c in _BOOL_TEXT for c in cells):
+        return bool
+    return str
+
+
+def read_rows(path: str | os.PathLike, types: Mapping[str, type] | None = None) -> list[dict[str, Any]]:
+    """Rows of a table written by ``write_table``, each cell typed: float, bool or str.
+
+    A column's type comes from ``types`` when given (a column it does not name is inferred), else it
+    is inferred from the whole column: float where every entry parses (integers come back as float,
+    as from ``read_table``), bool where every entry is "true"/"false", str otherwise.
+    """
+    with open(path, newline="") as fh:
+        reader = csv.reader(fh)
+        header = next(reader)
+        data = list(reader)
+    kinds = [(types or {}).get(c) or _column_kind([r[j] for r in data]) for j, c in enumerate(header)]
+    return [{c: parse_cell(k, r[j]) for j, (c, k) in enumerate(zip(header, kinds))} for r in data]
+
+
+def flag(v: Any) -> bool:
+    """A boolean table cell as bool: a bool (as from ``read_rows``) or the text "true"/"false" that
+    ``write_table`` writes (as from ``read_table``); anything else is a ``ValueError``, not a guess."""
+    if isinstance(v, (bool, np.bool_)):
+        return bool(v)
+    if isinstance(v, str) and v in _BOOL_TEXT:
+        return _BOOL_TEXT[v]
+    raise ValueError(f"a boolean cell must be a bool or 'true'/'false', got {v!r}")

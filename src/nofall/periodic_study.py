@@ -14,7 +14,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from nofall import _validate
+from nofall import _validate, io
 from nofall.forcing import Forcing
 from nofall.model import Pendulum
 
@@ -111,7 +111,7 @@ def panels_from_tables(orbits: Sequence[Mapping[str, Any]], trajectories: Mappin
     what = np.asarray(trajectories["what"]).astype(str)
     panels = []
     for row in orbits:
-        if not _truth(row["found"]):
+        if not io.flag(row["found"]):
             continue
         name = str(row["name"])
         panel: dict[str, Any] = {"label": labels.get(name, name), "t_departure": float(row["t_departure"]),
@@ -128,9 +128,6 @@ def panels_from_tables(orbits: Sequence[Mapping[str, Any]], trajectories: Mappin
     return panels
 
 
-def _truth(v: Any) -> bool:
-    """A boolean cell: True/False as written, or "true"/"false" as read back from a table."""
-    return v if isinstance(v, bool) else str(v).strip().lower() == "true"
 
 
 def _direct_run(pend, f, sv, horizon, shoot_options):
@@ -168,7 +165,7 @@ def horizon_rows(sweep, mus: Sequence[float], amps: Sequence[float], horizons: S
 
 def headline_numbers(orbit_rows: Sequence[Mapping[str, Any]], horizon: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     """numbers.json of the family (keys [a-z][a-z0-9_]*): the orbits and the horizon study."""
-    out: dict[str, Any] = {"n_cases": len(orbit_rows), "n_orbits": sum(_truth(r["found"]) for r in orbit_rows)}
+    out: dict[str, Any] = {"n_cases": len(orbit_rows), "n_orbits": sum(io.flag(r["found"]) for r in orbit_rows)}
     for r in orbit_rows:
         key = r["name"]
         for col in ("residual", "max_multiplier", "q_min", "q_max", "n_stick", "period", "t_departure", "t_direct"):
@@ -183,7 +180,7 @@ def headline_numbers(orbit_rows: Sequence[Mapping[str, Any]], horizon: Sequence[
         at = [r for r in horizon if float(r["horizon"]) == T]
         out[f"horizon_{label}_all_time"] = sum(r["survivor_class"] in ("permanent_equilibrium", "periodic", "boundary")
                                               for r in at)
-        out[f"horizon_{label}_reached"] = sum(_truth(r["reached_horizon"]) for r in at)
+        out[f"horizon_{label}_reached"] = sum(io.flag(r["reached_horizon"]) for r in at)
         out[f"horizon_{label}_interval_width"] = float(sum(float(r["interval_width"]) for r in at))
     out["horizon_class_changes"] = _class_changes(horizon)
     return out

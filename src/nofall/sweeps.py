@@ -26,7 +26,7 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 
-from nofall import _validate
+from nofall import _validate, io
 from nofall.forcing import Forcing
 from nofall.model import Pendulum
 
@@ -484,16 +484,7 @@ def merge_chunks(sweep: Sweep, chunks: Sequence[Sequence[Mapping[str, Any]]]) ->
 
 
 # -- reading tables back with their types --------------------------------------------------------------
-def _parse(kind: type, text: str) -> Any:
-    if kind is bool:
-        if text not in ("true", "false"):
-            raise ValueError(f"boolean cell must be 'true' or 'false', got {text!r}")
-        return text == "true"
-    if kind is int:
-        return int(text)
-    if kind is float:
-        return float(text)  # repr round-trips exactly, including 'nan'
-    return text
+_parse = io.parse_cell  # the one cell decoder, in the table I/O
 
 
 def read_rows(path: str | os.PathLike, columns: Mapping[str, type] = COLUMNS) -> list[dict]:

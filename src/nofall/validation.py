@@ -29,8 +29,9 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from nofall import _validate
+from nofall import _validate, io
 from nofall.forcing import Forcing
+from nofall.io import provenance  # noqa: F401  (re-export: it lived here; older scripts import it from here)
 from nofall.model import Pendulum, energy, p_star, slip_accel
 from nofall.simulation import simulate
 from nofall.solvers import SOLVERS
@@ -90,17 +91,6 @@ def run(pend: Pendulum, forcing: Forcing, q0: float, p0: float, t1: float, setti
     t_start = time.perf_counter()
     traj = simulate(pend, forcing, q0, p0, 0.0, t1, solver=setting.solver, **setting.kwargs(), **kw)
     return traj, time.perf_counter() - t_start
-
-
-def provenance(sections: Mapping[str, Any], seed: int, **extra: Any) -> dict[str, Any]:
-    """Sidecar metadata of a result: config hash of the ``sections`` used, the seed, ``extra``.
-
-    ``sections`` maps a config path (e.g. "validation.orbit") to that section's (default-filled)
-    content; the hash covers exactly those, so an unrelated config change leaves it unchanged.
-    """
-    from nofall.io import config_hash
-
-    return {"config_hash": config_hash(dict(sections)), "config_sections": sorted(sections), "seed": int(seed), **extra}
 
 
 # -- exact solution -------------------------------------------------------------------------------
@@ -411,7 +401,7 @@ def headline_numbers(
             out[f"orbit_max_error_{solver}"] = max(float(r["error"]) for r in rs)
             te = [float(r["event_time_error"]) for r in rs if math.isfinite(float(r["event_time_error"]))]
             out[f"orbit_max_event_time_error_{solver}"] = max(te) if te else float("nan")
-            out[f"orbit_events_agree_{solver}"] = all(_truthy(r["events_agree"]) for r in rs)
+            out[f"orbit_events_agree_{solver}"] = all(io.flag(r["events_agree"]) for r in rs)
     for r in order_rows:
         out[f"order_{r['case']}_{r['solver']}"] = float(r["order"])
     for check in ("conservation", "dissipation"):
@@ -430,15 +420,9 @@ def headline_numbers(
     return out
 
 
-def _truthy(v: Any) -> bool:
-    """A bool from a table cell (``write_table`` writes booleans as "true"/"false")."""
-    if isinstance(v, str):
-        return v.strip().lower() == "true"
-    return bool(v)
-
-
 def rows_from_columns(cols: Mapping[str, np.ndarray]) -> list[dict[str, Any]]:
-    """Turn ``nofall.io.read_table`` columns back into rows (numbers as float, text as str)."""
+    """Turn ``nofall.io.read_table`` columns back into rows (numbers as float, text as str, booleans as
+    the text "true"/"false"); ``nofall.io.read_rows`` reads a table into typed rows directly."""
     names = list(cols)
     n = len(cols[names[0]]) if names else 0
     conv: dict[str, Callable[[Any], Any]] = {

@@ -16,7 +16,7 @@ from typing import Callable
 import numpy as np
 from numpy.typing import ArrayLike
 
-from nofall import _validate
+from nofall import _validate, io
 from nofall.forcing import Forcing
 from nofall.model import STICK, Pendulum
 from nofall.simulation import simulate, simulate_batch
@@ -869,16 +869,13 @@ def trajectory_columns(name: str, tr: Trajectory, index: int = 0) -> dict[str, l
 def headline_numbers(rows: list[dict], family_rows: list[dict], section: dict | None = None) -> dict:
     """numbers.json of the family from the survivor and family tables (rows as dicts); ``section`` (the
     config section) adds the shooting's tolerances the text quotes."""
-    def truthy(v):
-        return v if isinstance(v, bool) else str(v).strip().lower() == "true"
-
     unstable = [r for r in rows + family_rows if r["interval_lo"] != r["interval_lo"]]  # NaN: a bracket
     kinds = [r["kind"] for r in rows]
     fam_q0 = [float(r["q0"]) for r in family_rows]
     return {
         "n_cases": len(rows),
-        "n_confirmed": sum(truthy(r["confirmed"]) for r in rows),
-        "n_reached_horizon": sum(truthy(r["reached_horizon"]) for r in rows),
+        "n_confirmed": sum(io.flag(r["confirmed"]) for r in rows),
+        "n_reached_horizon": sum(io.flag(r["reached_horizon"]) for r in rows),
         "n_equilibrium": kinds.count("equilibrium"),
         "n_moving": kinds.count("moving"),
         "n_boundary": kinds.count("boundary"),
@@ -891,9 +888,9 @@ def headline_numbers(rows: list[dict], family_rows: list[dict], section: dict | 
         "max_bracket_width": max((float(r["bracket_width"]) for r in unstable), default=0.0),
         "min_margin_smallest": min(float(r["min_margin"]) for r in rows + family_rows),
         "n_family_curves": len(family_rows),
-        "n_family_confirmed": sum(truthy(r["confirmed"]) for r in family_rows),
+        "n_family_confirmed": sum(io.flag(r["confirmed"]) for r in family_rows),
         "n_family_distinct_starts": len(set(fam_q0)),
-        "all_confirmed": all(truthy(r["confirmed"]) for r in rows + family_rows),
+        "all_confirmed": all(io.flag(r["confirmed"]) for r in rows + family_rows),
         **_class_counts(rows, family_rows),
         **_settings(section),
     }

@@ -4,9 +4,9 @@ import time
 
 import nofall
 from nofall import io
+from nofall.io import provenance
 from nofall.rigorous import family
 from nofall.rigorous.enclose import ORDER
-from nofall.validation import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
 p = snakemake.params  # noqa: F821

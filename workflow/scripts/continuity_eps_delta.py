@@ -4,7 +4,7 @@ import sys
 
 from nofall import Forcing, Pendulum, io
 from nofall.checks import continuity as C
-from nofall.validation import provenance
+from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 p = snakemake.params

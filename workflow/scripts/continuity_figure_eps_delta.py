@@ -6,8 +6,7 @@ import matplotlib
 matplotlib.use("Agg")
 from nofall import io  # noqa: E402
 from nofall.figures import continuity as fc  # noqa: E402
-from nofall.validation import rows_from_columns  # noqa: E402
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
-rows = rows_from_columns(io.read_table(snakemake.input.table))
+rows = io.read_rows(snakemake.input.table)
 fc.plot_eps_delta(rows, [snakemake.output.pdf, snakemake.output.png], floor=snakemake.params.fit_floor)

@@ -6,9 +6,8 @@ import matplotlib
 matplotlib.use("Agg")
 from nofall import io  # noqa: E402
 from nofall.figures import continuity as fc  # noqa: E402
-from nofall.validation import rows_from_columns  # noqa: E402
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
-rows = rows_from_columns(io.read_table(snakemake.input.table))
-jumps = rows_from_columns(io.read_table(snakemake.input.jumps))
+rows = io.read_rows(snakemake.input.table)
+jumps = io.read_rows(snakemake.input.jumps)
 fc.plot_exit_map(rows, jumps, [snakemake.output.pdf, snakemake.output.png])

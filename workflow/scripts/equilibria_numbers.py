@@ -4,11 +4,11 @@ import sys
 import nofall
 from nofall import Forcing, io
 from nofall import equilibria as eq
-from nofall.validation import provenance, rows_from_columns
+from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 inp, p = snakemake.input, snakemake.params
-rows = {k: rows_from_columns(io.read_table(getattr(inp, k))) for k in ("sweep", "intervals", "fan", "summary")}
+rows = {k: io.read_rows(getattr(inp, k)) for k in ("sweep", "intervals", "fan", "summary")}
 interval_summary = io.read_json(str(inp.intervals).removesuffix(".csv") + ".json")["summary"]
 sec = p.section
 d, sw = sec["default"], sec["sweep"]

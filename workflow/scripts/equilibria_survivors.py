@@ -4,15 +4,15 @@ import sys
 
 from nofall import Forcing, Pendulum, io
 from nofall import equilibria as eq
-from nofall.validation import provenance, rows_from_columns
+from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 p = snakemake.params
 d = p.default
 pend = Pendulum(l=p.pendulum["l"], g=p.pendulum["g"], mu=d["mu"])
 f = Forcing.from_dict(d["forcing"])
-ivs = rows_from_columns(io.read_table(snakemake.input.intervals))
-central = [r for r in ivs if r["source"] == "closed" and r["central"] == "true"]
+ivs = io.read_rows(snakemake.input.intervals)
+central = [r for r in ivs if r["source"] == "closed" and r["central"]]
 sections = {"pendulum": p.pendulum, "equilibria.default": d, "equilibria.fan": p.fan,
             "equilibria.trajectories": p.trajectories, "equilibria.rtol": p.rtol, "equilibria.atol": p.atol}
 fan_cols = ["q0", "p0", "side", "offset", "status", "moved", "survivor", "q_end", "p_end", "mode_end", "ends_in_set", "n_events"]

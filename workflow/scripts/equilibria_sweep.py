@@ -7,7 +7,7 @@ import numpy as np
 
 from nofall import equilibria as eq
 from nofall import io
-from nofall.validation import provenance
+from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 p = snakemake.params

@@ -3,7 +3,7 @@ import sys
 
 import nofall
 from nofall import io, periodic_study, sweeps
-from nofall.validation import provenance
+from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
 out, p = snakemake.output, snakemake.params  # noqa: F821

@@ -3,12 +3,12 @@ import sys
 
 import nofall
 from nofall import io, periodic_study
-from nofall.validation import provenance, rows_from_columns
+from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
 inp, p = snakemake.input, snakemake.params  # noqa: F821
-orbits = rows_from_columns(io.read_table(inp.orbits))
-horizon = rows_from_columns(io.read_table(inp.horizon))
+orbits = io.read_rows(inp.orbits)
+horizon = io.read_rows(inp.horizon)
 numbers = periodic_study.headline_numbers(orbits, horizon)
 meta = provenance({"periodic": p.section, "pendulum": p.pendulum}, p.section["seed"], nofall_version=nofall.__version__)
 io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})  # noqa: F821

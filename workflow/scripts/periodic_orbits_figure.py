@@ -3,11 +3,10 @@ import sys
 
 from nofall import io, periodic_study
 from nofall.figures import periodic as fig
-from nofall.validation import rows_from_columns
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
 inp, out, p = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
-panels = periodic_study.panels_from_tables(rows_from_columns(io.read_table(inp.orbits)), io.read_table(inp.trajectories),
+panels = periodic_study.panels_from_tables(io.read_rows(inp.orbits), io.read_table(inp.trajectories),
                                            p.section["cases"], p.section["departure_threshold"])
 fig.plot_periodic_orbits(panels, [out.figure, out.figure_png])
 print(f"{len(panels)} orbits drawn")

@@ -5,7 +5,7 @@ import numba
 
 import nofall
 from nofall import io, sweeps
-from nofall.validation import provenance
+from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 numba.set_num_threads(max(1, min(snakemake.threads, numba.config.NUMBA_NUM_THREADS)))

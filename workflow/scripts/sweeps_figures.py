@@ -3,7 +3,6 @@ import sys
 
 from nofall import io, sweeps
 from nofall.figures import sweeps as fig
-from nofall.validation import rows_from_columns
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 inp, out = snakemake.input, snakemake.output
@@ -16,4 +15,4 @@ for (name, rows), pdf, png in zip(tables.items(), out.phase_pdf, out.phase_png):
     fig.plot_phase_diagram(rows, [pdf, png], title=name)
     print("drew", pdf)
 fig.plot_overview(tables, [out.overview_pdf, out.overview_png])
-fig.plot_scaling(rows_from_columns(io.read_table(inp.scaling)), [out.scaling_pdf, out.scaling_png])
+fig.plot_scaling(io.read_rows(inp.scaling), [out.scaling_pdf, out.scaling_png])

@@ -3,7 +3,7 @@ import sys
 
 import nofall
 from nofall import io, sweeps
-from nofall.validation import provenance
+from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 p = snakemake.params

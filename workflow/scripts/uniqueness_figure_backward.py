@@ -7,12 +7,11 @@ matplotlib.use("Agg")
 from nofall import Pendulum, io  # noqa: E402
 from nofall.analytic import stick_set  # noqa: E402
 from nofall.figures import uniqueness as fu  # noqa: E402
-from nofall.validation import rows_from_columns  # noqa: E402
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 p = snakemake.params
-summary = rows_from_columns(io.read_table(snakemake.input.table))[0]
-samples = rows_from_columns(io.read_table(snakemake.input.samples))
+summary = io.read_rows(snakemake.input.table)[0]
+samples = io.read_rows(snakemake.input.samples)
 pend = Pendulum(l=p.pendulum["l"], g=p.pendulum["g"], mu=p.section["mu"])
 band = next((iv for iv in stick_set(pend, p.section["a"]) if iv[0] <= summary["q_star"] <= iv[1]), None)
 fu.plot_backward(samples, summary, band, [snakemake.output.pdf, snakemake.output.png])

@@ -19,7 +19,7 @@ for k, case in enumerate(sec["cases"]):
     for key in ("q", "p", "t", "margin"):
         samples[key] += s[key][:n].tolist()
     print(summary[-1])
-meta = v.provenance({"pendulum": p.pendulum, "validation.apriori": sec}, p.seed,
+meta = io.provenance({"pendulum": p.pendulum, "validation.apriori": sec}, p.seed,
                     margin="-sign(p) dp/dt [1/s^2], must be > 0 where p^2 > p*^2")
 io.write_table(snakemake.output.table, summary, meta)
 io.write_table(snakemake.output.samples, samples, {**meta, "note": "first n_plot samples of each case"})

@@ -5,11 +5,10 @@ import matplotlib
 
 matplotlib.use("Agg")
 from nofall import io  # noqa: E402
-from nofall import validation as v  # noqa: E402
 from nofall.figures import validation as fv  # noqa: E402
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 inp = snakemake.input
-summary = v.rows_from_columns(io.read_table(inp.table))
-samples = v.rows_from_columns(io.read_table(inp.samples))
+summary = io.read_rows(inp.table)
+samples = io.read_rows(inp.samples)
 fv.plot_apriori(samples, summary, [snakemake.output.pdf, snakemake.output.png])

@@ -5,9 +5,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 from nofall import io  # noqa: E402
-from nofall import validation as v  # noqa: E402
 from nofall.figures import validation as fv  # noqa: E402
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
-rows = v.rows_from_columns(io.read_table(snakemake.input.table))
+rows = io.read_rows(snakemake.input.table)
 fv.plot_orbit_errors(rows, [snakemake.output.pdf, snakemake.output.png])

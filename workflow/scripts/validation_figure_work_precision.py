@@ -5,11 +5,10 @@ import matplotlib
 
 matplotlib.use("Agg")
 from nofall import io  # noqa: E402
-from nofall import validation as v  # noqa: E402
 from nofall.figures import validation as fv  # noqa: E402
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 inp = snakemake.input
-rows = [r for path in inp.tables for r in v.rows_from_columns(io.read_table(path))]
-timing = [r for path in inp.timing for r in v.rows_from_columns(io.read_table(path))]
+rows = [r for path in inp.tables for r in io.read_rows(path)]
+timing = [r for path in inp.timing for r in io.read_rows(path)]
 fv.plot_work_precision(rows, timing, [snakemake.output.pdf, snakemake.output.png])

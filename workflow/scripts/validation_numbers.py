@@ -7,12 +7,12 @@ from nofall import validation as v
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 inp, p = snakemake.input, snakemake.params
-tables = {k: v.rows_from_columns(io.read_table(getattr(inp, k))) for k in ("orbits", "orders", "energy", "apriori")}
+tables = {k: io.read_rows(getattr(inp, k)) for k in ("orbits", "orders", "energy", "apriori")}
 numbers = v.headline_numbers(tables["orbits"], tables["orders"], tables["energy"], tables["apriori"])
-numbers.update(siconos_compare.headline_numbers(v.rows_from_columns(io.read_table(inp.siconos))))
+numbers.update(siconos_compare.headline_numbers(io.read_rows(inp.siconos)))
 numbers.update(siconos_compare.section_numbers(p.validation["siconos"], p.validation["orbit"]["cases"]))
 # the Siconos build the comparison ran (recorded by its toolchain check in the table's sidecar)
 numbers["siconos_version"] = io.read_json(inp.siconos_meta)["siconos"]["siconos"]
-meta = v.provenance({"pendulum": p.pendulum, "validation": p.validation}, p.seed, nofall_version=nofall.__version__)
+meta = io.provenance({"pendulum": p.pendulum, "validation": p.validation}, p.seed, nofall_version=nofall.__version__)
 io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})
 print(numbers)

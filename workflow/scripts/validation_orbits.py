@@ -11,7 +11,7 @@ solvers = [s for s in v.SOLVERS if s in sec["settings"]]
 print("solvers:", solvers)
 settings = [v.Setting(s, sec["settings"][s], sec["regularized_tol"]) for s in solvers]
 rows = v.orbit_errors(sec["cases"], settings, l=p.pendulum["l"], g=p.pendulum["g"])
-meta = v.provenance({"pendulum": p.pendulum, "validation.orbit": sec}, p.seed,
+meta = io.provenance({"pendulum": p.pendulum, "validation.orbit": sec}, p.seed,
                     solvers=solvers, missing_solvers=sorted(set(sec["settings"]) - set(solvers)),
                     error="max over the solver's sample times of |q - q*| [rad] and |p - p*| [rad/s]")
 io.write_table(snakemake.output.table, rows, meta)

@@ -6,11 +6,11 @@ from nofall import validation as v
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 p = snakemake.params
-rows = [r for path in snakemake.input.tables for r in v.rows_from_columns(io.read_table(path))]
+rows = [r for path in snakemake.input.tables for r in io.read_rows(path)]
 orders = v.observed_orders(rows, floor=p.section["fit_floor"], max_tol=p.section["fit_max_tol"])
 for r in orders:
     print(r)
-meta = v.provenance({"validation.work_precision": p.section}, p.seed,
+meta = io.provenance({"validation.work_precision": p.section}, p.seed,
                     fit="least squares in log10-log10; errors below fit_floor and adaptive runs at tol > fit_max_tol left out",
                     inputs=[str(x) for x in snakemake.input.tables])
 io.write_table(snakemake.output.table, orders, meta)

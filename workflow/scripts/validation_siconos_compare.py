@@ -4,13 +4,12 @@ import sys
 import nofall
 from nofall import io
 from nofall import siconos_compare as sc
-from nofall import validation as v
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
 inp, p = snakemake.input, snakemake.params  # noqa: F821
 spec = io.read_json(inp.cases)
-runs = [r for path in inp.runs for r in v.rows_from_columns(io.read_table(path))]
-samples = [r for path in inp.samples for r in v.rows_from_columns(io.read_table(path))]
+runs = [r for path in inp.runs for r in io.read_rows(path)]
+samples = [r for path in inp.samples for r in io.read_rows(path)]
 l, g, tol = spec["pendulum"]["l"], spec["pendulum"]["g"], p.section["reference_tol"]
 refs, states = {}, {}
 for case in spec["cases"]:
@@ -26,7 +25,7 @@ for case in spec["cases"]:
         states[(r["case"], r["form"], float(r["h"]))] = sc.state_at(samples, r["case"], r["form"], r["h"], ref["t_compare"])
 rows = sc.compare_rows(runs, states, refs)
 toolchain = io.read_json(inp.toolchain)
-meta = v.provenance({"pendulum": p.pendulum, "validation.siconos": p.section, "siconos_cases": spec}, p.seed,
+meta = io.provenance({"pendulum": p.pendulum, "validation.siconos": p.section, "siconos_cases": spec}, p.seed,
                     nofall_version=nofall.__version__, siconos=toolchain,
                     reference=f"nofall event solver, rtol = atol = {tol!r}",
                     err="max(|q - q*|, |p - p*|) at t_compare [rad, rad/s]",

@@ -21,7 +21,7 @@ print("reference:", against, reference)
 settings = v.settings_from_ladders(sec["ladders"], sec["regularized_tol"])
 rows, timing = v.work_precision(pend, forcing, c["q0"], c["p0"], c["t1"], settings, reference, case=case,
                                 repeats=sec["timing_repeats"])
-meta = v.provenance({"pendulum": p.pendulum, f"validation.work_precision.{case}": c,
+meta = io.provenance({"pendulum": p.pendulum, f"validation.work_precision.{case}": c,
                      "validation.work_precision.ladders": sec["ladders"],
                      "validation.work_precision.regularized_tol": sec["regularized_tol"],
                      "validation.work_precision.reference_tol": sec["reference_tol"]}, p.seed,

@@ -3,12 +3,12 @@ import sys
 
 import nofall
 from nofall import io, wazewski
-from nofall.validation import provenance, rows_from_columns
+from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 inp, p = snakemake.input, snakemake.params
-rows = rows_from_columns(io.read_table(inp.survivors))
-family = rows_from_columns(io.read_table(inp.family))
+rows = io.read_rows(inp.survivors)
+family = io.read_rows(inp.family)
 numbers = wazewski.headline_numbers(rows, family, p.section)
 meta = provenance({"wazewski": p.section, "pendulum": p.pendulum}, p.seed, nofall_version=nofall.__version__)
 io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})

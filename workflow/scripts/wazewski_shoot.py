@@ -3,7 +3,7 @@ import sys
 
 import nofall
 from nofall import io, wazewski
-from nofall.validation import provenance
+from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 out, p = snakemake.output, snakemake.params

@@ -25,7 +25,7 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 
-from nofall import _validate
+from nofall import _validate, io
 from nofall.forcing import Forcing
 from nofall.model import STICK, Pendulum, normal_jump, rhs, slip_accel
 from nofall.simulation import simulate
@@ -462,10 +462,6 @@ def backward_pair(
 
 
 # -- headline numbers --------------------------------------------------------------------------------
-def _truthy(v: Any) -> bool:
-    return v.strip().lower() == "true" if isinstance(v, str) else bool(v)
-
-
 def _finite(values: Iterable[float]) -> list[float]:
     return [float(v) for v in values if math.isfinite(float(v))]
 
@@ -480,31 +476,31 @@ def headline_numbers(
     matters because the solution stays away from p = 0, are left out); the *_min/_max keys give the
     spread. Coverage flags say whether the states' reference runs include each event kind.
     """
-    phys = [r for r in summary if not _truthy(r["control"])]
-    ctrl = [r for r in summary if _truthy(r["control"])]
+    phys = [r for r in summary if not io.flag(r["control"])]
+    ctrl = [r for r in summary if io.flag(r["control"])]
     out: dict[str, Any] = {
         "max_rho_over_l": max(max(float(r["max_ratio_same"]), float(r["max_ratio_straddle"])) for r in phys),
         "max_rho_over_l_straddle": max(float(r["max_ratio_straddle"]) for r in phys),
         "lipschitz_min": min(float(r["L"]) for r in phys),
         "lipschitz_max": max(float(r["L"]) for r in phys),
         "n_parameter_sets": len(phys),
-        "physical_violations": sum(_truthy(r["violated"]) for r in phys),
+        "physical_violations": sum(io.flag(r["violated"]) for r in phys),
         "n_pairs": int(sum(int(r["n_pairs"]) for r in summary)),
     }
     if ctrl:
         g = _finite(r["growth_exponent"] for r in ctrl)
-        out["control_violates"] = all(_truthy(r["violated"]) for r in ctrl)
+        out["control_violates"] = all(io.flag(r["violated"]) for r in ctrl)
         out["control_growth_exponent"] = float(np.mean(g)) if g else float("nan")
         out["control_growth_exponent_min"] = min(g) if g else float("nan")
         out["control_growth_exponent_max"] = max(g) if g else float("nan")
         out["control_max_rho_over_l"] = max(float(r["max_ratio_straddle"]) for r in ctrl)
         out["control_coefficient_ratio"] = max(float(r["observed_coefficient"]) / float(r["control_coefficient"]) for r in ctrl)
         out["control_mu"] = float(ctrl[0]["mu"])
-    tp = [r for r in transversality_rows if not _truthy(r["control"])]
-    tc = [r for r in transversality_rows if _truthy(r["control"])]
+    tp = [r for r in transversality_rows if not io.flag(r["control"])]
+    tc = [r for r in transversality_rows if io.flag(r["control"])]
     out["transversality_max"] = max(float(r["max_jump"]) for r in tp)
     out["transversality_min"] = min(float(r["min_jump"]) for r in tp)
-    out["transversality_holds"] = all(_truthy(r["satisfied"]) for r in tp)
+    out["transversality_holds"] = all(io.flag(r["satisfied"]) for r in tp)
     if tc:
         out["control_transversality_max"] = max(float(r["max_jump"]) for r in tc)
     for solver in PARAMETER:

@@ -12,13 +12,10 @@ from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 
+from nofall import io
 from nofall.figures import style
 
 Rows = Sequence[Mapping[str, Any]]
-
-
-def _truthy(v: Any) -> bool:
-    return v.strip().lower() == "true" if isinstance(v, str) else bool(v)
 
 
 def _sets(rows: Rows) -> list[tuple[str, float]]:
@@ -29,8 +26,8 @@ def plot_rho(rows: Rows, paths: Iterable[str | os.PathLike] = ()):
     """Left: max rho / L per bin for mu >= 0 (must stay <= 1); right: the control, max rho against |x - y|."""
     import matplotlib
 
-    phys = [r for r in rows if not _truthy(r["control"])]
-    ctrl = [r for r in rows if _truthy(r["control"])]
+    phys = [r for r in rows if not io.flag(r["control"])]
+    ctrl = [r for r in rows if io.flag(r["control"])]
     with matplotlib.rc_context(style.rcparams()):
         fig = style.new_figure(style.WIDTH_DOUBLE, style.HEIGHT)
         ax1, ax2 = fig.subplots(1, 2)

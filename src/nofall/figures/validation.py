@@ -14,6 +14,7 @@ from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 
+from nofall import io
 from nofall.figures import style
 from nofall.solvers import SOLVERS
 
@@ -76,8 +77,7 @@ def plot_orbit_errors(rows: Rows, paths: Iterable[str | os.PathLike] = (), accep
 
 
 def _agrees(r: Mapping[str, Any]) -> bool:
-    ok = r.get("events_agree", True)
-    ok = ok.strip().lower() == "true" if isinstance(ok, str) else bool(ok)
+    ok = io.flag(r.get("events_agree", True))
     return ok and r.get("status", "") == r.get("status_exact", r.get("status", ""))
 
 
