@@ -113,16 +113,17 @@ rule sweeps_figures:
         tables=expand(f"{SWEEPS_DIR}/{{sweep}}.csv", sweep=list(SWEEPS)),
         scaling=rules.sweeps_scaling.output.table,
     output:
-        phase_pdf=[
-            report(
+        # named per sweep (phase_<name>_pdf, phase_<name>_png): the script looks each one up by name
+        **{
+            f"phase_{name}_pdf": report(
                 f"{SWEEPS_DIR}/figures/phase_{name}.pdf",
                 caption="../report/sweeps_phase.rst",
                 category="Sweeps",
                 subcategory="Figures",
             )
             for name in SWEEPS
-        ],
-        phase_png=[f"{SWEEPS_DIR}/figures/phase_{name}.png" for name in SWEEPS],
+        },
+        **{f"phase_{name}_png": f"{SWEEPS_DIR}/figures/phase_{name}.png" for name in SWEEPS},
         overview_pdf=report(
             f"{SWEEPS_DIR}/figures/overview.pdf",
             caption="../report/sweeps_overview.rst",

@@ -1,11 +1,8 @@
 """Snakemake script: eps(delta) on log axes, one panel per state."""
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-from nofall import io  # noqa: E402
-from nofall.figures import continuity as fc  # noqa: E402
+from nofall import io
+from nofall.figures import continuity as fc
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 rows = io.read_rows(snakemake.input.table)

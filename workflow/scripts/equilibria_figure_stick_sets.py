@@ -1,11 +1,8 @@
 """Snakemake script: the stick set in the (q, a) plane (figures/stick_sets.pdf, .png)."""
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-from nofall import io  # noqa: E402
-from nofall.figures import equilibria as fe  # noqa: E402
+from nofall import io
+from nofall.figures import equilibria as fe
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 rows = io.read_rows(snakemake.input.table)

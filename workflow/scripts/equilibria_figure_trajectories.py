@@ -1,11 +1,8 @@
 """Snakemake script: trajectories starting inside and just outside the equilibrium set (figures/trajectories.pdf, .png)."""
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-from nofall import Forcing, io  # noqa: E402
-from nofall.figures import equilibria as fe  # noqa: E402
+from nofall import Forcing, io
+from nofall.figures import equilibria as fe
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 inp = snakemake.input

@@ -10,8 +10,8 @@ tables = {}
 for path in inp.tables:
     rows = sweeps.read_rows(path)
     tables[rows[0]["sweep"]] = rows
-for (name, rows), pdf, png in zip(tables.items(), out.phase_pdf, out.phase_png):
-    assert pdf.endswith(f"phase_{name}.pdf"), (pdf, name)  # outputs and tables are both in config order
+for name, rows in tables.items():
+    pdf, png = getattr(out, f"phase_{name}_pdf"), getattr(out, f"phase_{name}_png")
     fig.plot_phase_diagram(rows, [pdf, png], title=name)
     print("drew", pdf)
 fig.plot_overview(tables, [out.overview_pdf, out.overview_png])

@@ -1,12 +1,9 @@
 """Snakemake script: phase plane of the starts that merge in one stick (backward non-uniqueness)."""
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-from nofall import Pendulum, io  # noqa: E402
-from nofall.analytic import stick_set  # noqa: E402
-from nofall.figures import uniqueness as fu  # noqa: E402
+from nofall import Pendulum, io
+from nofall.analytic import stick_set
+from nofall.figures import uniqueness as fu
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 p = snakemake.params

@@ -1,11 +1,8 @@
 """Snakemake script: max rho per |x - y| bin against L, and the anti-friction control (one figure)."""
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-from nofall import io  # noqa: E402
-from nofall.figures import uniqueness as fu  # noqa: E402
+from nofall import io
+from nofall.figures import uniqueness as fu
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 rows = io.read_rows(snakemake.input.table)

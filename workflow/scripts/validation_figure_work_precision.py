@@ -1,11 +1,8 @@
 """Snakemake script: work-precision diagram (error vs n_rhs and vs wall time, both cases)."""
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-from nofall import io  # noqa: E402
-from nofall.figures import validation as fv  # noqa: E402
+from nofall import io
+from nofall.figures import validation as fv
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 inp = snakemake.input

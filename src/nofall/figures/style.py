@@ -9,8 +9,17 @@ blanked so that identical inputs give identical files.
 from __future__ import annotations
 
 import os
+import sys
 from pathlib import Path
 from typing import Iterable
+
+import matplotlib
+
+# Figure jobs run headless (cluster workers, CI): the file-only Agg backend is chosen here, once for
+# every figure script, so none probes for a display. A session that already imported pyplot (an
+# interactive one) keeps the backend it has.
+if "matplotlib.pyplot" not in sys.modules:
+    matplotlib.use("Agg")
 
 #: Figure widths [inch]: one column and the full text width of a two-column paper.
 WIDTH_SINGLE = 3.4
