@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -28,7 +28,6 @@ from scipy.optimize import brentq
 
 import nofall
 from nofall.forcing import Forcing
-from nofall.io import atomic_write
 from nofall.model import Pendulum
 from nofall.rigorous.balls import (
     ArbModel,
@@ -41,38 +40,18 @@ from nofall.rigorous.balls import (
     sign,
 )
 from nofall.rigorous.enclose import ORDER, Enclosure, enclose
+from nofall.rigorous.record import ProofRecord
 
 METHOD = ("validated Taylor integration in arb (order {order}, first-order Picard a-priori enclosure, "
           "Lagrange remainder), proved events, intermediate value theorem on the stick-angle return map")
 
 
 @dataclass(frozen=True)
-class Certificate:
-    """A proof record: decimal parameters, the interval J of stick angles and the balls to re-check."""
+class Certificate(ProofRecord):
+    """A periodic proof: q0 is the interval J of stick angles, the period is ``period_multiple`` forcing periods."""
 
-    statement: str
-    pendulum: dict
-    forcing: dict
-    t0: str
-    period: str
-    period_multiple: int
-    q0: str
-    p0: str
-    q_range: list
-    q_bounds: list
-    events: list
-    return_map: dict
-    method: str
-    precision_bits: int
-    nofall_version: str
-    python_flint_version: str
     kind: str = "periodic"
-
-    def to_json(self, path: str | Path) -> None:
-        """Write the certificate atomically (a crash leaves no partial file)."""
-        with atomic_write(path) as fh:
-            json.dump(asdict(self), fh, indent=2)
-            fh.write("\n")
+    period_multiple: int = 1
 
 
 def forcing_period(m: ArbModel, multiple: int = 1) -> arb:

@@ -13,17 +13,14 @@ replaces the 2-D Krawczyk test for the orbits this symmetry covers; it needs onl
 
 from __future__ import annotations
 
-import json
 import math
-from dataclasses import asdict, dataclass
-from pathlib import Path
+from dataclasses import dataclass
 
 import flint
 from flint import arb, ctx
 
 import nofall
 from nofall.forcing import Forcing
-from nofall.io import atomic_write
 from nofall.model import Pendulum
 from nofall.rigorous.balls import (
     ArbModel,
@@ -36,34 +33,17 @@ from nofall.rigorous.balls import (
     sign,
 )
 from nofall.rigorous.enclose import ORDER, enclose
+from nofall.rigorous.record import ProofRecord
 
 METHOD = ("validated Taylor integration in arb (order {order}) over half a period; time-reversal symmetry "
           "(mu = 0, odd forcing) and the intermediate value theorem on G(p0) = q(T/2) - pi/2")
 
 
 @dataclass(frozen=True)
-class SymmetricCertificate:
-    statement: str
-    pendulum: dict
-    forcing: dict
-    t0: str
-    period: str
-    q0: str
-    p0: str
-    q_range: list
-    q_bounds: list
-    events: list
-    return_map: dict
-    method: str
-    precision_bits: int
-    nofall_version: str
-    python_flint_version: str
-    kind: str = "symmetric"
+class SymmetricCertificate(ProofRecord):
+    """A symmetric proof (mu = 0, odd forcing): p0 is the interval of initial velocities at q0 = pi/2."""
 
-    def to_json(self, path: str | Path) -> None:
-        with atomic_write(path) as fh:
-            json.dump(asdict(self), fh, indent=2)
-            fh.write("\n")
+    kind: str = "symmetric"
 
 
 def _symmetric_model(m: ArbModel) -> arb:
