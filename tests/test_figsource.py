@@ -1,5 +1,7 @@
-"""Figure -> code in one hop: every caption's ``\\figsource{rule}{script}`` names a rule of the workflow
-whose ``script:`` directive is that script, and the script is a file of the repository."""
+"""Figure -> code in one hop: every caption's ``\\figsourceof{rule}`` (the link generated from the rule,
+see ``nofall.papernumbers.render_buildinfo``) names a rule of the workflow with a ``script:`` directive
+whose script is a file of the repository; a hand-typed ``\\figsource{rule}{script}`` must name that rule's
+script."""
 
 import re
 from pathlib import Path
@@ -9,6 +11,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 RULES_DIR = ROOT / "workflow" / "rules"
 FIGSOURCE = re.compile(r"\\figsource\{([^{}]*)\}\{([^{}]*)\}")
+FIGSOURCEOF = re.compile(r"\\figsourceof\{([^{}]*)\}")
 RULE = re.compile(r"^(?:rule|checkpoint)\s+(\w+)\s*:", re.M)
 SCRIPT = re.compile(r"^\s+script:\s*\n\s+[\"']([^\"']+)[\"']", re.M)
 
@@ -34,11 +37,14 @@ def workflow_scripts() -> dict[str, str | None]:
     return out
 
 
-def figsources() -> list[tuple[str, str, str]]:
-    """(section file, rule, script) of every ``\\figsource`` in the paper's sections."""
-    return [(tex.name, m.group(1), m.group(2))
-            for tex in sorted((ROOT / "paper" / "sections").glob("*.tex"))
-            for m in FIGSOURCE.finditer(tex.read_text())]
+def figsources() -> list[tuple[str, str, str | None]]:
+    """(section file, rule, script or None) of every ``\\figsource`` / ``\\figsourceof`` in the sections."""
+    out: list[tuple[str, str, str | None]] = []
+    for tex in sorted((ROOT / "paper" / "sections").glob("*.tex")):
+        text = tex.read_text()
+        out += [(tex.name, m.group(1), m.group(2)) for m in FIGSOURCE.finditer(text)]
+        out += [(tex.name, m.group(1), None) for m in FIGSOURCEOF.finditer(text)]
+    return out
 
 
 def test_the_rule_parser_reads_rules_and_their_scripts():
@@ -55,5 +61,7 @@ def test_the_paper_has_figure_links():
 def test_every_figsource_names_a_rule_and_its_script(section, rule, script):
     rules = workflow_scripts()
     assert rule in rules, f"{section}: \\figsource names rule {rule!r}, which the workflow does not define"
-    assert rules[rule] == script, f"{section}: rule {rule} runs {rules[rule]!r}, the caption links {script!r}"
-    assert (ROOT / script).is_file(), f"{section}: {script} is not a file of the repository"
+    assert rules[rule] is not None, f"{section}: rule {rule} has no script to link"
+    if script is not None:
+        assert rules[rule] == script, f"{section}: rule {rule} runs {rules[rule]!r}, the caption links {script!r}"
+    assert (ROOT / rules[rule]).is_file(), f"{section}: {rules[rule]} is not a file of the repository"

@@ -117,6 +117,18 @@ def test_buildinfo_checks_its_inputs():
         pn.render_buildinfo("https://example.org", "zzz", False)
 
 
+def test_buildinfo_links_a_rule_to_its_script():
+    text = pn.render_buildinfo("https://example.org/x/y", "a" * 40, False,
+                               {"b_fig": "workflow/scripts/b_fig.py", "a_fig": "workflow/scripts/a.py"})
+    assert r"\expandafter\def\csname nfScript:a_fig\endcsname{workflow/scripts/a.py}" in text
+    assert text.index("nfScript:a_fig") < text.index("nfScript:b_fig")  # sorted: the file is deterministic
+    assert r"\DeclareRobustCommand{\figsourceof}" in text
+    for bad, match in (({"a b": "workflow/scripts/a.py"}, "rule name"), ({"a": "../x.py"}, "relative path"),
+                       ({"a": "/abs/x.py"}, "relative path"), ({"a": "workflow/scripts/a.sh"}, "relative path")):
+        with pytest.raises(ValueError, match=match):
+            pn.render_buildinfo("https://example.org/x/y", "a" * 40, False, bad)
+
+
 def test_latex_problems_and_warnings():
     log = "\n".join([
         "LaTeX Warning: Citation `foo' on page 2 undefined on input line 12.",

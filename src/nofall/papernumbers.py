@@ -217,11 +217,14 @@ def render_families(families: Iterable[str], section_dir: str = "paper/sections"
 
 
 # -- build information ------------------------------------------------------------------------------
-def render_buildinfo(repository_url: str, commit: str, dirty: bool) -> str:
-    """``buildinfo.tex``: the commit of the build and ``\\figsource{rule}{script}``.
+def render_buildinfo(repository_url: str, commit: str, dirty: bool,
+                     scripts: Mapping[str, str] | None = None) -> str:
+    """``buildinfo.tex``: the commit of the build, ``\\figsource{rule}{script}`` and ``\\figsourceof{rule}``.
 
     ``\\figsource`` prints the rule name and links the script at that commit
     (``<repository_url>/blob/<commit>/<script>``), the way showyourwork links a figure to its code.
+    ``\\figsourceof{rule}`` does the same with the script the workflow runs for that rule, taken from
+    ``scripts`` (rule name -> repository path of its script); a rule not in it stops the LaTeX run.
     """
     if not re.fullmatch(r"https?://\S+", repository_url or ""):
         raise ValueError(f"repository_url must be an http(s) URL, got {repository_url!r}")
@@ -240,7 +243,27 @@ def render_buildinfo(repository_url: str, commit: str, dirty: bool) -> str:
         # the rule name is printed verbatim (it has underscores); the script path goes into the URL
         r"\newcommand{\figsource}[2]{{\footnotesize[\href{\nfBlobBase\detokenize{#2}}"
         r"{\texttt{\detokenize{#1}}\,$\nearrow$}\,@\,\texttt{" + short[:7] + r"}]}}",
+        *_figsourceof(scripts or {}),
     ]) + "\n"
+
+
+def _figsourceof(scripts: Mapping[str, str]) -> list[str]:
+    """TeX lines of ``\\figsourceof{rule}``: one ``nfScript:<rule>`` control sequence per rule's script."""
+    lines = []
+    for rule, script in sorted(scripts.items()):
+        if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", str(rule)):
+            raise ValueError(f"scripts: rule name must be an identifier, got {rule!r}")
+        if not re.fullmatch(r"[A-Za-z0-9_][A-Za-z0-9_./-]*\.py", str(script)) or ".." in str(script):
+            raise ValueError(f"scripts[{rule!r}] must be a relative path to a .py file, got {script!r}")
+        lines.append(rf"\expandafter\def\csname nfScript:{rule}\endcsname{{{script}}}")
+    # robust: captions are moving arguments; the script path is expanded before \figsource detokenizes it
+    lines += [
+        r"\newcommand{\nfFigSourceSwap}[2]{\figsource{#2}{#1}}",
+        r"\DeclareRobustCommand{\figsourceof}[1]{\ifcsname nfScript:#1\endcsname"
+        r"\edef\nfFigScript{\csname nfScript:#1\endcsname}\expandafter\nfFigSourceSwap\expandafter{\nfFigScript}{#1}"
+        r"\else\errmessage{figsourceof: the workflow has no rule #1 with a script}\fi}",
+    ]
+    return lines
 
 
 def _fmt_seconds(s: float) -> str:

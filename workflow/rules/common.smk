@@ -231,6 +231,16 @@ def canonical(node):
     return node
 
 
+def rule_scripts():
+    """Rule name -> repository path of the script it runs, for the captions' \\figsourceof{rule}."""
+    out = {}
+    for r in workflow.rules:
+        if r.script:
+            path = r.basedir.join(r.script).get_path_or_uri()
+            out[r.name] = os.path.relpath(path, workflow.basedir).replace(os.sep, "/")
+    return out
+
+
 def all_targets():
     """The default target: every output of every family registered in TARGETS."""
     return [path for family in TARGETS for path in TARGETS[family]()]

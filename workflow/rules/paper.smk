@@ -87,6 +87,8 @@ rule paper_buildinfo:
     params:
         repository_url=config["paper"]["repository_url"],
         git=GIT,
+        # a lambda: every rule file is read by the time the DAG is built
+        scripts=lambda wc: rule_scripts(),
         config=config,
         benchmarks=lambda wc: BENCHMARKS,
         exclude=ARTIFACT_JOBS,

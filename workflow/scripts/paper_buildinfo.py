@@ -16,7 +16,7 @@ meta = {
     "toolchain": io.read_json(inp.toolchain),
 }
 with io.atomic_write(out.buildinfo) as fh:
-    fh.write(pn.render_buildinfo(p.repository_url, git["commit"], git["dirty"]))
+    fh.write(pn.render_buildinfo(p.repository_url, git["commit"], git["dirty"], dict(p.scripts)))
 with io.atomic_write(out.reproducibility) as fh:
     fh.write(pn.render_reproducibility(meta))
 print(meta)
