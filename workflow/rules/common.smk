@@ -236,7 +236,7 @@ def rule_scripts():
     out = {}
     for r in workflow.rules:
         if r.script:
-            path = r.basedir.join(r.script).get_path_or_uri()
+            path = r.basedir.join(r.script).get_path_or_uri(secret_free=True)
             out[r.name] = os.path.relpath(path, workflow.basedir).replace(os.sep, "/")
     return out
 
