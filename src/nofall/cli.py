@@ -1,10 +1,13 @@
-"""The ``nofall`` command line: ``nofall simulate ...``, ``nofall verify ...``.
+"""The ``nofall`` command line: ``nofall simulate ...``, ``nofall verify ...``, ``nofall restore ...``.
 
 Conventions as in the library: SI units, q [rad] from the horizontal (q = 0 and q = pi horizontal,
 pi/2 upright), p = dq/dt [rad/s], t [s], pivot acceleration a(t) [m/s^2].
 
 ``verify`` exits 0 when a fresh run matches an archive, 1 on any mismatch, 2 on bad input (a missing or
 malformed archive, a missing results directory, a bad --rtol).
+
+``restore`` exits 0 when the archive's results are in place, 2 on bad input (a corrupt member, a
+non-empty results directory): then it has written nothing.
 
 ``simulate`` exit codes: 0 on success (whatever the pendulum did: surviving and falling are both results), 1 if the
 solver reported status "failed" (outputs are still written, for inspection), 2 on bad input. Bad input
@@ -328,6 +331,53 @@ def _verify(args: argparse.Namespace, argv: Sequence[str]) -> int:
     return 0 if rep.ok and all(v for _, v, _ in rechecks) else 1
 
 
+# -- restore -------------------------------------------------------------------------------------
+
+_RESTORE_EPILOG = """\
+what it does:
+  1. checks every member of ARCHIVE against MANIFEST.sha256 (a mismatch: error naming the member,
+     nothing written)
+  2. extracts results/... into a temporary sibling of DIR, then renames it onto DIR
+  3. dates every restored file after the newest tracked source file of --repo, so that
+     'snakemake -n' plans nothing; edit one figure module and only what depends on it reruns
+DIR must be new or empty. The archive is also copied to DIR/archive/, where the DAG writes it.
+
+example:
+  nofall restore nofall-results-0.1.0.tar.gz --results results
+  snakemake -n        # nothing to be done
+"""
+
+
+def _add_restore(sub: argparse._SubParsersAction) -> None:
+    pr = sub.add_parser(
+        "restore",
+        help="put a results archive back in place (checksums first), dated so Snakemake sees it up to date",
+        description="Restore the results of an archive (nofall-results-<version>.tar.gz) into a fresh clone.",
+        epilog=_RESTORE_EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    pr.add_argument("archive", metavar="ARCHIVE", help="the archive (.tar.gz) written by the workflow's archive rule")
+    pr.add_argument("--results", default="results", metavar="DIR",
+                    help="where to put the results, new or empty (default: %(default)s)")
+    pr.add_argument("--repo", default=".", metavar="DIR",
+                    help="the checkout whose tracked files the results must be newer than (default: %(default)s)")
+    pr.set_defaults(func=_restore)
+
+
+def _restore(args: argparse.Namespace, argv: Sequence[str]) -> int:
+    from nofall import restore
+
+    if not Path(args.repo).is_dir():
+        raise UsageError(f"--repo: directory not found: {args.repo!r}")
+    try:
+        rep = restore.restore(args.archive, args.results, repo=args.repo)
+    except ValueError as exc:  # ArchiveError is a ValueError
+        raise UsageError(str(exc)) from None
+    print(f"restored {rep.n_files} files into {str(rep.results)!r}, dated {rep.mtime:.0f} "
+          f"(newest source file: {rep.newest_source:.0f}, POSIX seconds)")
+    return 0
+
+
 # -- entry point ---------------------------------------------------------------------------------
 
 
@@ -345,6 +395,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True, parser_class=_Parser)
     _add_simulate(sub)
     _add_verify(sub)
+    _add_restore(sub)
     from nofall import cli_certify
 
     cli_certify.add_commands(sub, UsageError)

@@ -1,0 +1,129 @@
+"""Put a results archive back in place, so that Snakemake sees its outputs as up to date.
+
+``restore`` is the cache of the artifact: a reviewer unpacks the archive of a run into a fresh clone and
+reruns only what depends on the code they change. Order of work, so that a bad archive writes nothing:
+
+1. ``nofall.archive.read_archive`` reads the whole archive once and checks every member's SHA-256
+   against ``MANIFEST.sha256`` (a mismatch raises ``ArchiveError`` naming the member);
+2. the ``results/...`` members are extracted into a temporary sibling of the results directory, each
+   hashed again while it is written (the archive may change between the two passes);
+3. every extracted file gets one modification time ``T``, later than every source file of the
+   repository, so no input is newer than an output (Snakemake reruns a job only for a strictly newer
+   input; equal times are up to date);
+4. the temporary directory is renamed onto the results directory (atomic on one file system).
+
+The archive file itself is copied to ``<results>/archive/<name>.tar.gz``, where the workflow's
+``archive`` rule would have written it. The archive's ``metadata.json`` is not a result and is not
+restored. Times are POSIX seconds.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path, PurePosixPath
+from typing import Iterable
+
+from nofall import archive as _archive
+
+#: Directories of a checkout that hold no sources (results, caches, the venv).
+_NOT_SOURCES = {".git", ".snakemake", ".venv", "results", "__pycache__", ".pytest_cache", ".ruff_cache"}
+
+
+@dataclass(frozen=True)
+class RestoreReport:
+    """What ``restore`` wrote: the results directory, the number of files, their mtime ``T`` [s]."""
+
+    results: Path
+    n_files: int
+    mtime: float
+    newest_source: float
+
+
+def source_files(repo: str | os.PathLike) -> list[Path]:
+    """The files of the git checkout ``repo``, tracked or not but not ignored (a new, untracked module can
+    be an input too); outside a checkout, every file not under ``_NOT_SOURCES``."""
+    repo = Path(repo)
+    try:
+        out = subprocess.run(["git", "-C", str(repo), "ls-files", "-z", "--cached", "--others", "--exclude-standard"], capture_output=True, check=True,
+                             timeout=60).stdout.decode()
+        files = [repo / p for p in out.split("\0") if p]
+    except (OSError, subprocess.SubprocessError):
+        files = [p for p in repo.rglob("*") if p.is_file()
+                 and not _NOT_SOURCES.intersection(p.relative_to(repo).parts)]
+    return [f for f in files if f.is_file()]
+
+
+def newest_mtime(files: Iterable[Path]) -> float:
+    """The latest modification time [s] among ``files`` (0 for none)."""
+    return max((f.stat().st_mtime for f in files), default=0.0)
+
+
+def _check_destination(results: Path) -> None:
+    if results.is_symlink() or (results.exists() and not results.is_dir()):
+        raise ValueError(f"--results {str(results)!r} exists and is not a directory")
+    if results.is_dir() and any(results.iterdir()):
+        raise ValueError(f"--results {str(results)!r} is not empty: restore writes only into a new or empty "
+                         "directory (move the old results away first)")
+
+
+def _extract(arc: _archive.Archive, dest: Path) -> int:
+    """Write the ``results/...`` members below ``dest``, re-hashing each; the number of files."""
+    n = 0
+    for _, rel, fh in _archive._stream_members(arc.path):
+        if not rel.startswith("results/"):
+            continue
+        target = dest.joinpath(*PurePosixPath(rel[len("results/"):]).parts)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        h = hashlib.sha256()
+        with open(target, "wb") as out:
+            for chunk in iter(lambda: fh.read(1 << 20), b""):
+                h.update(chunk)
+                out.write(chunk)
+        if h.hexdigest() != arc.manifest.get(rel):
+            raise _archive.ArchiveError(f"archive changed while it was restored: checksum mismatch for {rel}")
+        n += 1
+    return n
+
+
+def restore(archive: str | os.PathLike, results: str | os.PathLike = "results",
+            repo: str | os.PathLike = ".", now: float | None = None) -> RestoreReport:
+    """Verify ``archive`` and extract its results into ``results``, dated after every source of ``repo``.
+
+    Raises ``ArchiveError`` (a ``ValueError``) for a corrupt or malformed archive and ``ValueError`` for a
+    non-empty destination, both before anything is written; on any later failure the temporary
+    directory is removed and ``results`` is left as it was.
+    """
+    results = Path(results)
+    _check_destination(results)
+    arc = _archive.read_archive(archive)
+    newest = newest_mtime(source_files(repo))
+    stamp = max(time.time() if now is None else float(now), newest + 1.0)
+    results.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{results.name}.restore-", dir=results.parent))
+    try:
+        n = _extract(arc, tmp)
+        own = tmp / "archive" / f"{arc.top}.tar.gz"
+        own.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(arc.path, own)
+        for p in tmp.rglob("*"):
+            os.utime(p, (stamp, stamp))
+        if results.is_dir():
+            results.rmdir()  # empty (checked above); os.replace needs the name free
+        os.replace(tmp, results)
+        os.chmod(results, 0o777 & ~_umask())  # mkdtemp makes 0700
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return RestoreReport(results, n + 1, stamp, newest)
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask

@@ -1,0 +1,165 @@
+"""``nofall restore``: checksums first (nothing written on a mismatch), atomic extraction, and
+modification times that make Snakemake see the restored outputs as up to date.
+
+The archives are built in the tests (``test_archive.build``) or, in the slow test, taken from the
+shared quick run (conftest.quick_run). The Snakemake tests use a two-rule workflow written in the test:
+what they check is how Snakemake judges the restored times, which does not depend on the DAG's size.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import tarfile
+import time
+from pathlib import Path
+
+import pytest
+
+from nofall import archive
+from nofall.cli import main
+from nofall.restore import restore, source_files
+from tests.conftest import ROOT, needs_outputs, snakemake_cmd
+from tests.test_archive import VERSION, _retar, build, files_of
+
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+
+
+def _fake_repo(root: Path, mtime: float) -> Path:
+    """A directory of 'source files' (not a git checkout) all dated ``mtime``."""
+    root.mkdir(parents=True)
+    for name in ("Snakefile", "src/mod.py"):
+        (root / name).parent.mkdir(parents=True, exist_ok=True)
+        (root / name).write_text("# source\n")
+        os.utime(root / name, (mtime, mtime))
+    return root
+
+
+def test_restore_puts_every_file_back_dated_after_the_sources(tmp_path, capsys):
+    run, out = build(tmp_path, "a")
+    future = time.time() + 3600  # a source newer than now: the results must still be newer
+    repo = _fake_repo(tmp_path / "repo", future)
+    dest = tmp_path / "fresh" / "results"
+    assert main(["restore", str(out), "--results", str(dest), "--repo", str(repo)]) == 0
+    assert "restored" in capsys.readouterr().out
+    want = {p[len("results/"):]: src for p, src in files_of(run).items()}
+    got = {p.relative_to(dest).as_posix(): p for p in dest.rglob("*") if p.is_file()}
+    assert set(got) == set(want) | {f"archive/{archive.archive_name(VERSION)}.tar.gz"}
+    for rel, src in want.items():
+        assert got[rel].read_bytes() == src.read_bytes(), rel
+    assert (dest / "archive" / out.name).read_bytes() == out.read_bytes()
+    stamps = {p.stat().st_mtime for p in got.values()}
+    assert len(stamps) == 1 and stamps.pop() >= future + 1.0
+    assert [p.name for p in dest.parent.iterdir()] == ["results"]  # no temporary directory left
+
+
+def test_source_files_of_a_git_checkout_are_the_tracked_ones():
+    files = {p.relative_to(ROOT).as_posix() for p in source_files(ROOT)}
+    assert {"Snakefile", "src/nofall/cli.py", "pyproject.toml"} <= files
+    assert not any(f.startswith(("results/", ".venv/", ".snakemake/")) for f in files)
+
+
+def test_a_corrupt_member_is_refused_and_nothing_is_written(tmp_path, capsys):
+    _, out = build(tmp_path, "a")
+    bad = tmp_path / "bad.tar.gz"
+    _retar(out, bad, lambda n, d: d.replace(b"fake figure", b"FAKE figure") if n.endswith("f.png") else d)
+    fresh = tmp_path / "fresh"
+    fresh.mkdir()
+    with pytest.raises(archive.ArchiveError, match="checksum mismatch for results/fam/figures/f.png"):
+        restore(bad, fresh / "results", repo=tmp_path / "a")
+    assert list(fresh.iterdir()) == []
+    assert main(["restore", str(bad), "--results", str(fresh / "results"), "--repo", str(tmp_path / "a")]) == 2
+    assert "results/fam/figures/f.png" in capsys.readouterr().err
+    assert list(fresh.iterdir()) == []
+
+
+def test_a_non_empty_destination_is_refused_untouched(tmp_path, capsys):
+    run, out = build(tmp_path, "a")
+    before = {p: p.read_bytes() for p in run.rglob("*") if p.is_file()}
+    assert main(["restore", str(out), "--results", str(run), "--repo", str(tmp_path / "a")]) == 2
+    assert "is not empty" in capsys.readouterr().err
+    assert {p: p.read_bytes() for p in run.rglob("*") if p.is_file()} == before
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    assert main(["restore", str(out), "--results", str(empty), "--repo", str(tmp_path / "a")]) == 0
+    assert (empty / "fam" / "t.csv").read_text() == (run / "fam" / "t.csv").read_text()
+
+
+# -- what Snakemake makes of it --------------------------------------------------------------------
+_SNAKEFILE = """\
+rule all:
+    input: "results/b.txt"
+
+rule a:
+    input: "scripts/a.py"
+    output: "results/a.txt"
+    shell: "cat {input} > {output}"
+
+rule b:
+    input: src="scripts/b.py", a="results/a.txt"
+    output: "results/b.txt"
+    shell: "cat {input.src} {input.a} > {output}"
+"""
+
+
+def _smk(work: Path, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([str(SNAKEMAKE), "-j1", "--directory", str(work), *args], cwd=work,
+                          capture_output=True, text=True, timeout=600)
+
+
+def _clone(work: Path) -> Path:
+    """A 'fresh clone' of the two-rule workflow: its sources written now."""
+    work.mkdir(parents=True)
+    (work / "scripts").mkdir()
+    (work / "Snakefile").write_text(_SNAKEFILE)
+    for name in ("a", "b"):
+        (work / "scripts" / f"{name}.py").write_text(f"# {name}\n")
+    return work
+
+
+def _planned(r: subprocess.CompletedProcess) -> str:
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    return r.stdout + r.stderr
+
+
+def test_after_restore_snakemake_plans_nothing_and_an_edit_reruns_only_its_dependants(tmp_path):
+    orig = _clone(tmp_path / "orig")
+    _planned(_smk(orig))
+    out = tmp_path / f"{archive.archive_name(VERSION)}.tar.gz"
+    archive.write_archive(out, files_of(orig / "results"), {"git": {}}, VERSION)
+
+    # the control: a plain extraction keeps the archive's fixed 1980 times, older than a fresh clone
+    plain = _clone(tmp_path / "plain")
+    with tarfile.open(out) as tar:
+        tar.extractall(plain / "x", filter="data")
+    shutil.move(plain / "x" / archive.archive_name(VERSION) / "results", plain / "results")
+    assert "rule a:" in _planned(_smk(plain, "-n"))
+
+    fresh = _clone(tmp_path / "fresh")
+    assert main(["restore", str(out), "--results", str(fresh / "results"), "--repo", str(fresh)]) == 0
+    assert "Nothing to be done" in _planned(_smk(fresh, "-n"))
+    time.sleep(0.05)
+    (fresh / "scripts" / "b.py").write_text("# b, edited\n")  # a reviewer edits one script
+    plan = _planned(_smk(fresh, "-n"))
+    assert "rule b:" in plan and "rule a:" not in plan
+
+
+@pytest.mark.slow
+def test_restoring_the_quick_runs_archive_leaves_snakemake_nothing_to_do(quick_run, tmp_path):
+    """The shared quick run's own archive, restored into an empty directory: `snakemake -n` plans nothing."""
+    name = f"results/archive/{archive.archive_name(archive_version())}.tar.gz"
+    needs_outputs(quick_run, name)
+    work = tmp_path / "fresh"
+    work.mkdir()
+    assert main(["restore", str(quick_run / name), "--results", str(work / "results"), "--repo", str(ROOT)]) == 0
+    r = subprocess.run(snakemake_cmd(work, "-n"), cwd=work, capture_output=True, text=True, timeout=1800)
+    assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
+    assert "Nothing to be done" in r.stdout + r.stderr, (r.stdout + r.stderr)[-4000:]
+
+
+def archive_version() -> str:
+    import nofall
+
+    return nofall.__version__
