@@ -12,10 +12,15 @@ DEB_PACKAGES := texlive-latex-base texlive-latex-recommended texlive-fonts-recom
 # Siconos (INRIA) for the validation cross-check; runs under the system python3 (its numpy).
 DEB_PACKAGES += python3-siconos
 
-.PHONY: all setup debs test test-fast lint bench docs clean setup-slurm slurm-test
-all: setup
+.PHONY: all setup debs test test-fast lint bench docs clean setup-slurm slurm-test check-config
+all: check-config setup
 	$(BIN)/snakemake -j$(CORES) --configfile $(CONFIG)
 	$(BIN)/snakemake --configfile $(CONFIG) --report results/report.html
+
+# Snakemake reads --configfile before the Snakefile runs, so a wrong path there is a 27-line traceback
+# the workflow cannot catch; `make CONFIG=...` checks it first, in one line.
+check-config:
+	@test -f '$(CONFIG)' || { echo "make: CONFIG=$(CONFIG): no such config file (in config/: $$(cd config && ls *.yaml | tr '\n' ' '))" >&2; exit 2; }
 
 # The Jupyter kernel the notebooks run on (papermill -k nofall), registered inside the venv.
 KERNEL := $(VENV)/share/jupyter/kernels/nofall/kernel.json

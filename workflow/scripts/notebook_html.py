@@ -1,13 +1,17 @@
-"""Snakemake script: render an executed notebook to HTML (nbconvert, the default "lab" template)."""
+"""Snakemake script: render an executed notebook to self-contained HTML (nbconvert's "lab" template,
+maths as MathML, no script from the network: nofall.offline_html)."""
 import sys
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 import nbformat  # noqa: E402
-from nbconvert import HTMLExporter  # noqa: E402
 
 from nofall import io  # noqa: E402
+from nofall.offline_html import network_loads, render_html  # noqa: E402
 
 nb = nbformat.read(snakemake.input.notebook, as_version=4)
-html, _ = HTMLExporter().from_notebook_node(nb)
+html = render_html(nb)
+loads = network_loads(html)
+if loads:  # an output that pulls in a remote script (a widget, say) would break the offline page
+    raise ValueError(f"{snakemake.input.notebook}: the HTML would load from the network: {loads[:3]}")
 with io.atomic_write(snakemake.output.html) as fh:
     fh.write(html)
