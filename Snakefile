@@ -10,6 +10,10 @@
 configfile: os.path.join(workflow.basedir, "config", "config.yaml")
 
 
+# The report's landing page (snakemake --report): what the artifact is and how to read the report.
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/validation.smk"
 include: "workflow/rules/uniqueness.smk"

@@ -87,13 +87,13 @@ rule continuity_figure_eps_delta:
         lib=library_sources("../scripts/continuity_figure_eps_delta.py"),
         table=rules.continuity_eps_delta.output.table,
     output:
-        pdf=report(
-            f"{CONTINUITY}/figures/eps_delta.pdf",
+        pdf=f"{CONTINUITY}/figures/eps_delta.pdf",
+        png=report(
+            f"{CONTINUITY}/figures/eps_delta.png",
             caption="../report/continuity_eps_delta.rst",
             category="Continuity",
             subcategory="Figures",
         ),
-        png=f"{CONTINUITY}/figures/eps_delta.png",
     log:
         log_path("continuity_figure_eps_delta"),
     benchmark:
@@ -113,13 +113,13 @@ rule continuity_figure_exit_map:
         table=rules.continuity_exit_map.output.table,
         jumps=rules.continuity_exit_map.output.jumps,
     output:
-        pdf=report(
-            f"{CONTINUITY}/figures/exit_map.pdf",
+        pdf=f"{CONTINUITY}/figures/exit_map.pdf",
+        png=report(
+            f"{CONTINUITY}/figures/exit_map.png",
             caption="../report/continuity_exit_map.rst",
             category="Continuity",
             subcategory="Figures",
         ),
-        png=f"{CONTINUITY}/figures/exit_map.png",
     log:
         log_path("continuity_figure_exit_map"),
     benchmark:

@@ -165,13 +165,13 @@ rule equilibria_figure_stick_sets:
         lib=library_sources("../scripts/equilibria_figure_stick_sets.py"),
         table=rules.equilibria_stick_sets.output.table,
     output:
-        pdf=report(
-            f"{EQUILIBRIA}/figures/stick_sets.pdf",
+        pdf=f"{EQUILIBRIA}/figures/stick_sets.pdf",
+        png=report(
+            f"{EQUILIBRIA}/figures/stick_sets.png",
             caption="../report/equilibria_stick_sets.rst",
             category="Equilibria",
             subcategory="Figures",
         ),
-        png=f"{EQUILIBRIA}/figures/stick_sets.png",
     log:
         log_path("equilibria_figure_stick_sets"),
     benchmark:
@@ -190,13 +190,13 @@ rule equilibria_figure_sweep:
         lib=library_sources("../scripts/equilibria_figure_sweep.py"),
         table=rules.equilibria_sweep.output.table,
     output:
-        pdf=report(
-            f"{EQUILIBRIA}/figures/sweep.pdf",
+        pdf=f"{EQUILIBRIA}/figures/sweep.pdf",
+        png=report(
+            f"{EQUILIBRIA}/figures/sweep.png",
             caption="../report/equilibria_sweep.rst",
             category="Equilibria",
             subcategory="Figures",
         ),
-        png=f"{EQUILIBRIA}/figures/sweep.png",
     log:
         log_path("equilibria_figure_sweep"),
     benchmark:
@@ -215,13 +215,13 @@ rule equilibria_figure_trajectories:
         samples=rules.equilibria_survivors.output.samples,
         summary=rules.equilibria_survivors.output.summary,
     output:
-        pdf=report(
-            f"{EQUILIBRIA}/figures/trajectories.pdf",
+        pdf=f"{EQUILIBRIA}/figures/trajectories.pdf",
+        png=report(
+            f"{EQUILIBRIA}/figures/trajectories.png",
             caption="../report/equilibria_trajectories.rst",
             category="Equilibria",
             subcategory="Figures",
         ),
-        png=f"{EQUILIBRIA}/figures/trajectories.png",
     log:
         log_path("equilibria_figure_trajectories"),
     benchmark:

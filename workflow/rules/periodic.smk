@@ -55,8 +55,8 @@ rule periodic_orbits_figure:
         orbits=f"{PERIODIC}/orbits.csv",
         trajectories=f"{PERIODIC}/orbit_trajectories.csv",
     output:
-        figure=report(f"{PERIODIC}/figures/orbits.pdf", caption="../report/periodic_orbits.rst", category="Periodic orbits", subcategory="Figures"),
-        figure_png=f"{PERIODIC}/figures/orbits.png",
+        figure=f"{PERIODIC}/figures/orbits.pdf",
+        figure_png=report(f"{PERIODIC}/figures/orbits.png", caption="../report/periodic_orbits.rst", category="Periodic orbits", subcategory="Figures"),
     log:
         log_path("periodic_orbits_figure"),
     benchmark:
@@ -99,10 +99,10 @@ rule periodic_figures:
         sweeps=[f"{SWEEPS_DIR}/{name}.csv" for name in SWEEPS],
         horizon=f"{SWEEPS_DIR}/horizon.csv",
     output:
-        classes=report(f"{PERIODIC}/figures/classes.pdf", caption="../report/periodic_classes.rst", category="Periodic orbits", subcategory="Figures"),
-        classes_png=f"{PERIODIC}/figures/classes.png",
-        horizon=report(f"{PERIODIC}/figures/horizon.pdf", caption="../report/periodic_horizon.rst", category="Periodic orbits", subcategory="Figures"),
-        horizon_png=f"{PERIODIC}/figures/horizon.png",
+        classes=f"{PERIODIC}/figures/classes.pdf",
+        classes_png=report(f"{PERIODIC}/figures/classes.png", caption="../report/periodic_classes.rst", category="Periodic orbits", subcategory="Figures"),
+        horizon=f"{PERIODIC}/figures/horizon.pdf",
+        horizon_png=report(f"{PERIODIC}/figures/horizon.png", caption="../report/periodic_horizon.rst", category="Periodic orbits", subcategory="Figures"),
     log:
         log_path("periodic_figures"),
     benchmark:

@@ -14,7 +14,7 @@ rule summary:
         figures=PAPER_FIGURE_FILES,
         pngs=[os.path.splitext(p)[0] + ".png" for p in PAPER_FIGURE_FILES],
     output:
-        summary=SUMMARY,
+        summary=report(SUMMARY, caption="../report/summary.rst", category="Summary"),
     log:
         log_path("summary"),
     benchmark:

@@ -113,30 +113,30 @@ rule sweeps_figures:
         tables=expand(f"{SWEEPS_DIR}/{{sweep}}.csv", sweep=list(SWEEPS)),
         scaling=rules.sweeps_scaling.output.table,
     output:
-        phase_pdf=[
+        phase_pdf=[f"{SWEEPS_DIR}/figures/phase_{name}.pdf" for name in SWEEPS],
+        phase_png=[
             report(
-                f"{SWEEPS_DIR}/figures/phase_{name}.pdf",
+                f"{SWEEPS_DIR}/figures/phase_{name}.png",
                 caption="../report/sweeps_phase.rst",
                 category="Sweeps",
                 subcategory="Figures",
             )
             for name in SWEEPS
         ],
-        phase_png=[f"{SWEEPS_DIR}/figures/phase_{name}.png" for name in SWEEPS],
-        overview_pdf=report(
-            f"{SWEEPS_DIR}/figures/overview.pdf",
+        overview_pdf=f"{SWEEPS_DIR}/figures/overview.pdf",
+        overview_png=report(
+            f"{SWEEPS_DIR}/figures/overview.png",
             caption="../report/sweeps_overview.rst",
             category="Sweeps",
             subcategory="Figures",
         ),
-        overview_png=f"{SWEEPS_DIR}/figures/overview.png",
-        scaling_pdf=report(
-            f"{SWEEPS_DIR}/figures/scaling.pdf",
+        scaling_pdf=f"{SWEEPS_DIR}/figures/scaling.pdf",
+        scaling_png=report(
+            f"{SWEEPS_DIR}/figures/scaling.png",
             caption="../report/sweeps_scaling.rst",
             category="Sweeps",
             subcategory="Figures",
         ),
-        scaling_png=f"{SWEEPS_DIR}/figures/scaling.png",
     log:
         log_path("sweeps_figures"),
     benchmark:

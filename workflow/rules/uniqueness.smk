@@ -136,13 +136,13 @@ rule uniqueness_figure_rho:
         lib=library_sources("../scripts/uniqueness_figure_rho.py"),
         table=rules.uniqueness_rho.output.table,
     output:
-        pdf=report(
-            f"{UNIQUENESS}/figures/rho.pdf",
+        pdf=f"{UNIQUENESS}/figures/rho.pdf",
+        png=report(
+            f"{UNIQUENESS}/figures/rho.png",
             caption="../report/uniqueness_rho.rst",
             category="Uniqueness",
             subcategory="Figures",
         ),
-        png=f"{UNIQUENESS}/figures/rho.png",
     log:
         log_path("uniqueness_figure_rho"),
     benchmark:
@@ -159,13 +159,13 @@ rule uniqueness_figure_convergence:
         lib=library_sources("../scripts/uniqueness_figure_convergence.py"),
         table=rules.uniqueness_solvers.output.table,
     output:
-        pdf=report(
-            f"{UNIQUENESS}/figures/convergence.pdf",
+        pdf=f"{UNIQUENESS}/figures/convergence.pdf",
+        png=report(
+            f"{UNIQUENESS}/figures/convergence.png",
             caption="../report/uniqueness_convergence.rst",
             category="Uniqueness",
             subcategory="Figures",
         ),
-        png=f"{UNIQUENESS}/figures/convergence.png",
     log:
         log_path("uniqueness_figure_convergence"),
     benchmark:
@@ -185,13 +185,13 @@ rule uniqueness_figure_backward:
         table=rules.uniqueness_backward.output.table,
         samples=rules.uniqueness_backward.output.samples,
     output:
-        pdf=report(
-            f"{UNIQUENESS}/figures/backward.pdf",
+        pdf=f"{UNIQUENESS}/figures/backward.pdf",
+        png=report(
+            f"{UNIQUENESS}/figures/backward.png",
             caption="../report/uniqueness_backward.rst",
             category="Uniqueness",
             subcategory="Figures",
         ),
-        png=f"{UNIQUENESS}/figures/backward.png",
     log:
         log_path("uniqueness_figure_backward"),
     benchmark:

@@ -142,13 +142,13 @@ rule validation_figure_orbit_errors:
         lib=library_sources("../scripts/validation_figure_orbit_errors.py"),
         table=rules.validation_orbits.output.table,
     output:
-        pdf=report(
-            figure_path("orbit_errors", "pdf"),
+        pdf=figure_path("orbit_errors", "pdf"),
+        png=report(
+            figure_path("orbit_errors", "png"),
             caption="../report/orbit_errors.rst",
             category="Validation",
             subcategory="Figures",
         ),
-        png=figure_path("orbit_errors", "png"),
     log:
         log_path("validation_figure_orbit_errors"),
     benchmark:
@@ -166,13 +166,13 @@ rule validation_figure_work_precision:
         tables=expand(rules.validation_work_precision.output.table, wp_case=WP_CASES),
         timing=expand(rules.validation_work_precision.output.timing, wp_case=WP_CASES),
     output:
-        pdf=report(
-            figure_path("work_precision", "pdf"),
+        pdf=figure_path("work_precision", "pdf"),
+        png=report(
+            figure_path("work_precision", "png"),
             caption="../report/work_precision.rst",
             category="Validation",
             subcategory="Figures",
         ),
-        png=figure_path("work_precision", "png"),
     log:
         log_path("validation_figure_work_precision"),
     benchmark:
@@ -189,13 +189,13 @@ rule validation_figure_energy:
         lib=library_sources("../scripts/validation_figure_energy.py"),
         table=rules.validation_energy.output.table,
     output:
-        pdf=report(
-            figure_path("energy", "pdf"),
+        pdf=figure_path("energy", "pdf"),
+        png=report(
+            figure_path("energy", "png"),
             caption="../report/energy.rst",
             category="Validation",
             subcategory="Figures",
         ),
-        png=figure_path("energy", "png"),
     log:
         log_path("validation_figure_energy"),
     benchmark:
@@ -213,13 +213,13 @@ rule validation_figure_apriori:
         table=rules.validation_apriori.output.table,
         samples=rules.validation_apriori.output.samples,
     output:
-        pdf=report(
-            figure_path("apriori", "pdf"),
+        pdf=figure_path("apriori", "pdf"),
+        png=report(
+            figure_path("apriori", "png"),
             caption="../report/apriori.rst",
             category="Validation",
             subcategory="Figures",
         ),
-        png=figure_path("apriori", "png"),
     log:
         log_path("validation_figure_apriori"),
     benchmark:
@@ -386,13 +386,13 @@ rule validation_figure_siconos:
         lib=library_sources("../scripts/validation_figure_siconos.py"),
         table=rules.validation_siconos_compare.output.table,
     output:
-        pdf=report(
-            figure_path("siconos", "pdf"),
+        pdf=figure_path("siconos", "pdf"),
+        png=report(
+            figure_path("siconos", "png"),
             caption="../report/siconos.rst",
             category="Validation",
             subcategory="Figures",
         ),
-        png=figure_path("siconos", "png"),
     log:
         log_path("validation_figure_siconos"),
     benchmark:

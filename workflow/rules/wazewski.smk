@@ -67,12 +67,12 @@ rule wazewski_figures:
         family=f"{WAZEWSKI}/family.csv",
         family_trajectories=f"{WAZEWSKI}/family_trajectories.csv",
     output:
-        exit_maps=report(f"{WAZEWSKI}/figures/exit_maps.pdf", caption="../report/wazewski_exit_maps.rst", category="Wazewski shooting", subcategory="Figures"),
-        exit_maps_png=f"{WAZEWSKI}/figures/exit_maps.png",
-        survivors=report(f"{WAZEWSKI}/figures/survivors.pdf", caption="../report/wazewski_survivors.rst", category="Wazewski shooting", subcategory="Figures"),
-        survivors_png=f"{WAZEWSKI}/figures/survivors.png",
-        family=report(f"{WAZEWSKI}/figures/family.pdf", caption="../report/wazewski_family.rst", category="Wazewski shooting", subcategory="Figures"),
-        family_png=f"{WAZEWSKI}/figures/family.png",
+        exit_maps=f"{WAZEWSKI}/figures/exit_maps.pdf",
+        exit_maps_png=report(f"{WAZEWSKI}/figures/exit_maps.png", caption="../report/wazewski_exit_maps.rst", category="Wazewski shooting", subcategory="Figures"),
+        survivors=f"{WAZEWSKI}/figures/survivors.pdf",
+        survivors_png=report(f"{WAZEWSKI}/figures/survivors.png", caption="../report/wazewski_survivors.rst", category="Wazewski shooting", subcategory="Figures"),
+        family=f"{WAZEWSKI}/figures/family.pdf",
+        family_png=report(f"{WAZEWSKI}/figures/family.png", caption="../report/wazewski_family.rst", category="Wazewski shooting", subcategory="Figures"),
     log:
         log_path("wazewski_figures"),
     benchmark:
