@@ -10,6 +10,9 @@ ARCHIVE_INPUTS = sorted(set(
     FAMILY_TARGETS + PAPER_TARGETS + NOTEBOOK_TARGETS
     + [f"{PAPER}/{n}" for n in ("numbers_table.tex", "families.tex", "buildinfo.tex", "reproducibility.tex",
                                 "toolchain.json", "nofall.log", "nofall_warnings.txt")]
+    # summary.smk is included after this file; without the summary, `nofall restore` of the archive
+    # would leave Snakemake a job to plan
+    + [f"{RESULTS}/summary.md"]
 ))
 
 
