@@ -11,6 +11,8 @@ CONFIG ?= config/config.yaml
 DEB_PACKAGES := texlive-latex-base texlive-latex-recommended texlive-fonts-recommended latexmk poppler-utils
 # Siconos (INRIA) for the validation cross-check; runs under the system python3 (its numpy).
 DEB_PACKAGES += python3-siconos
+# ffmpeg: the MP4 animations (results/animations/; the GIFs need only Pillow).
+DEB_PACKAGES += ffmpeg
 
 .PHONY: all setup debs test test-fast lint bench docs clean setup-slurm slurm-test check-config
 all: check-config setup

@@ -26,6 +26,7 @@ include: "workflow/rules/periodic.smk"
 # Last: they collect what the result families registered in common.smk's registries.
 include: "workflow/rules/paper.smk"
 include: "workflow/rules/notebooks.smk"
+include: "workflow/rules/animations.smk"
 include: "workflow/rules/archive.smk"
 include: "workflow/rules/summary.smk"
 # After every rule: which rules a cluster executor runs on the submitting host.

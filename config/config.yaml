@@ -297,6 +297,17 @@ periodic:
     amp_over_g: [0.6, 1.2, 2.0]
 # <<< periodic
 
+# >>> animations (workflow/schemas/animations.schema.yaml)
+# the rod on its moving pivot beside the phase-strip trace, for a periodic orbit of section periodic
+animations:
+  cases: [moving]      # names of periodic cases (each must have found an orbit)
+  formats: [gif, mp4]  # gif: Pillow; mp4: ffmpeg (Debian)
+  n_periods: 3         # periods of the orbit shown
+  fps: 15              # frames per second of animation
+  speed: 1.0           # seconds of motion per second of animation
+  dpi: 80              # 6.4 x 3.2 inch frame: 512 x 256 pixels
+# <<< animations
+
 # >>> paper (workflow/schemas/paper.schema.yaml)
 paper:
   repository_url: https://github.com/nofall-project/nofall   # \figsource links: <url>/blob/<commit>/<script>

@@ -13,6 +13,7 @@ ARCHIVE_INPUTS = sorted(set(
     # summary.smk is included after this file; without the summary, `nofall restore` of the archive
     # would leave Snakemake a job to plan
     + [f"{RESULTS}/summary.md"]
+    + ANIMATION_TARGETS
 ))
 
 

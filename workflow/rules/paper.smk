@@ -12,9 +12,9 @@ validate(config["paper"], "../schemas/paper.schema.yaml")
 
 PAPER = f"{RESULTS}/paper"
 #: Keys of TARGETS that are the artifact's own (paper, notebooks, archive), not result families.
-ARTIFACT_KEYS = ("paper", "notebooks", "archive")
+ARTIFACT_KEYS = ("paper", "notebooks", "archive", "animations")
 #: Rule-name prefixes of the artifact's own jobs (left out of "wall time of the result rules").
-ARTIFACT_JOBS = ("paper_*", "notebook_*", "archive*")
+ARTIFACT_JOBS = ("paper_*", "notebook_*", "archive*", "animations_*")
 #: The git state of the sources the paper is built from (a param: a new commit rebuilds the paper).
 GIT = _archive.git_info(workflow.basedir)
 

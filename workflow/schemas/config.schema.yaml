@@ -373,6 +373,11 @@ properties:
     type: object
     default: {}
 
+  animations:
+    description: "animations of periodic orbits -> results/animations/ (schema: workflow/schemas/animations.schema.yaml)"
+    type: object
+    default: {}
+
   paper:
     description: "the paper, notebooks and archive -> results/paper/, results/notebooks/, results/archive/ (schema: workflow/schemas/paper.schema.yaml)"
     type: object

@@ -1,0 +1,21 @@
+"""Snakemake script: the animation of one periodic orbit, from orbits.csv and orbit_trajectories.csv."""
+import sys
+
+import numpy as np
+
+from nofall import io
+from nofall.figures import animation
+from nofall.forcing import Forcing
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+inp, out, p, wc = snakemake.input, snakemake.output, snakemake.params, snakemake.wildcards  # noqa: F821
+case, sec = p.case, p.section
+tr = io.read_table(inp.trajectories)
+sel = (np.asarray(tr["name"]).astype(str) == case["name"]) & (np.asarray(tr["what"]).astype(str) == "orbit")
+if not sel.any():
+    raise ValueError(f"config animations.cases: case {case['name']!r} has no periodic orbit in {inp.trajectories}")
+t, q, pp = (np.asarray(tr[k], float)[sel] for k in ("t", "q", "p"))
+frames = animation.orbit_frames(t, q, pp, Forcing.from_dict(case["forcing"]), sec["n_periods"], sec["fps"], sec["speed"])
+title = f"{case.get('label') or case['name']}: periodic orbit, period {t[-1] - t[0]:.3f} s"
+animation.write_animation(out.animation, frames, q, pp, p.l, title, sec["fps"], sec["dpi"])
+print(f"{len(frames.t)} frames, {sec['fps']} fps -> {out.animation}")
