@@ -69,7 +69,9 @@ def _draw(frames: Frames, orbit_q: np.ndarray, orbit_p: np.ndarray, l: float, ti
     """The figure, its artists, and the update function of frame i."""
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(6.4, 3.2), dpi=dpi, layout="constrained")
+    fig = Figure(figsize=(6.4, 3.2), dpi=dpi)
+    # fixed margins: a layout engine would be solved again for every frame
+    fig.subplots_adjust(left=0.09, right=0.98, bottom=0.16, top=0.9, wspace=0.32)
     ax, ph = fig.subplots(1, 2, width_ratios=[1.3, 1.0])
     lo, hi = float(frames.xi.min()) - 1.15 * l, float(frames.xi.max()) + 1.15 * l
     ax.set(xlim=(lo, hi), ylim=(-0.25 * l, 1.2 * l), aspect="equal", xlabel="x [m]", ylabel="y [m]")
@@ -86,8 +88,6 @@ def _draw(frames: Frames, orbit_q: np.ndarray, orbit_p: np.ndarray, l: float, ti
     ph.axvline(math.pi / 2, color="0.6", lw=0.6, ls=":")
     trace, = ph.plot([], [], color="#d62728", lw=1.2)
     dot, = ph.plot([], [], "o", color="#d62728", ms=4)
-    fig.canvas.draw()  # lay out once: the constrained layout would be solved again for every frame
-    fig.set_layout_engine("none")
 
     def update(i: int):
         x0, xq, yq = frames.xi[i], frames.xi[i] + l * math.cos(frames.q[i]), l * math.sin(frames.q[i])
