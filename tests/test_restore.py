@@ -163,3 +163,10 @@ def archive_version() -> str:
     import nofall
 
     return nofall.__version__
+
+
+def test_restore_warns_when_the_archive_was_made_at_another_commit(tmp_path, capsys):
+    _, out = build(tmp_path, "a")  # metadata: commit "abc"
+    assert main(["restore", str(out), "--results", str(tmp_path / "r"), "--repo", str(ROOT)]) == 0
+    err = capsys.readouterr().err
+    assert "warning: the archive was made at commit abc" in err and "may not match" in err

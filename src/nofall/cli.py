@@ -375,6 +375,9 @@ def _restore(args: argparse.Namespace, argv: Sequence[str]) -> int:
         raise UsageError(str(exc)) from None
     print(f"restored {rep.n_files} files into {str(rep.results)!r}, dated {rep.mtime:.0f} "
           f"(newest source file: {rep.newest_source:.0f}, POSIX seconds)")
+    warning = restore.commit_mismatch(rep, args.repo)
+    if warning:
+        print(warning, file=sys.stderr)
     return 0
 
 

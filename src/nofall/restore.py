@@ -43,6 +43,7 @@ class RestoreReport:
     n_files: int
     mtime: float
     newest_source: float
+    archived_commit: str = "unknown"
 
 
 def source_files(repo: str | os.PathLike) -> list[Path]:
@@ -120,7 +121,20 @@ def restore(archive: str | os.PathLike, results: str | os.PathLike = "results",
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
-    return RestoreReport(results, n + 1, stamp, newest)
+    git = arc.metadata.get("git") if isinstance(arc.metadata, dict) else None
+    commit = str(git.get("commit", "unknown")) if isinstance(git, dict) else "unknown"
+    return RestoreReport(results, n + 1, stamp, newest, commit)
+
+
+def commit_mismatch(rep: RestoreReport, repo: str | os.PathLike) -> str | None:
+    """A warning if the archive was made at another commit than the checkout ``repo`` is at (or either
+    is unknown or dirty): the restored results are then dated as if they matched code they may not."""
+    here = _archive.git_info(repo)
+    if rep.archived_commit != "unknown" and here["commit"] == rep.archived_commit and not here["dirty"]:
+        return None
+    return (f"warning: the archive was made at commit {rep.archived_commit}, the checkout {str(repo)!r} is at "
+            f"{here['commit']}{' with uncommitted changes' if here['dirty'] else ''}; the restored results "
+            "are dated as up to date with this code, which they may not match")
 
 
 def _umask() -> int:
