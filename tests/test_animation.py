@@ -84,3 +84,15 @@ def test_an_animation_case_that_is_not_a_periodic_case_is_a_config_error(tmp_pat
                        timeout=600)
     assert r.returncode != 0
     assert "config animations.cases: 'movng' is not a case of section periodic" in r.stdout + r.stderr
+
+
+@pytest.mark.parametrize("ext", ["gif", "mp4"])
+def test_the_same_frames_give_the_same_bytes(tmp_path, ext):
+    if ext == "mp4" and shutil.which("ffmpeg") is None:
+        pytest.skip("ffmpeg (Debian package, make setup) not installed")
+    t, q, p = _orbit()
+    fr = orbit_frames(t, q, p, FORCING, n_periods=1, fps=5)
+    a, b = tmp_path / f"a.{ext}", tmp_path / f"b.{ext}"
+    for out in (a, b):
+        write_animation(out, fr, q, p, 1.0, "test", fps=5, dpi=40)
+    assert a.read_bytes() == b.read_bytes()  # GIF: a deterministic result; MP4: archived as presence only

@@ -53,6 +53,7 @@ NONDETERMINISTIC: tuple[str, ...] = (
     "results/paper/build/*",         # latexmk's working files (aux, fls with the absolute cwd, log)
     "results/archive/*",             # the archive holds the files above
     "results/report.html",           # snakemake --report: dates and run times
+    "results/animations/*.mp4",      # encoded by the system's ffmpeg/x264 (Debian, not pinned): its build is in the bytes
     "metadata.json",                 # wall times, platform, git state of the run
 )
 

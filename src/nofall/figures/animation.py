@@ -121,7 +121,8 @@ def write_animation(path: str | os.PathLike, frames: Frames, orbit_q: np.ndarray
         fig, update = _draw(frames, np.asarray(orbit_q, float), np.asarray(orbit_p, float), l, title, dpi)
     anim = FuncAnimation(fig, update, frames=len(frames.t), blit=False)
     writer = PillowWriter(fps=fps) if fmt == "gif" else FFMpegWriter(
-        fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p", "-map_metadata", "-1", "-fflags", "+bitexact"])
+        fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p", "-threads", "1", "-map_metadata", "-1",
+                                             "-fflags", "+bitexact"])
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=path.parent)
     os.close(fd)
