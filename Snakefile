@@ -10,6 +10,10 @@
 configfile: os.path.join(workflow.basedir, "config", "config.yaml")
 
 
+# The report's landing page (snakemake --report): what the artifact is and how to read the report.
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/validation.smk"
 include: "workflow/rules/uniqueness.smk"
@@ -22,6 +26,7 @@ include: "workflow/rules/periodic.smk"
 # Last: they collect what the result families registered in common.smk's registries.
 include: "workflow/rules/paper.smk"
 include: "workflow/rules/notebooks.smk"
+include: "workflow/rules/animations.smk"
 include: "workflow/rules/archive.smk"
 include: "workflow/rules/summary.smk"
 # After every rule: which rules a cluster executor runs on the submitting host.
