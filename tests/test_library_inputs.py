@@ -20,8 +20,10 @@ from conftest import ROOT, SNAKEMAKE, TARGETS, copy_run
 RULES = ROOT / "workflow" / "rules"
 
 #: Rules that may (and the figure ones must) rerun after a change to the figure style: everything
-#: downstream of a figure. A numerics rule (a table, a sweep chunk, the numbers) must not.
-FIGURE_DOWNSTREAM = re.compile(r"^(\w+_figures?(_\w+)?|notebook_run|notebook_html|paper_\w+|archive|summary|all)$")
+#: downstream of a figure. The animations are drawn in the figure style (figures/animation.py). A
+#: numerics rule (a table, a sweep chunk, the numbers) must not.
+FIGURE_DOWNSTREAM = re.compile(
+    r"^(\w+_figures?(_\w+)?|animations_\w+|notebook_run|notebook_html|paper_\w+|archive|summary|all)$")
 
 
 #: Rules with no inputs on purpose: the TeX and Siconos probes run first, so a machine without them fails at once.
