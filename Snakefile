@@ -23,6 +23,7 @@ include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/equilibria.smk"
 include: "workflow/rules/certificates.smk"
 include: "workflow/rules/periodic.smk"
+include: "workflow/rules/friction.smk"
 # Last: they collect what the result families registered in common.smk's registries.
 include: "workflow/rules/paper.smk"
 include: "workflow/rules/notebooks.smk"

@@ -314,3 +314,54 @@ paper:
   kernel: nofall          # Jupyter kernel spec of the notebooks (installed into the venv by `make`)
   notebook_timeout: 600   # longest notebook cell [s]
 # <<< paper
+
+# >>> friction (workflow/schemas/friction.schema.yaml)
+# Friction laws beyond Coulomb: the Coulomb limit on the validation arcs, the four solvers on a Stribeck
+# case, inequality (4) per law, Ważewski shooting under Stribeck and its sweep over (mu_s/mu_d, v_s, A/g).
+friction:
+  seed: 20241217
+  n_grid: 257
+  coulomb_limit:
+    v_s: 0.1
+    arcs:   # the validation arcs (validation.orbit.cases) and forced cases with sticks and releases
+      - {mu: 0.5, forcing: {family: constant, a: 0.0}, q0: 1.2, p0: 1.0, t1: 2.0}
+      - {mu: 0.2, forcing: {family: constant, a: 0.0}, q0: 1.0, p0: 1.5, t1: 1.5}
+      - {mu: 0.3, forcing: {family: constant, a: 1.0}, q0: 0.4, p0: 4.0, t1: 1.5}
+      - {mu: 0.6, forcing: {family: constant, a: -20.0}, q0: 0.0, p0: 0.0, t1: 1.0}
+      - {mu: 0.6, forcing: {family: constant, a: -20.0}, q0: 0.05, p0: -0.3, t1: 1.0}
+      - {mu: 0.5, forcing: {family: harmonic, amplitude: 3.0, omega: 2.0}, q0: 1.0, p0: 2.0, t1: 1.5}
+      - {mu: 0.3, forcing: {family: harmonic, amplitude: 6.0, omega: 2.0}, q0: 1.6, p0: -1.0, t1: 2.0}
+      - {mu: 1.0, forcing: {family: harmonic, amplitude: 9.0, omega: 8.0}, q0: 1.686, p0: 0.0, t1: 3.0}
+  agreement:
+    law: {mu_s: 0.6, mu_d: 0.35, v_s: 0.3, delta: 2.0, viscous: 0.2}
+    forcing: {family: harmonic, amplitude: 6.0, omega: 3.0}
+    q0: 1.0
+    p0: 1.0
+    t1: 2.0
+    event: [1.0e-6, 1.0e-8, 1.0e-10, 1.0e-12]
+    timestep: [8.0e-4, 4.0e-4, 2.0e-4, 1.0e-4]
+    regularized: [1.0e-3, 4.0e-4, 1.0e-4]
+  uniqueness:
+    laws:
+      - {name: coulomb, mu_s: 0.5, mu_d: 0.5, v_s: 0.1}
+      - {name: gauss, mu_s: 0.5, mu_d: 0.3, v_s: 0.1, delta: 2.0, viscous: 0.3}
+      - {name: exponential, mu_s: 0.5, mu_d: 0.3, v_s: 0.1, delta: 1.0}
+      - {name: cusp, mu_s: 0.5, mu_d: 0.3, v_s: 0.1, delta: 0.5}
+    forcing: {family: harmonic, amplitude: 5.0, omega: 3.0}
+    r_min: 1.0e-8
+    r_max: 1.0e-1
+    n_bins: 14
+    n_pairs: 5000
+  shooting:
+    name: moving
+    law: {mu_s: 0.5, mu_d: 0.3, v_s: 0.1, delta: 2.0, viscous: 0.0}
+    forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}
+    horizon: 20.0
+  sweep:
+    mu_d: 0.3
+    ratios: [1.0, 1.5, 2.0, 3.0]
+    v_s: [0.05, 0.5]
+    amp_over_g: [0.25, 0.5, 0.75, 1.0, 1.25]   # none equal to mu_s = ratio mu_d (the tangency A = mu_s g)
+    omega: 3.0
+    horizon: 20.0
+# <<< friction

@@ -122,3 +122,24 @@ periodic:
 # >>> paper (workflow/schemas/paper.schema.yaml)
 # (the paper, notebooks and archive are the same for the quick run: nothing to shrink)
 # <<< paper
+
+# >>> friction (workflow/schemas/friction.schema.yaml)
+# CI size: two arcs, short ladders, 2 x 3 x 2 sweep points to 10 s on a 65-point first scan.
+friction:
+  n_grid: 65
+  coulomb_limit:
+    arcs:
+      - {mu: 0.5, forcing: {family: constant, a: 0.0}, q0: 1.2, p0: 1.0, t1: 2.0}
+      - {mu: 1.0, forcing: {family: harmonic, amplitude: 9.0, omega: 8.0}, q0: 1.686, p0: 0.0, t1: 3.0}
+  agreement:
+    event: [1.0e-6, 1.0e-8, 1.0e-10]
+    timestep: [4.0e-4, 2.0e-4]
+    regularized: [1.0e-3, 4.0e-4]
+  uniqueness: {n_bins: 6, n_pairs: 500}
+  shooting: {horizon: 10.0}
+  sweep:
+    ratios: [1.0, 2.0]
+    v_s: [0.1]
+    amp_over_g: [0.2, 0.7, 1.1]
+    horizon: 10.0
+# <<< friction

@@ -378,6 +378,11 @@ properties:
     type: object
     default: {}
 
+  friction:
+    description: "friction laws beyond Coulomb -> results/friction/ (schema: workflow/schemas/friction.schema.yaml)"
+    type: object
+    default: {}
+
   paper:
     description: "the paper, notebooks and archive -> results/paper/, results/notebooks/, results/archive/ (schema: workflow/schemas/paper.schema.yaml)"
     type: object

@@ -1,0 +1,26 @@
+"""Snakemake script: Ważewski shooting under a Stribeck law (shooting.csv) and its sweep over (mu_s/mu_d, v_s, A/g) (sweep.csv)."""
+import sys
+
+import numba
+
+import nofall
+from nofall import friction_family as ff
+from nofall import io
+from nofall.io import provenance
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+out, p = snakemake.output, snakemake.params  # noqa: F821
+numba.set_num_threads(min(int(snakemake.threads), numba.config.NUMBA_NUM_THREADS))  # noqa: F821
+case, sweep, shoot = p.shooting, p.sweep, dict(p.shoot)
+meta = provenance({"friction.shooting": case, "friction.shoot": shoot, "pendulum": p.pendulum}, p.seed,
+                  nofall_version=nofall.__version__, what="survival in [0, pi] up to t_resolved [s]; classes of "
+                  "nofall.survivors (permanent_equilibrium, periodic, boundary: all time)")
+row = ff.shoot_row(p.pendulum, ff.law_from(case["law"], "friction.shooting.law"), case["forcing"], case,
+                   case["horizon"], shoot, name=case["name"])
+io.write_table(out.case, [row], meta, columns=list(ff.SHOOT_COLUMNS))
+print(row)
+meta = provenance({"friction.sweep": sweep, "friction.shoot": shoot, "pendulum": p.pendulum}, p.seed,
+                  nofall_version=nofall.__version__, forcing="a(t) = A sin(omega t), A = (A/g) g; mu_s = ratio mu_d")
+rows = ff.sweep_rows(p.pendulum, sweep, shoot)
+io.write_table(out.sweep, rows, meta, columns=list(ff.SHOOT_COLUMNS))
+print(ff.class_counts(rows))

@@ -1,0 +1,18 @@
+"""Snakemake script: inequality (4) per friction law, the bound L against sampled rho (uniqueness.csv, uniqueness_bins.csv)."""
+import sys
+
+import nofall
+from nofall import friction_family as ff
+from nofall import io
+from nofall.io import provenance
+
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+out, p = snakemake.output, snakemake.params  # noqa: F821
+sec = {**p.section, "seed": p.seed}
+meta = provenance({"friction.uniqueness": p.section, "friction.seed": p.seed, "pendulum": p.pendulum}, p.seed,
+                  nofall_version=nofall.__version__, bound="nofall.checks.stribeck_uniqueness.lipschitz_bound")
+summaries, bins = ff.uniqueness_rows(p.pendulum, sec)
+io.write_table(out.table, summaries, meta, columns=list(ff.UNIQUENESS_COLUMNS))
+io.write_table(out.bins, bins, meta)
+for s in summaries:
+    print(s)
