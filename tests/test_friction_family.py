@@ -134,7 +134,7 @@ def test_permanent_equilibria_use_mu_s():
 # -- numbers --------------------------------------------------------------------------------------------
 def _shoot(cls, ratio, t=10.0):
     row = {k: math.nan for k in ff.SHOOT_COLUMNS}
-    row.update(name="sweep", survivor_class=cls, ratio=ratio, t_survived=t, horizon=10.0, kind="moving",
+    row.update(name="sweep", mu_d=0.3, survivor_class=cls, ratio=ratio, t_survived=t, horizon=10.0, kind="moving",
                multiplier_method="", period_residual=1e-13 if cls == "periodic" else math.nan)
     return row
 
@@ -143,7 +143,7 @@ def test_headline_numbers_count_classes_and_have_macro_keys():
     limit = [{"arc": 0, "solver": s, "max_dq": 0.0, "max_dp": d, "same_events": True, "same_status": True}
              for s, d in (("event", 0.0), ("timestep", 0.0), ("reference", 2e-15))]
     agree = [{"solver": "event", "value": v, "sup_error": e} for v, e in ((1e-6, 1e-6), (1e-8, 1e-8), (1e-12, 0.0))]
-    uniq = [{"name": "gauss", "L": 50.0, "max_ratio_same": 0.3, "max_ratio_straddle": -0.1, "max_ratio_near": 0.3,
+    uniq = [{"name": "gauss", "mu_s": 0.5, "mu_d": 0.3, "v_s": 0.1, "L": 50.0, "max_ratio_same": 0.3, "max_ratio_straddle": -0.1, "max_ratio_near": 0.3,
              "max_rho_near": 15.0, "growth_exponent_near": 0.0, "violated": False, "delta": 2.0}]
     sweep = [_shoot("periodic", 1.0), _shoot("permanent_equilibrium", 2.0), _shoot("finite_horizon", 2.0, 4.0)]
     shooting = [{**_shoot("periodic", 1.0), "name": "moving"}]

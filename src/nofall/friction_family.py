@@ -301,16 +301,18 @@ def headline_numbers(limit: Sequence[Mapping[str, Any]], agree: Sequence[Mapping
         out.update({f"{n}_l": r["L"], f"{n}_max_ratio_same": r["max_ratio_same"],
                     f"{n}_max_ratio_straddle": r["max_ratio_straddle"], f"{n}_max_ratio_near": r["max_ratio_near"], f"{n}_max_rho_near": r["max_rho_near"],
                     f"{n}_growth_exponent": r["growth_exponent_near"], f"{n}_violated": io.flag(r["violated"]),
-                    f"{n}_delta": r["delta"]})
+                    f"{n}_delta": r["delta"], f"{n}_mu_s": r["mu_s"], f"{n}_mu_d": r["mu_d"], f"{n}_v_s": r["v_s"]})
     for r in shooting:
         n = r["name"]
         out.update({f"{n}_class": r["survivor_class"], f"{n}_kind": r["kind"], f"{n}_q0": r["q0"], f"{n}_p0": r["p0"],
                     f"{n}_t_resolved": r["t_resolved"], f"{n}_t_survived": r["t_survived"],
                     f"{n}_period_residual": r["period_residual"], f"{n}_max_multiplier": r["max_multiplier"],
-                    f"{n}_multiplier_method": r["multiplier_method"] or "none"})
+                    f"{n}_multiplier_method": r["multiplier_method"] or "none",
+                    **{f"{n}_{k}": r[k] for k in ("mu_s", "mu_d", "v_s", "viscous", "amplitude", "omega", "horizon")}})
     counts = class_counts(sweep)
     out.update({f"sweep_n_{c}": k for c, k in counts.items()})
     out["sweep_n_points"] = len(sweep)
+    out["sweep_mu_d"] = float(sweep[0]["mu_d"]) if sweep else math.nan
     out["sweep_n_all_time"] = sum(counts[c] for c in ALL_TIME)
     out["sweep_n_reached_horizon"] = sum(1 for r in sweep if r["t_survived"] >= r["horizon"])
     out["sweep_max_periodic_residual"] = _max(r["period_residual"] for r in sweep if r["survivor_class"] == "periodic")

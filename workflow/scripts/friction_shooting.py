@@ -20,7 +20,8 @@ row = ff.shoot_row(p.pendulum, ff.law_from(case["law"], "friction.shooting.law")
 io.write_table(out.case, [row], meta, columns=list(ff.SHOOT_COLUMNS))
 print(row)
 meta = provenance({"friction.sweep": sweep, "friction.shoot": shoot, "pendulum": p.pendulum}, p.seed,
-                  nofall_version=nofall.__version__, forcing="a(t) = A sin(omega t), A = (A/g) g; mu_s = ratio mu_d")
+                  nofall_version=nofall.__version__, forcing="a(t) = A sin(omega t), A = (A/g) g; mu_s = ratio mu_d",
+                  pendulum=p.pendulum, sweep=sweep)
 rows = ff.sweep_rows(p.pendulum, sweep, shoot)
 io.write_table(out.sweep, rows, meta, columns=list(ff.SHOOT_COLUMNS))
 print(ff.class_counts(rows))

@@ -10,7 +10,8 @@ sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 out, p = snakemake.output, snakemake.params  # noqa: F821
 sec = {**p.section, "seed": p.seed}
 meta = provenance({"friction.uniqueness": p.section, "friction.seed": p.seed, "pendulum": p.pendulum}, p.seed,
-                  nofall_version=nofall.__version__, bound="nofall.checks.stribeck_uniqueness.lipschitz_bound")
+                  nofall_version=nofall.__version__, bound="nofall.checks.stribeck_uniqueness.lipschitz_bound",
+                  pendulum=p.pendulum, section=sec)
 summaries, bins = ff.uniqueness_rows(p.pendulum, sec)
 io.write_table(out.table, summaries, meta, columns=list(ff.UNIQUENESS_COLUMNS))
 io.write_table(out.bins, bins, meta)
