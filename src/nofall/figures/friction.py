@@ -39,7 +39,11 @@ def agreement_figure(rows: Rows, paths=()):
 
 
 def uniqueness_figure(bins: Rows, summaries: Rows, paths=()):
-    """Largest sampled rho per distance bin (same side of p = 0 near it, and straddling), with L per law."""
+    """Largest sampled rho per distance bin (one side of p = 0 near it, and anywhere on one side), with L per law.
+
+    Only positive maxima are drawn (log axis); straddling pairs, whose maxima are <= 0 (the jump across
+    p = 0 contracts), are in the table, not here.
+    """
     import matplotlib
 
     names = [s["name"] for s in summaries]
@@ -49,17 +53,18 @@ def uniqueness_figure(bins: Rows, summaries: Rows, paths=()):
         fig = style.new_figure(style.WIDTH_DOUBLE, style.HEIGHT)
         axes = fig.subplots(1, 2, sharey=True)
         colors = matplotlib.colormaps["tab10"](np.arange(len(names)) % 10)
-        for ax, kind in zip(axes, ("near", "straddle")):
+        for ax, kind in zip(axes, ("near", "same")):
             for name, c, s in zip(names, colors, summaries):
-                rs = sorted((r["r_at_max"], r["max_rho"]) for r in bins if r["name"] == name and r["kind"] == kind)
+                rs = sorted((r["r_at_max"], r["max_rho"]) for r in bins
+                            if r["name"] == name and r["kind"] == kind and r["max_rho"] > 0.0)
                 if not rs:
                     continue
                 x, y = zip(*rs)
-                ax.loglog(x, np.maximum(y, 1e-300), "o-", color=c, ms=3, label=f"{name} ($\\delta$={s['delta']:g})")
+                ax.loglog(x, y, "o-", color=c, ms=3, label=f"{name} ($\\delta$={s['delta']:g})")
                 if math.isfinite(s["L"]):
                     ax.axhline(s["L"], color=c, ls="--", lw=0.8)
             ax.set_xlabel("|x - y|")
-            ax.set_title("one side, near p = 0" if kind == "near" else "straddling p = 0", fontsize="small")
+            ax.set_title("one side of p = 0, both near it" if kind == "near" else "one side of p = 0", fontsize="small")
         axes[0].set_ylabel("max rho (dashed: L)")
         axes[0].legend(fontsize="x-small")
         style.save(fig, paths)
