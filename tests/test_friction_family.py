@@ -179,3 +179,24 @@ def test_the_family_rules_are_wired_and_a_bad_law_fails_before_the_dag(tmp_path)
     out = r.stdout + r.stderr
     assert r.returncode != 0 and "friction.shooting.law" in out and "mu_d" in out, out[-3000:]
     assert "Job stats" not in out and not (tmp_path / "results").exists()
+
+
+# -- figures -------------------------------------------------------------------------------------------
+def test_figures_write_pdf_and_png_from_table_rows(tmp_path):
+    from nofall.figures import friction as fig
+
+    agree = [{"solver": s, "value": v, "sup_error": e} for s, v, e in
+             (("event", 1e-6, 1e-6), ("event", 1e-8, 1e-8), ("timestep", 1e-4, 1e-3), ("reference", 1e-11, 0.0))]
+    summaries = [{"name": "gauss", "delta": 2.0, "L": 50.0}, {"name": "cusp", "delta": 0.5, "L": math.inf}]
+    bins = [{"name": n, "kind": k, "r_at_max": r, "max_rho": v} for n in ("gauss", "cusp") for k in ("near", "same")
+            for r, v in ((1e-6, 10.0), (1e-3, -1.0), (1e-2, 12.0))]
+    sweep = [{**_shoot(c, ratio), "v_s": v, "amp_over_g": a, "mu_d": 0.3} for v in (0.05, 0.5)
+             for ratio, a, c in ((1.0, 0.2, "permanent_equilibrium"), (2.0, 1.0, "periodic"), (2.0, 1.2, "none"))]
+    for name, draw in (("agreement", lambda p: fig.agreement_figure(agree, p)),
+                       ("uniqueness", lambda p: fig.uniqueness_figure(bins, summaries, p)),
+                       ("sweep", lambda p: fig.sweep_figure(sweep, p))):
+        paths = [tmp_path / f"{name}.pdf", tmp_path / f"{name}.png"]
+        draw(paths)
+        assert all(p.stat().st_size > 1000 for p in paths)
+    with pytest.raises(ValueError, match="must not be empty"):
+        fig.sweep_figure([], [tmp_path / "x.png"])
