@@ -353,10 +353,12 @@ friction:
     n_bins: 14
     n_pairs: 5000
   shooting:
-    name: moving
-    law: {mu_s: 0.5, mu_d: 0.3, v_s: 0.1, delta: 2.0, viscous: 0.0}
-    forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}
     horizon: 20.0
+    cases:
+      # A = 8 > mu_s g: no permanent equilibrium; the seed's moving case under a Stribeck curve
+      - {name: moving, law: {mu_s: 0.5, mu_d: 0.3, v_s: 0.1, delta: 2.0}, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}}
+      # viscous friction only (no dry friction): the seed's other closing remark
+      - {name: viscous, law: {mu_s: 0.0, mu_d: 0.0, v_s: 1.0, viscous: 0.5}, forcing: {family: harmonic, amplitude: 3.0, omega: 3.0}}
   sweep:
     mu_d: 0.3
     ratios: [1.0, 1.5, 2.0, 3.0]

@@ -140,6 +140,6 @@ friction:
   sweep:
     ratios: [1.0, 2.0]
     v_s: [0.1]
-    amp_over_g: [0.2, 0.7, 1.1]
+    amp_over_g: [0.2, 0.5, 1.1]   # 0.5: between mu_d and mu_s = 0.6 at ratio 2
     horizon: 10.0
 # <<< friction

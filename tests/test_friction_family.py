@@ -38,7 +38,10 @@ def test_the_default_section_passes_the_cross_key_checks():
 
 @pytest.mark.parametrize("over, key", [
     ({"agreement": {"law": {"mu_s": 0.2, "mu_d": 0.3, "v_s": 0.1}}}, "friction.agreement.law: mu_d"),
-    ({"shooting": {"law": {"mu_s": 0.1, "mu_d": 0.3, "v_s": 0.1}}}, "friction.shooting.law: mu_d"),
+    ({"shooting": {"cases": [{"name": "x", "law": {"mu_s": 0.1, "mu_d": 0.3, "v_s": 0.1},
+                              "forcing": {"family": "constant", "a": 0.0}}]}}, "friction.shooting.cases[0].law: mu_d"),
+    ({"shooting": {"cases": [{"name": "gauss", "law": {"mu_s": 0.5, "mu_d": 0.3, "v_s": 0.1},
+                              "forcing": {"family": "constant", "a": 0.0}}]}}, "friction.shooting.cases names must differ"),
     ({"uniqueness": {"laws": [{"name": "a", "mu_s": 0.5, "mu_d": 0.3, "v_s": 0.1},
                               {"name": "a", "mu_s": 0.4, "mu_d": 0.3, "v_s": 0.1}]}}, "friction.uniqueness.laws names"),
     ({"uniqueness": {"laws": [{"name": "a", "mu_s": 0.1, "mu_d": 0.3, "v_s": 0.1}]}}, "friction.uniqueness.laws[0]: mu_d"),
@@ -108,6 +111,22 @@ def test_fd_multipliers_agree_with_the_variational_ones_for_an_equal_coefficient
     assert np.min(np.abs(fd)) < 1e-5 and min(abs(complex(z)) for z in orbit.multipliers) < 1e-5
 
 
+def test_fd_multipliers_of_a_viscous_slip_orbit_have_the_liouville_determinant():
+    # viscous friction only: the field's divergence is -c, so det P' = exp(-c T) along any period
+    # (Liouville). The Coulomb variational equations of find_periodic (mu = 0) would give det 1.
+    c, forcing = 0.5, Forcing.harmonic(3.0, 3.0)
+    pend = Pendulum(1.0, 9.81, friction=Friction.stribeck(0.0, 0.0, 1.0, viscous=c))
+    row = ff.shoot_row(PEND, pend.friction, {"family": "harmonic", "amplitude": 3.0, "omega": 3.0}, {"slope": 1.0},
+                       20.0, {"n_grid": 129, "rtol": 1e-12, "atol": 1e-14}, name="viscous")
+    assert row["survivor_class"] == "periodic" and row["multiplier_method"] == "fd_map"
+    T = 2.0 * math.pi / 3.0
+    fd = ff.fd_multipliers(pend, forcing, row["orbit_q"], row["orbit_p"], row["orbit_t"], T)
+    # the determinant of a 2 x 2 difference quotient with entries ~|lambda_1| ~ 450 known to ~1e-9 relative
+    # loses |lambda_1|^2 / det ~ 6e5: about 1e-3 relative (measured 3.7e-4). det = 1 would be off by 185 %.
+    assert abs(np.prod(fd)) == pytest.approx(math.exp(-c * T), rel=2e-3)
+    assert np.max(np.abs(fd)) == pytest.approx(row["max_multiplier"], rel=1e-12)
+
+
 # -- shooting and classes ------------------------------------------------------------------------------
 OPTS = {"n_grid": 65, "rtol": 1e-12, "atol": 1e-14}
 
@@ -146,6 +165,7 @@ def test_headline_numbers_count_classes_and_have_macro_keys():
     uniq = [{"name": "gauss", "mu_s": 0.5, "mu_d": 0.3, "v_s": 0.1, "L": 50.0, "max_ratio_same": 0.3, "max_ratio_straddle": -0.1, "max_ratio_near": 0.3,
              "max_rho_near": 15.0, "growth_exponent_near": 0.0, "violated": False, "delta": 2.0}]
     sweep = [_shoot("periodic", 1.0), _shoot("permanent_equilibrium", 2.0), _shoot("finite_horizon", 2.0, 4.0)]
+    sweep[0]["amp_over_g"], sweep[1]["amp_over_g"], sweep[2]["amp_over_g"] = 0.5, 0.5, 0.1
     shooting = [{**_shoot("periodic", 1.0), "name": "moving"}]
     out = ff.headline_numbers(limit, agree, uniq, shooting, sweep)
     assert all(KEY.match(k) for k in out)
@@ -154,6 +174,7 @@ def test_headline_numbers_count_classes_and_have_macro_keys():
     assert out["sweep_n_points"] == 3 and out["sweep_n_periodic"] == 1 and out["sweep_n_all_time"] == 2
     assert out["sweep_n_reached_horizon"] == 2 and out["sweep_n_ratio_above_one_all_time"] == 1
     assert out["moving_class"] == "periodic" and out["gauss_l"] == 50.0
+    assert out["sweep_n_static_only"] == 1  # the equilibrium at A/g = 0.5 > mu_d = 0.3
 
 
 # -- the rules are wired ---------------------------------------------------------------------------------
@@ -174,10 +195,11 @@ def test_the_family_rules_are_wired_and_a_bad_law_fails_before_the_dag(tmp_path)
                  "friction_numbers"):
         assert re.search(rf"^{rule}\s+1$", out, re.M), (rule, out[-3000:])
     bad = tmp_path / "bad.yaml"
-    bad.write_text("friction: {shooting: {law: {mu_s: 0.2, mu_d: 0.3, v_s: 0.1}}}\n")
+    bad.write_text("friction: {shooting: {cases: [{name: x, law: {mu_s: 0.2, mu_d: 0.3, v_s: 0.1}, "
+                   "forcing: {family: constant, a: 0.0}}]}}\n")
     r = _dry_run(tmp_path, str(bad))
     out = r.stdout + r.stderr
-    assert r.returncode != 0 and "friction.shooting.law" in out and "mu_d" in out, out[-3000:]
+    assert r.returncode != 0 and "friction.shooting.cases[0].law" in out and "mu_d" in out, out[-3000:]
     assert "Job stats" not in out and not (tmp_path / "results").exists()
 
 

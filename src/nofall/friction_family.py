@@ -56,14 +56,23 @@ def law_from(spec: Mapping[str, Any], where: str = "law") -> Friction:
 def check_section(sec: Mapping[str, Any]) -> None:
     """Cross-key checks of the config section ``friction`` the schema cannot express (ValueError naming the key)."""
     law_from(sec["agreement"]["law"], "friction.agreement.law")
-    law_from(sec["shooting"]["law"], "friction.shooting.law")
+    cases = sec["shooting"]["cases"]
+    for i, case in enumerate(cases):
+        law_from(case["law"], f"friction.shooting.cases[{i}].law")
+        Forcing.from_dict(dict(case["forcing"]))
     laws = sec["uniqueness"]["laws"]
     for i, spec in enumerate(laws):
         law_from(spec, f"friction.uniqueness.laws[{i}]")
-    names = [s["name"] for s in laws]
-    dup = sorted({n for n in names if names.count(n) > 1})
-    if dup:
-        raise ValueError(f"config friction.uniqueness.laws names must be unique, got duplicates {dup!r}")
+    for key, items in (("uniqueness.laws", laws), ("shooting.cases", cases)):
+        names = [s["name"] for s in items]
+        dup = sorted({n for n in names if names.count(n) > 1})
+        if dup:
+            raise ValueError(f"config friction.{key} names must be unique, got duplicates {dup!r}")
+    case_names = {c["name"] for c in cases}
+    clash = sorted(case_names & ({s["name"] for s in laws} | {"sweep", "limit", "agree"}))
+    if clash:
+        raise ValueError(f"config friction.shooting.cases names must differ from the law names and from "
+                         f"'sweep', 'limit', 'agree' (numbers.json prefixes), got {clash!r}")
     u = sec["uniqueness"]
     if not u["r_min"] < u["r_max"]:
         raise ValueError(f"config friction.uniqueness.r_max must be > r_min = {u['r_min']!r}, got {u['r_max']!r}")
@@ -318,5 +327,8 @@ def headline_numbers(limit: Sequence[Mapping[str, Any]], agree: Sequence[Mapping
     out["sweep_max_periodic_residual"] = _max(r["period_residual"] for r in sweep if r["survivor_class"] == "periodic")
     out["sweep_n_ratio_above_one_all_time"] = sum(1 for r in sweep if r["ratio"] > 1.0
                                                   and r["survivor_class"] in ALL_TIME)
+    # held for all time although A > mu_d g: only the static coefficient holds the rod there
+    out["sweep_n_static_only"] = sum(1 for r in sweep if r["survivor_class"] == "permanent_equilibrium"
+                                     and r["amp_over_g"] > r["mu_d"])
     return out
 

@@ -137,21 +137,28 @@ properties:
       n_pairs: {type: integer, minimum: 1, maximum: 1000000, default: 5000, description: "pairs per bin and kind"}
 
   shooting:
-    description: Ważewski shooting under a Stribeck law along p = slope (q - pi/2) + offset
+    description: Ważewski shooting under each case's law along p = slope (q - pi/2) + offset, to one horizon
     type: object
     additionalProperties: false
     default: {}
     properties:
-      name: {type: string, pattern: "^[a-z][a-z]*$", default: moving, description: "identifier (numbers.json key prefix)"}
-      law:
-        $ref: "#/$defs/law"
-        default: {mu_s: 0.5, mu_d: 0.3, v_s: 0.1, delta: 2.0, viscous: 0.0}
-      forcing:
-        $ref: "config.schema.yaml#/$defs/forcing"
-        default: {family: harmonic, amplitude: 8.0, omega: 3.0}
-      slope: {type: number, exclusiveMinimum: 0, maximum: 100, default: 1.0, description: "slope of the line [1/s]"}
-      offset: {type: number, default: 0.0, description: "offset of the line [rad/s]"}
       horizon: {$ref: "config.schema.yaml#/$defs/positive", default: 20.0, description: "horizon [s]"}
+      cases:
+        type: array
+        minItems: 1
+        items:
+          type: object
+          additionalProperties: false
+          required: [name, law, forcing]
+          properties:
+            name: {type: string, pattern: "^[a-z][a-z]*$", description: "identifier (lower-case letters; a numbers.json key prefix)"}
+            law: {$ref: "#/$defs/law"}
+            forcing: {$ref: "config.schema.yaml#/$defs/forcing"}
+            slope: {type: number, exclusiveMinimum: 0, maximum: 100, default: 1.0, description: "slope of the line [1/s]"}
+            offset: {type: number, default: 0.0, description: "offset of the line [rad/s]"}
+        default:
+          - {name: moving, law: {mu_s: 0.5, mu_d: 0.3, v_s: 0.1}, forcing: {family: harmonic, amplitude: 8.0, omega: 3.0}}
+          - {name: viscous, law: {mu_s: 0.0, mu_d: 0.0, v_s: 1.0, viscous: 0.5}, forcing: {family: harmonic, amplitude: 3.0, omega: 3.0}}
 
   sweep:
     description: the shooting over mu_s/mu_d x v_s x A/g for a(t) = A sin(omega t), mu_s = ratio mu_d

@@ -15,10 +15,10 @@ case, sweep, shoot = p.shooting, p.sweep, dict(p.shoot)
 meta = provenance({"friction.shooting": case, "friction.shoot": shoot, "pendulum": p.pendulum}, p.seed,
                   nofall_version=nofall.__version__, what="survival in [0, pi] up to t_resolved [s]; classes of "
                   "nofall.survivors (permanent_equilibrium, periodic, boundary: all time)")
-row = ff.shoot_row(p.pendulum, ff.law_from(case["law"], "friction.shooting.law"), case["forcing"], case,
-                   case["horizon"], shoot, name=case["name"])
-io.write_table(out.case, [row], meta, columns=list(ff.SHOOT_COLUMNS))
-print(row)
+rows = [ff.shoot_row(p.pendulum, ff.law_from(c["law"], f"friction.shooting.cases[{i}].law"), c["forcing"], c,
+                    case["horizon"], shoot, name=c["name"]) for i, c in enumerate(case["cases"])]
+io.write_table(out.case, rows, meta, columns=list(ff.SHOOT_COLUMNS))
+print(rows)
 meta = provenance({"friction.sweep": sweep, "friction.shoot": shoot, "pendulum": p.pendulum}, p.seed,
                   nofall_version=nofall.__version__, forcing="a(t) = A sin(omega t), A = (A/g) g; mu_s = ratio mu_d",
                   pendulum=p.pendulum, sweep=sweep)
