@@ -22,7 +22,6 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from nofall import _validate
 from nofall.forcing import Forcing
 from nofall.friction import Friction
 from nofall.model import Pendulum
@@ -132,7 +131,8 @@ def limit_row(pendulum: Mapping[str, Any], arc: Mapping[str, Any], index: int, s
 def coulomb_limit_rows(pendulum: Mapping[str, Any], arcs: Sequence[Mapping[str, Any]],
                        solvers: Mapping[str, Mapping[str, Any]], v_s: float) -> list[dict[str, Any]]:
     """``limit_row`` for every arc x solver (solver name -> its options), arcs first."""
-    return [limit_row(pendulum, arc, i, name, opts, v_s) for i, arc in enumerate(arcs) for name, opts in solvers.items()]
+    return [limit_row(pendulum, arc, i, name, opts, v_s)
+            for i, arc in enumerate(arcs) for name, opts in solvers.items()]
 
 
 def agreement(pendulum: Mapping[str, Any], case: Mapping[str, Any]) -> tuple[list[dict[str, Any]], dict[str, Any]]:
@@ -155,7 +155,8 @@ def agreement(pendulum: Mapping[str, Any], case: Mapping[str, Any]) -> tuple[lis
     d, _ = U.sup_distance(tr, U.dense_interpolant(pend, forcing, ref), ref.t_end)
     rows.append({"solver": "reference", "parameter": "rtol", "value": r_tol, "sup_error": d,
                  "status": tr.status, "exit_time": tr.exit_time, "n_samples": int(tr.t.size)})
-    summary = {"rates": rates, "reference_distance": d, "n_stick": ref.count("stick"), "n_release": ref.count("release"),
+    summary = {"rates": rates, "reference_distance": d, "n_stick": ref.count("stick"),
+               "n_release": ref.count("release"),
                "status": ref.status, "same_status": all(r["status"] == ref.status for r in rows),
                "same_events_reference": [e.kind for e in tr.events] == [e.kind for e in ref.events],
                "max_error": {s: min(r["sup_error"] for r in rows if r["solver"] == s) for s in (*ladders, "reference")}}
@@ -308,7 +309,8 @@ def headline_numbers(limit: Sequence[Mapping[str, Any]], agree: Sequence[Mapping
     for r in uniq:
         n = r["name"]
         out.update({f"{n}_l": r["L"], f"{n}_max_ratio_same": r["max_ratio_same"],
-                    f"{n}_max_ratio_straddle": r["max_ratio_straddle"], f"{n}_max_ratio_near": r["max_ratio_near"], f"{n}_max_rho_near": r["max_rho_near"],
+                    f"{n}_max_ratio_straddle": r["max_ratio_straddle"], f"{n}_max_ratio_near": r["max_ratio_near"],
+                    f"{n}_max_rho_near": r["max_rho_near"],
                     f"{n}_growth_exponent": r["growth_exponent_near"], f"{n}_violated": io.flag(r["violated"]),
                     f"{n}_delta": r["delta"], f"{n}_mu_s": r["mu_s"], f"{n}_mu_d": r["mu_d"], f"{n}_v_s": r["v_s"]})
     for r in shooting:
