@@ -4,6 +4,7 @@ orbit, GIF/MP4 files that are small and readable, and config errors before any j
 from __future__ import annotations
 
 import math
+import os
 import shutil
 import subprocess
 
@@ -67,8 +68,16 @@ def test_a_gif_is_written_small_and_readable(tmp_path):
         write_animation(tmp_path / "orbit.avi", fr, q, p, 1.0, "test", fps=6)
 
 
-@pytest.mark.skipif(shutil.which("ffmpeg") is None, reason="ffmpeg (Debian package, make setup) not installed")
+def _need_ffmpeg() -> None:
+    """Skip without ffmpeg, except under CI (CI=true), where make setup installs it and its absence is a failure."""
+    if shutil.which("ffmpeg") is None:
+        if os.environ.get("CI"):
+            pytest.fail("ffmpeg not on PATH under CI: make setup (DEB_PACKAGES) should have installed it")
+        pytest.skip("ffmpeg (Debian package, make setup) not installed")
+
+
 def test_an_mp4_is_written(tmp_path):
+    _need_ffmpeg()
     t, q, p = _orbit()
     fr = orbit_frames(t, q, p, FORCING, n_periods=1, fps=6)
     out = tmp_path / "orbit.mp4"
@@ -88,8 +97,8 @@ def test_an_animation_case_that_is_not_a_periodic_case_is_a_config_error(tmp_pat
 
 @pytest.mark.parametrize("ext", ["gif", "mp4"])
 def test_the_same_frames_give_the_same_bytes(tmp_path, ext):
-    if ext == "mp4" and shutil.which("ffmpeg") is None:
-        pytest.skip("ffmpeg (Debian package, make setup) not installed")
+    if ext == "mp4":
+        _need_ffmpeg()
     t, q, p = _orbit()
     fr = orbit_frames(t, q, p, FORCING, n_periods=1, fps=5)
     a, b = tmp_path / f"a.{ext}", tmp_path / f"b.{ext}"
