@@ -5,12 +5,11 @@ local-rule list against the workflow's rules, the cluster script's usage.
 
 ``slurm`` (and slow): a single-node cluster on this machine (workflow/slurm/local-cluster.sh, which
 needs root the first time to install slurm-wlm and munge and to start the daemons):
-1. ``workflow/slurm/slurm_test.py``, what ``make slurm-test`` runs, with the cluster not running
-   before: it starts the cluster, runs the quick DAG through ``--workflow-profile
-   workflow/profiles/slurm``, compares with the shared local quick run, reports the SLURM job count,
-   and stops every daemon it started.
-2. Fault: one running sweep chunk is ``scancel``-ed mid-run; the run must finish through the profile's
-   retry (or a plain rerun must complete it), with tables identical to the local run.
+one run of ``workflow/slurm/slurm_test.py`` (what ``make slurm-test`` runs) with ``--fault scancel``
+and the cluster not running before: it starts the cluster, runs the quick DAG through
+``--workflow-profile workflow/profiles/slurm``, cancels one running sweep chunk (the run must finish
+through the profile's retry, or a plain rerun must complete it), compares with the shared local
+quick run, reports the SLURM job count, and stops every daemon it started.
 Without root and without a running cluster the slurm tests skip, except under CI (CI=true), where
 they fail: CI must start the services its tests need.
 """
@@ -162,64 +161,46 @@ def _driver(tmp_path: Path, local_run: Path, *extra: str) -> tuple[subprocess.Co
     return r, data
 
 
-@pytest.fixture
-def slurm_cluster():
-    """A running local cluster for one test; stopped afterwards (also on failure) if it started it."""
-    _require_cluster_possible()
-    was_running = _cluster_running()
-    if not was_running:
-        r = subprocess.run(["bash", str(CLUSTER), "start"], capture_output=True, text=True, timeout=900)
-        assert r.returncode == 0, r.stdout + r.stderr
-    try:
-        yield
-    finally:
-        if not was_running:
-            subprocess.run(["bash", str(CLUSTER), "stop"], capture_output=True, timeout=300)
-
-
 @pytest.mark.slurm
 @pytest.mark.slow
-def test_make_slurm_test_on_a_real_cluster(quick_run, tmp_path):
+def test_make_slurm_test_with_a_scancelled_chunk_on_a_real_cluster(quick_run, tmp_path):
+    """One SLURM run of the quick DAG checks both the plain path and the fault path.
+
+    The driver starts the cluster (when it is not running), runs the DAG through the profile,
+    cancels one running sweep chunk, compares with the local run and stops what it started. A
+    separate fault-free run would check nothing this one does not (the cancelled chunk is one job
+    of many; every other job takes the plain path) and costs a whole DAG run of CI's time.
+    """
     _require_cluster_possible()
-    r, s = _driver(tmp_path, quick_run)
+    r, s = _driver(tmp_path, quick_run, "--fault", "scancel")
     out = r.stdout + r.stderr
     assert r.returncode == 0, out[-5000:]
     lines = r.stdout.strip().splitlines()
     assert lines[-1].startswith("tables identical"), lines[-3:]
-    assert s["slurm"]["returncode"] == 0
     # jobs really went through sbatch, and the scaling jobs among them (not just the local rules)
     assert s["slurm"]["slurm_jobs"] >= 20, s["slurm"]
     assert f"SLURM jobs: {s['slurm']['slurm_jobs']}" in r.stdout
-    slurm_log = Path(s["slurm"]["log"]).read_text()
-    assert re.search(r"^rule sweeps_chunk:", slurm_log, re.M), "no sweep chunk was submitted to SLURM"
-    cmp = s["comparison"]
-    assert cmp["identical"] and cmp["compared"] > 50 and not cmp["differ"]
-    # the cluster script stopped exactly the daemons it started, unless the cluster ran before
-    if not s["cluster_was_running"]:
-        assert set(s["started_pids"]) == {"slurmctld", "slurmd"} | ({"munged"} & set(s["started_pids"]))
-        left = {n: p for n, p in s["started_pids"].items() if _alive(p)}
-        assert not left, f"daemons left running: {left}"
-        assert not _cluster_running()
+    log = Path(s["slurm"]["log"]).read_text()
+    assert re.search(r"^rule sweeps_chunk:", log, re.M), "no sweep chunk was submitted to SLURM"
 
-
-@pytest.mark.slurm
-@pytest.mark.slow
-def test_scancel_of_a_running_sweep_chunk_is_retried_and_tables_match(quick_run, tmp_path, slurm_cluster):
-    r, s = _driver(tmp_path, quick_run, "--fault", "scancel")
-    out = r.stdout + r.stderr
-    assert r.returncode == 0, out[-5000:]
+    # the fault: a running sweep chunk was cancelled, Snakemake saw it fail ...
     fault = s["fault"]
     assert fault["cancelled"] is not None, "no running sweep chunk was cancelled"
     assert fault["cancelled"]["comment"].startswith("rule_sweeps_chunk")
     jobid = fault["cancelled"]["jobid"]
-    log = Path(s["slurm"]["log"]).read_text()
     assert f"SLURM jobid {jobid}" in log
-    # Snakemake saw the cancellation as a failed job ...
     assert re.search(rf"SLURM-job '{jobid}' failed, SLURM status is: 'CANCELLED'", log), "cancellation not seen"
     # ... and either the profile's retry resubmitted it or the plain rerun completed the DAG
     if fault["finished_by_retry"]:
         assert re.search(r"^Trying to restart job \d+\.", log, re.M)
     else:
         assert fault["rerun"]["returncode"] == 0
-    assert s["comparison"]["identical"], s["comparison"]
-    assert r.stdout.strip().splitlines()[-1].startswith("tables identical")
+
+    cmp = s["comparison"]
+    assert cmp["identical"] and cmp["compared"] > 50 and not cmp["differ"], cmp
+    # the cluster script stopped exactly the daemons it started, unless the cluster ran before
+    if not s["cluster_was_running"]:
+        assert set(s["started_pids"]) == {"slurmctld", "slurmd"} | ({"munged"} & set(s["started_pids"]))
+        left = {n: p for n, p in s["started_pids"].items() if _alive(p)}
+        assert not left, f"daemons left running: {left}"
+        assert not _cluster_running()
