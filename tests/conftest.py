@@ -74,13 +74,14 @@ def compare_results(a: Path, b: Path) -> tuple[list[str], list[str], list[str]]:
 def quick_run(tmp_path_factory) -> Path:
     """The directory of the quick DAG run once to completion with -j2, for every slow test that only reads it.
 
-    Tests must not modify this directory (tests that tamper copy it first, see ``copy_run``), or
-    the determinism and interruption comparisons against it would be wrong.
+    The run starts in the background when collection finishes (``pytest_collection_finish``); this
+    waits for it. Tests must not modify this directory (tests that tamper copy it first, see
+    ``copy_run``), or the determinism and interruption comparisons against it would be wrong.
     """
-    work = tmp_path_factory.mktemp("quick_j2")
-    r = run_snakemake(work, "-j2")
-    assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
-    return work
+    bg = _background("quick_run", tmp_path_factory)
+    rc = bg.wait()
+    assert rc == 0, bg.log_tail()
+    return bg.workdir
 
 
 def needs_outputs(workdir: Path, *paths: str) -> None:
@@ -111,6 +112,91 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if item.get_closest_marker("slow") and not item.get_closest_marker("timeout"):
             item.add_marker(pytest.mark.timeout(SLOW_TIMEOUT))
+    # The slow tests last (stable, so each group keeps file order): the fast ones then run while the
+    # shared DAG runs go on in the background, instead of waiting behind the first slow test.
+    items.sort(key=lambda item: item.get_closest_marker("slow") is not None)
+
+
+# ------------------------------------------------------------------ the shared runs, in the background
+#: The shared DAG runs start as soon as collection shows a selected test needs them, in processes of
+#: their own, and their fixtures wait for them. The fast tests run meanwhile on the cores the DAG
+#: leaves idle: the -j1 run uses one of two, a -j2 run often has one job ready, latexmk one core.
+BACKGROUND_FIXTURES = ("quick_run", "interrupted_run")
+INTERRUPTED_SCRIPT = ROOT / "tests" / "interrupted_run.py"
+
+
+@dataclass
+class Background:
+    """One background DAG run: its process, its run directory and the log of its output."""
+
+    name: str
+    proc: subprocess.Popen
+    workdir: Path
+    log: Path
+
+    def wait(self) -> int:
+        try:
+            return self.proc.wait(timeout=DAG_TIMEOUT)  # a hang guard, not a budget
+        except subprocess.TimeoutExpired:
+            stop_background(self)
+            raise
+
+    def log_tail(self, n: int = 8000) -> str:
+        return self.log.read_text(errors="replace")[-n:] if self.log.exists() else f"no log at {self.log}"
+
+
+_BACKGROUND: dict[str, Background] = {}
+
+
+def _start(name: str, factory) -> Background:
+    base = factory.mktemp({"quick_run": "quick_j2", "interrupted_run": "interrupted_j1"}[name])
+    work = base / "run"
+    work.mkdir()
+    log = base / "background.log"
+    if name == "quick_run":
+        cmd = snakemake_cmd(work, "-j2")
+    else:
+        cmd = [sys.executable, str(INTERRUPTED_SCRIPT), str(base)]
+    with open(log, "w") as fh:
+        proc = subprocess.Popen(cmd, cwd=work, stdout=fh, stderr=subprocess.STDOUT, start_new_session=True)
+    return Background(name, proc, work, log)
+
+
+def _background(name: str, factory) -> Background:
+    """The background run ``name``, started now if collection did not start it."""
+    if name not in _BACKGROUND:
+        _BACKGROUND[name] = _start(name, factory)
+    return _BACKGROUND[name]
+
+
+def pytest_collection_finish(session):
+    if session.config.option.collectonly:
+        return
+    needed = set()
+    for item in session.items:
+        needed |= set(getattr(item, "fixturenames", ())) & set(BACKGROUND_FIXTURES)
+    for name in BACKGROUND_FIXTURES:  # a fixed order: the same start order on every run
+        if name in needed:
+            _background(name, session.config._tmp_path_factory)
+
+
+def stop_background(bg: Background) -> None:
+    """Stop a background run that is still going, with every job it started (they run in sessions of their own)."""
+    if bg.proc.poll() is not None:
+        return
+    victims = _descendants(bg.proc.pid)
+    for pid in [bg.proc.pid, *victims]:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    bg.proc.wait(timeout=60)
+
+
+def pytest_sessionfinish(session, exitstatus):
+    # an interrupted or -x session must not leave a DAG running
+    for bg in _BACKGROUND.values():
+        stop_background(bg)
 
 
 # ------------------------------------------------------------------ the interrupted -j1 run
@@ -222,16 +308,10 @@ def _start_and_kill(work: Path, log) -> list[int]:
     return [p for p in victims if _alive(p)]
 
 
-@pytest.fixture(scope="session")
-def interrupted_run(tmp_path_factory) -> InterruptedRun:
-    """The quick DAG killed mid-job and rerun, both with -j1 (see ``InterruptedRun``).
-
-    Read by test_interruption (the rerun repairs the crash) and test_determinism (its finished
-    results are the -j1 side of the -j1/-j2 comparison). Tests must not modify its directory.
-    """
-    base = tmp_path_factory.mktemp("interrupted_j1")
+def make_interrupted_run(base: Path) -> InterruptedRun:
+    """Run the quick DAG in ``base/run`` with -j1, kill it mid-job, plan and rerun it (``InterruptedRun``)."""
     work = base / "run"
-    work.mkdir()
+    work.mkdir(exist_ok=True)
     with open(base / "first.log", "w") as log:
         survivors = _start_and_kill(work, log)
     incomplete = incomplete_outputs(work)
@@ -250,3 +330,37 @@ def interrupted_run(tmp_path_factory) -> InterruptedRun:
     # so the killed run's stale lock does not stop it (workflow/profiles/default/config.yaml).
     rerun = run_snakemake(work, "-j1")
     return InterruptedRun(work, incomplete, before, plan, rerun, survivors, unparseable)
+
+
+def _completed_to_json(r: subprocess.CompletedProcess) -> dict:
+    return {"args": [str(a) for a in r.args], "returncode": r.returncode, "stdout": r.stdout, "stderr": r.stderr}
+
+
+def interrupted_to_json(run: InterruptedRun) -> dict:
+    return {"workdir": str(run.workdir), "incomplete": sorted(run.incomplete),
+            "before": {k: list(v) for k, v in run.before.items()},
+            "plan": _completed_to_json(run.plan), "rerun": _completed_to_json(run.rerun),
+            "survivors": run.survivors, "unparseable": run.unparseable}
+
+
+def interrupted_from_json(d: dict) -> InterruptedRun:
+    def completed(c: dict) -> subprocess.CompletedProcess:
+        return subprocess.CompletedProcess(c["args"], c["returncode"], c["stdout"], c["stderr"])
+    return InterruptedRun(Path(d["workdir"]), set(d["incomplete"]), {k: tuple(v) for k, v in d["before"].items()},
+                          completed(d["plan"]), completed(d["rerun"]), d["survivors"], d["unparseable"])
+
+
+@pytest.fixture(scope="session")
+def interrupted_run(tmp_path_factory) -> InterruptedRun:
+    """The quick DAG killed mid-job and rerun, both with -j1 (see ``InterruptedRun``).
+
+    It runs in a process of its own (tests/interrupted_run.py), started in the background when
+    collection finishes, so that the kill is timed by a process no test holds up. Read by
+    test_interruption (the rerun repairs the crash) and test_determinism (its finished results
+    are the -j1 side of the -j1/-j2 comparison). Tests must not modify its directory.
+    """
+    bg = _background("interrupted_run", tmp_path_factory)
+    rc = bg.wait()
+    out = bg.workdir.parent / "interrupted_run.json"
+    assert rc == 0 and out.exists(), bg.log_tail()
+    return interrupted_from_json(json.loads(out.read_text()))
