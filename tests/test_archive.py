@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from nofall import archive
+from nofall import archive, notebook_params
 from nofall.cli import main
 
 VERSION = "9.9.9"
@@ -236,24 +236,24 @@ def _notebook(path: Path, source: str) -> Path:
 
 def test_notebook_parameters_and_unknown_parameter(tmp_path):
     nb = _notebook(tmp_path / "n.ipynb", 'numbers = "results/x.json"  # a path\ntable: str = "t.csv"\n')
-    assert archive.notebook_parameters(nb) == ["numbers", "table"]
-    archive.check_notebook_inputs(nb, {"numbers": "a", "table": "b"})
+    assert notebook_params.notebook_parameters(nb) == ["numbers", "table"]
+    notebook_params.check_notebook_inputs(nb, {"numbers": "a", "table": "b"})
     with pytest.raises(ValueError, match=r"unknown notebook parameter\(s\) 'tabel'.*declares numbers, table"):
-        archive.check_notebook_inputs(nb, {"numbers": "a", "tabel": "b"})
+        notebook_params.check_notebook_inputs(nb, {"numbers": "a", "tabel": "b"})
     plain = tmp_path / "p.ipynb"
     import nbformat
 
     nbformat.write(nbformat.v4.new_notebook(), plain)
     with pytest.raises(ValueError, match="no cell tagged 'parameters'"):
-        archive.notebook_parameters(plain)
+        notebook_params.notebook_parameters(plain)
     with pytest.raises(FileNotFoundError):
-        archive.notebook_parameters(tmp_path / "none.ipynb")
+        notebook_params.notebook_parameters(tmp_path / "none.ipynb")
 
 
 def test_repository_notebooks_declare_their_registered_inputs():
     """Each notebook in notebooks/ has a parameters cell; validation's declares what notebooks.smk passes."""
     root = Path(__file__).resolve().parents[1]
-    declared = archive.notebook_parameters(root / "notebooks" / "validation.ipynb")
+    declared = notebook_params.notebook_parameters(root / "notebooks" / "validation.ipynb")
     assert declared == ["numbers", "orbit_errors", "config", "siconos"]
     nb = json.loads((root / "notebooks" / "validation.ipynb").read_text())
     assert nb["metadata"]["kernelspec"]["name"] == "nofall"

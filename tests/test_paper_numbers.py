@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from nofall import latexbuild
 from nofall import papernumbers as pn
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -137,30 +138,30 @@ def test_latex_problems_and_warnings():
         "LaTeX Warning: There were undefined references.",
     ])
     blg = 'Warning--I didn\'t find a database entry for "bar"'
-    probs = pn.latex_problems(log, blg)
+    probs = latexbuild.latex_problems(log, blg)
     assert probs == ["undefined Citation 'foo'", "undefined Reference 'sec:x'", "undefined references",
                      "no bibliography entry 'bar'"]
-    assert pn.latex_problems("LaTeX Warning: Float too large for page") == []
-    assert len(pn.latex_warnings(log)) == 4
+    assert latexbuild.latex_problems("LaTeX Warning: Float too large for page") == []
+    assert len(latexbuild.latex_warnings(log)) == 4
 
 
 def test_included_files_relative_to_cwd(tmp_path):
     fls = f"PWD {tmp_path}\nINPUT results/a/figures/x.pdf\nINPUT {tmp_path}/results/b.pdf\nINPUT /usr/share/t.sty\nOUTPUT y.aux\n"
-    assert pn.included_files(fls, tmp_path) == {"results/a/figures/x.pdf", "results/b.pdf", "/usr/share/t.sty"}
+    assert latexbuild.included_files(fls, tmp_path) == {"results/a/figures/x.pdf", "results/b.pdf", "/usr/share/t.sty"}
 
 
 def test_missing_tex_names_the_apt_get_command():
     with pytest.raises(RuntimeError) as exc:
-        pn.check_tex(("no-such-program-nofall",))
+        latexbuild.check_tex(("no-such-program-nofall",))
     msg = str(exc.value)
-    assert "sudo apt-get update && sudo apt-get install -y " + " ".join(pn.TEX_DEBS) in msg
+    assert "sudo apt-get update && sudo apt-get install -y " + " ".join(latexbuild.TEX_DEBS) in msg
     assert "no-such-program-nofall" in msg
 
 
 def test_makefile_installs_the_tex_packages():
     text = (ROOT / "Makefile").read_text()
     line = next(ln for ln in text.splitlines() if ln.startswith("DEB_PACKAGES"))
-    assert set(pn.TEX_DEBS) <= set(line.split(":=", 1)[1].split())
+    assert set(latexbuild.TEX_DEBS) <= set(line.split(":=", 1)[1].split())
 
 
 def test_reproducibility_section_renders():

@@ -17,7 +17,7 @@ import pytest
 from conftest import TARGETS, copy_run, needs_outputs
 
 import nofall
-from nofall import archive
+from nofall import archive, latexbuild
 from nofall import papernumbers as pn
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -61,7 +61,7 @@ def test_missing_tex_fails_at_once_with_the_apt_get_line(tmp_path):
     r = snakemake("results/paper/toolchain.json", "-j1", "--directory", str(work), env=env, timeout=300)
     assert r.returncode != 0
     log = (work / "results" / "logs" / "paper_toolchain.log").read_text()
-    assert "sudo apt-get update && sudo apt-get install -y " + " ".join(pn.TEX_DEBS) in log
+    assert "sudo apt-get update && sudo apt-get install -y " + " ".join(latexbuild.TEX_DEBS) in log
     assert not (work / "results" / "paper" / "toolchain.json").exists()
 
 
@@ -100,7 +100,7 @@ def test_quick_dag_builds_paper_notebooks_and_a_verifiable_archive(quick_run, tm
         assert f"\\{macro}{pn.plain_text(value)}" in flat, f"{family}.{key} = {value!r} ({macro}) not in the PDF"
 
     # every registered figure is included by the paper: in its sources and in what pdflatex read
-    fls = pn.included_files((res / "paper" / "build" / "nofall.fls").read_text(), work)
+    fls = latexbuild.included_files((res / "paper" / "build" / "nofall.fls").read_text(), work)
     sources = (ROOT / "paper" / "nofall.tex").read_text() + "".join(
         (ROOT / "paper" / "sections" / f"{f}.tex").read_text() for f in registry["families"])
     figures = [p for f in registry["families"] for p in registry["paper_figures"].get(f, [])]

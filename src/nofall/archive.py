@@ -568,33 +568,3 @@ def format_report(rep: VerifyReport, max_rows: int = 50) -> str:
     else:
         lines.append("OK: the fresh run matches the archive")
     return "\n".join(lines)
-
-
-# -- notebooks ------------------------------------------------------------------------------------
-def notebook_parameters(path: str | os.PathLike) -> list[str]:
-    """Names assigned in the cell tagged ``parameters`` of notebook ``path`` (papermill's convention)."""
-    import ast
-
-    path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"notebook not found: {str(path)!r}")
-    nb = json.loads(path.read_text())
-    cells = [c for c in nb.get("cells", []) if "parameters" in c.get("metadata", {}).get("tags", [])]
-    if not cells:
-        raise ValueError(f"notebook {str(path)!r} has no cell tagged 'parameters'")
-    src = cells[0]["source"]
-    tree = ast.parse(src if isinstance(src, str) else "".join(src))
-    names = []
-    for node in tree.body:
-        targets = node.targets if isinstance(node, ast.Assign) else [node.target] if isinstance(node, ast.AnnAssign) else []
-        names += [t.id for t in targets if isinstance(t, ast.Name)]
-    return names
-
-
-def check_notebook_inputs(path: str | os.PathLike, parameters: Mapping[str, Any]) -> None:
-    """Raise ``ValueError`` if a parameter passed to notebook ``path`` is not declared in it."""
-    declared = notebook_parameters(path)
-    unknown = sorted(set(parameters) - set(declared))
-    if unknown:
-        raise ValueError(f"unknown notebook parameter(s) {', '.join(map(repr, unknown))} for "
-                         f"{str(path)!r}: its parameters cell declares {', '.join(declared) or 'nothing'}")

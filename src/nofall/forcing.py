@@ -273,3 +273,100 @@ class Forcing:
     def max_omega(self) -> float:
         """Largest angular frequency with a non-zero amplitude (0 for a constant law)."""
         return max((w for A, w in zip(self.amplitudes, self.omegas) if A != 0.0), default=0.0)
+
+
+#: Default sampling density of :func:`forcing_range` for non-harmonic laws: samples per shortest period.
+SAMPLES_PER_PERIOD = 256
+_MAX_SAMPLES = 20_000_000
+
+
+# ---------------------------------------------------------------------------------------------
+# The range of a(t) on [t0, t1]
+# ---------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class ForcingRange:
+    """The range of a(t) on [t0, t1] [m/s^2].
+
+    [a_min, a_max] encloses the true range; [inner_min, inner_max] (values a takes at sampled times)
+    lies inside it, so the true min lies in [a_min, inner_min] and the true max in [inner_max, a_max].
+    ``error`` = max(inner_min - a_min, a_max - inner_max) bounds the overestimate of each end [m/s^2];
+    it is 0 for ``method`` "constant" and "harmonic" (exact up to rounding), > 0 for "sampled".
+    """
+
+    a_min: float
+    a_max: float
+    inner_min: float
+    inner_max: float
+    method: str
+    n_samples: int
+
+    @property
+    def exact(self) -> bool:
+        return self.method != "sampled"
+
+    @property
+    def error(self) -> float:
+        return max(self.inner_min - self.a_min, self.a_max - self.inner_max)
+
+
+def _modes(f: Forcing) -> tuple[float, list[tuple[float, float, float]]]:
+    """(effective offset, non-constant modes (A, omega, phi)): a mode with omega = 0 is a constant A sin(phi)."""
+    off = f.offset
+    modes = []
+    for A, w, ph in zip(f.amplitudes, f.omegas, f.phases):
+        if A == 0.0:
+            continue
+        if w == 0.0:
+            off += A * math.sin(ph)
+        else:
+            modes.append((A, w, ph))
+    return off, modes
+
+
+def forcing_range(f: Forcing, t0: float, t1: float, n_samples: int | None = None) -> ForcingRange:
+    """Enclosure of {a(t) : t in [t0, t1]} [m/s^2] (see :class:`ForcingRange`).
+
+    Constant law: exact. One non-constant mode offset + A sin(omega t + phi) (families harmonic,
+    and multiharmonic / random_smooth with a single mode): the end-point values and offset -+ |A| at
+    every critical point omega t + phi = pi/2 + k pi inside [t0, t1]; exact up to rounding.
+    Otherwise ("sampled"): a on n uniform samples, spacing h, padded by
+    min(L h / 2, M2 h^2 / 8) + 16 eps bound(), L = sum |A_k omega_k| >= sup|a'| (any t is within h/2 of a
+    sample), M2 = sum |A_k omega_k^2| >= sup|a''| (a deviates from its linear interpolant by at most
+    M2 h^2/8); the last term covers the rounding of the sampled values. Rigorous up to that rounding
+    model. Default n: ``SAMPLES_PER_PERIOD`` per shortest period, at least 1025.
+    """
+    if not isinstance(f, Forcing):
+        raise ValueError(f"f must be a nofall.Forcing, got {type(f).__name__}")
+    t0 = _validate.finite("t0", t0)
+    t1 = _validate.finite("t1", t1)
+    if not t1 > t0:
+        raise ValueError(f"t1 must be > t0, got t1={t1!r} <= t0={t0!r}")
+    off, modes = _modes(f)
+    if not modes:
+        return ForcingRange(off, off, off, off, "constant", 0)
+    if len(modes) == 1:
+        A, w, ph = modes[0]
+        vals = [float(f(t0)), float(f(t1))]
+        # critical points: w t + ph = pi/2 + k pi, k from the first at or after t0 to the last at or before t1
+        k_lo = math.ceil((w * t0 + ph - 0.5 * math.pi) / math.pi)
+        k_hi = math.floor((w * t1 + ph - 0.5 * math.pi) / math.pi)
+        if k_hi >= k_lo:
+            # sin = +1 at even k, -1 at odd k; only the first two parities matter
+            for k in range(k_lo, min(k_hi, k_lo + 1) + 1):
+                vals.append(off + A * (1.0 if k % 2 == 0 else -1.0))
+        lo, hi = min(vals), max(vals)
+        return ForcingRange(lo, hi, lo, hi, "harmonic", 2)
+    if n_samples is None:
+        w_max = max(w for _, w, _ in modes)
+        n = int(math.ceil(SAMPLES_PER_PERIOD * (t1 - t0) * w_max / (2.0 * math.pi))) + 1
+        n = min(max(n, 1025), _MAX_SAMPLES)
+    else:
+        n = _validate.integer("n_samples", n_samples, minimum=2)
+    t = np.linspace(t0, t1, n)
+    a = np.asarray(f(t), dtype=float)
+    h = (t1 - t0) / (n - 1)
+    L = f.lipschitz()
+    M2 = float(sum(abs(A * w * w) for A, w, _ in modes))
+    pad = min(0.5 * L * h, 0.125 * M2 * h * h) + 16.0 * float(np.finfo(float).eps) * f.bound()
+    lo, hi = float(a.min()), float(a.max())
+    return ForcingRange(lo - pad, hi + pad, lo, hi, "sampled", n)

@@ -60,7 +60,7 @@ def common_period(f: Forcing) -> float | None:
 
 def all_time_range(f: Forcing) -> AllTimeRange:
     """Range of a(t) over all t (see :class:`AllTimeRange`); never the range on a finite window."""
-    from nofall.equilibria import _modes, forcing_range
+    from nofall.forcing import _modes, forcing_range
 
     off, modes = _modes(f)
     if not modes:

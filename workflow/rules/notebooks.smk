@@ -3,6 +3,7 @@
 # results/notebooks/<name>.ipynb, then nbconvert renders it to HTML. A failing cell fails the job (and
 # the DAG); an input the notebook's `parameters` cell does not declare is an error at parse time.
 
+from nofall import notebook_params as _notebook_params
 
 NOTEBOOKS = f"{RESULTS}/notebooks"
 #: The run's merged, default-filled config as JSON: a notebook that re-runs a case reads its parameters
@@ -24,7 +25,7 @@ NOTEBOOK_SOURCE = os.path.join(workflow.basedir, "notebooks")
 for _name, _inputs in NOTEBOOK_INPUTS.items():
     # before any job: a parameter the notebook does not declare would be silently ignored by papermill
     if os.path.isfile(os.path.join(NOTEBOOK_SOURCE, f"{_name}.ipynb")):
-        _archive.check_notebook_inputs(os.path.join(NOTEBOOK_SOURCE, f"{_name}.ipynb"), _inputs)
+        _notebook_params.check_notebook_inputs(os.path.join(NOTEBOOK_SOURCE, f"{_name}.ipynb"), _inputs)
 
 NOTEBOOK_TARGETS = [NOTEBOOK_CONFIG] + [
     f"{NOTEBOOKS}/{n}.{ext}" for n in sorted(NOTEBOOK_INPUTS) for ext in ("ipynb", "html")

@@ -7,12 +7,11 @@ import subprocess
 import sys
 from pathlib import Path
 
-from nofall import io
-from nofall import papernumbers as pn
+from nofall import io, latexbuild
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 inp, out, p = snakemake.input, snakemake.output, snakemake.params
-pn.check_tex()
+latexbuild.check_tex()
 missing_sections = [s for s in p.sections if not Path(s).is_file()]
 if missing_sections:
     raise SystemExit("families registered in NUMBERS without a paper section: " + ", ".join(missing_sections))
@@ -41,17 +40,17 @@ blg_text = blg.read_text(errors="replace") if blg.exists() else ""
 with io.atomic_write(out.tex_log) as fh:
     fh.write(log_text)
 with io.atomic_write(out.warnings) as fh:
-    fh.write("\n".join(pn.latex_warnings(log_text) + pn.latex_warnings(blg_text)) + "\n")
+    fh.write("\n".join(latexbuild.latex_warnings(log_text) + latexbuild.latex_warnings(blg_text)) + "\n")
 if r.returncode != 0:
     raise SystemExit(f"latexmk failed (exit {r.returncode}); see {snakemake.log[0]} and {out.tex_log}")
-problems = pn.latex_problems(log_text, blg_text)
+problems = latexbuild.latex_problems(log_text, blg_text)
 if problems:
     raise SystemExit("the paper has " + "; ".join(problems))
 fls = (build / "nofall.fls").read_text(errors="replace")
-read = pn.included_files(fls, os.getcwd())
+read = latexbuild.included_files(fls, os.getcwd())
 missing = [f for f in inp.figures if Path(f).as_posix() not in read]
 if missing:
     raise SystemExit(f"figures registered in PAPER_FIGURES but not included by the paper: {missing}")
 with io.atomic_write(out.pdf, "wb") as fh:
     fh.write((build / "nofall.pdf").read_bytes())
-print(f"{out.pdf}: {len(inp.figures)} figures, {len(pn.latex_warnings(log_text))} warnings")
+print(f"{out.pdf}: {len(inp.figures)} figures, {len(latexbuild.latex_warnings(log_text))} warnings")

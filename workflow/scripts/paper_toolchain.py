@@ -1,12 +1,11 @@
 """Snakemake script: check that the TeX toolchain exists (else fail with the apt-get line); record versions."""
 import sys
 
-from nofall import io
-from nofall import papernumbers as pn
+from nofall import io, latexbuild
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 try:
-    versions = pn.check_tex()
+    versions = latexbuild.check_tex()
 except RuntimeError as exc:
     print(exc)
     raise SystemExit(str(exc)) from None
