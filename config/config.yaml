@@ -306,6 +306,10 @@ animations:
   fps: 15              # frames per second of animation
   speed: 1.0           # seconds of motion per second of animation
   dpi: 80              # 6.4 x 3.2 inch frame: 512 x 256 pixels
+  # a Ważewski survivor beside the start s + delta on its line, which falls (one pivot, two rods)
+  survivor_pair: {case: moving, delta: 1.0e-3, fps: 15, speed: 1.0, dpi: 80}
+  # the exit maps filling in: frame k at horizon T_k = horizon (k+1)/n_frames, from exit_maps.csv
+  exit_map: {cases: [held, moving, frictionless], n_frames: 40, fps: 8, dpi: 80}
 # <<< animations
 
 # >>> paper (workflow/schemas/paper.schema.yaml)

@@ -143,3 +143,10 @@ friction:
     amp_over_g: [0.2, 0.5, 1.1]   # 0.5: between mu_d and mu_s = 0.6 at ratio 2
     horizon: 10.0
 # <<< friction
+
+# >>> animations (workflow/schemas/animations.schema.yaml)
+# CI size: few frames, small frames (the orbit animation keeps config.yaml's settings)
+animations:
+  survivor_pair: {fps: 6, speed: 2.0, dpi: 50}
+  exit_map: {n_frames: 6, fps: 3, dpi: 50}
+# <<< animations

@@ -85,14 +85,19 @@ def test_an_mp4_is_written(tmp_path):
     assert out.read_bytes()[4:8] == b"ftyp" and out.stat().st_size < 2_000_000
 
 
-def test_an_animation_case_that_is_not_a_periodic_case_is_a_config_error(tmp_path):
+@pytest.mark.parametrize("text, message", [
+    ("animations:\n  cases: [movng]\n", "config animations.cases: 'movng' is not a case of section periodic"),
+    ("animations:\n  exit_map:\n    cases: [moving, helt]\n",
+     "config animations.exit_map.cases: 'helt' is not a case of section wazewski"),
+], ids=["orbit", "exit_map"])
+def test_an_animation_case_that_is_not_a_periodic_case_is_a_config_error(tmp_path, text, message):
     bad = tmp_path / "bad.yaml"
-    bad.write_text("animations:\n  cases: [movng]\n")
+    bad.write_text(text)
     r = subprocess.run([str(SNAKEMAKE), "-n", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path),
                         "--configfile", str(QUICK), str(bad)], cwd=tmp_path, capture_output=True, text=True,
                        timeout=600)
     assert r.returncode != 0
-    assert "config animations.cases: 'movng' is not a case of section periodic" in r.stdout + r.stderr
+    assert message in r.stdout + r.stderr
 
 
 @pytest.mark.parametrize("ext", ["gif", "mp4"])

@@ -1,5 +1,6 @@
 # Animations (issue 18): a periodic orbit of section periodic on its moving pivot, beside the
-# phase-strip trace -> results/animations/orbit_<case>.gif / .mp4. Drawn from the periodic tables, so
+# phase-strip trace -> results/animations/orbit_<case>.gif / .mp4; a Ważewski survivor beside a
+# start that falls -> survivor_pair.*; the exit maps filling in as the horizon grows -> exit_map.*. Drawn from the periodic tables, so
 # an animation change reruns no orbit search. Not a result family (no numbers, no paper section): it
 # is listed in ARTIFACT_KEYS (paper.smk) and included after paper.smk, before archive.smk (archived).
 
@@ -15,6 +16,29 @@ for _case in config["animations"]["cases"]:
 
 ANIMATION_TARGETS = [f"{ANIMATIONS_DIR}/orbit_{c}.{ext}" for c in config["animations"]["cases"]
                      for ext in config["animations"]["formats"]]
+
+# The Ważewski animations (a survivor beside a fall; the exit maps filling in) read the wazewski tables.
+_wazewski_cases = {c["name"]: c for c in config["wazewski"]["cases"]}
+for _key, _names in (("survivor_pair.case", [config["animations"]["survivor_pair"]["case"]]),
+                     ("exit_map.cases", config["animations"]["exit_map"]["cases"])):
+    for _name in _names:
+        if _name not in _wazewski_cases:
+            raise ValueError(f"config animations.{_key}: {_name!r} is not a case of section wazewski "
+                             f"(its cases: {', '.join(sorted(_wazewski_cases))})")
+ANIMATION_TARGETS += [f"{ANIMATIONS_DIR}/{n}.{ext}" for n in ("survivor_pair", "exit_map")
+                      for ext in config["animations"]["formats"]]
+
+#: (description, files) of every animation, for the summary page.
+ANIMATION_ENTRIES = [
+    *((f"periodic orbit of case {c} on its moving pivot, with its phase-strip trace",
+       [f"{ANIMATIONS_DIR}/orbit_{c}.{ext}" for ext in config["animations"]["formats"]])
+      for c in config["animations"]["cases"]),
+    (f"Ważewski survivor of case {config['animations']['survivor_pair']['case']} (to the shooting's horizon) "
+     "beside a start just off it that falls",
+     [f"{ANIMATIONS_DIR}/survivor_pair.{ext}" for ext in config["animations"]["formats"]]),
+    ("the Ważewski exit maps filling in as the horizon grows",
+     [f"{ANIMATIONS_DIR}/exit_map.{ext}" for ext in config["animations"]["formats"]]),
+]
 
 
 wildcard_constraints:
@@ -43,6 +67,53 @@ rule animations_orbit:
         NOFALL_ENV
     script:
         "../scripts/animations_orbit.py"
+
+
+rule animations_survivor_pair:
+    "Animation of a Wazewski survivor and a start beside it that falls, on one moving pivot, with phase-strip traces."
+    input:
+        lib=library_sources("../scripts/animations_survivor_pair.py"),
+        survivors=f"{WAZEWSKI}/survivors.csv",
+        trajectories=f"{WAZEWSKI}/trajectories.csv",
+    output:
+        animation=report(f"{ANIMATIONS_DIR}/survivor_pair.{{anim_format}}",
+                         caption="../report/animations_survivor_pair.rst", category="Animations"),
+    log:
+        log_path("animations_survivor_pair_{anim_format}"),
+    benchmark:
+        benchmark_path("animations_survivor_pair_{anim_format}")
+    params:
+        case=_wazewski_cases[config["animations"]["survivor_pair"]["case"]],
+        section=config["animations"]["survivor_pair"],
+        wazewski=config["wazewski"],
+        pendulum=config["pendulum"],
+        l=config["pendulum"]["l"],
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/animations_survivor_pair.py"
+
+
+rule animations_exit_map:
+    "Animation of the Wazewski exit maps filling in as the horizon grows (from the one run per start of exit_maps.csv)."
+    input:
+        lib=library_sources("../scripts/animations_exit_map.py"),
+        exit_maps=f"{WAZEWSKI}/exit_maps.csv",
+    output:
+        animation=report(f"{ANIMATIONS_DIR}/exit_map.{{anim_format}}",
+                         caption="../report/animations_exit_map.rst", category="Animations"),
+    log:
+        log_path("animations_exit_map_{anim_format}"),
+    benchmark:
+        benchmark_path("animations_exit_map_{anim_format}")
+    params:
+        section=config["animations"]["exit_map"],
+        wazewski=config["wazewski"],
+        labels={c["name"]: c.get("label") or c["name"] for c in config["wazewski"]["cases"]},
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/animations_exit_map.py"
 
 
 TARGETS["animations"] = lambda: list(ANIMATION_TARGETS)

@@ -24,3 +24,37 @@ properties:
   fps: {type: number, minimum: 1, maximum: 60, default: 15, description: "frames per second of animation"}
   speed: {type: number, exclusiveMinimum: 0, maximum: 10, default: 1.0, description: "seconds of motion per second of animation"}
   dpi: {type: number, minimum: 30, maximum: 300, default: 80, description: "resolution [dots per inch] of the 6.4 x 3.2 inch frame"}
+  survivor_pair:
+    description: >
+      The Ważewski survivor of one case of section `wazewski` (results/wazewski/trajectories.csv, to
+      the shooting's horizon) beside the start s + delta on its line, which must fall before that
+      horizon (one run, nofall.simulate) -> results/animations/survivor_pair.<format>
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      case: {type: string, pattern: "^[a-z][a-z_]*$", default: moving, description: "a case of section wazewski"}
+      delta: {type: number, not: {const: 0}, minimum: -0.5, maximum: 0.5, default: 1.0e-3, description: "offset [rad] of the falling start along the line (s + delta)"}
+      fps: {type: number, minimum: 1, maximum: 60, default: 15, description: "frames per second of animation"}
+      speed: {type: number, exclusiveMinimum: 0, maximum: 10, default: 1.0, description: "seconds of motion per second of animation"}
+      dpi: {type: number, minimum: 30, maximum: 300, default: 80, description: "resolution [dots per inch] of the 6.4 x 3.2 inch frame"}
+  exit_map:
+    description: >
+      The exit maps of cases of section `wazewski` (results/wazewski/exit_maps.csv: one run per start
+      to the shooting's horizon, its exit time and side) filling in as the horizon T grows: frame k
+      shows T_k = horizon (k + 1) / n_frames -> results/animations/exit_map.<format>
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      cases:
+        description: names of cases of section `wazewski`, one panel each
+        type: array
+        minItems: 1
+        maxItems: 4
+        uniqueItems: true
+        items: {type: string, pattern: "^[a-z][a-z_]*$"}
+        default: [held, moving, frictionless]
+      n_frames: {type: integer, minimum: 1, maximum: 400, default: 40, description: "frames (horizons T_k)"}
+      fps: {type: number, minimum: 1, maximum: 60, default: 8, description: "frames per second of animation"}
+      dpi: {type: number, minimum: 30, maximum: 300, default: 80, description: "resolution [dots per inch] of the 6.4 x 2.8 inch frame"}

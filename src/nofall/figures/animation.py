@@ -65,6 +65,27 @@ def orbit_frames(t: np.ndarray, q: np.ndarray, p: np.ndarray, forcing: Forcing, 
     return Frames(tf, np.interp(phase, t, q), np.interp(phase, t, p), pivot_position(forcing, tf))
 
 
+def rod_axes(ax, xi: np.ndarray, l: float, title: str) -> None:
+    """The pivot's view: x [m] over the pivot's range and a rod length either side, the ground y = 0."""
+    lo, hi = float(np.min(xi)) - 1.15 * l, float(np.max(xi)) + 1.15 * l
+    ax.set(xlim=(lo, hi), ylim=(-0.25 * l, 1.2 * l), aspect="equal", xlabel="x [m]", ylabel="y [m]")
+    ax.axhline(0.0, color="0.3", lw=1.0)  # the horizontal the rod must not cross
+    ax.set_title(title, fontsize=8)
+
+
+def phase_axes(ph, p_values: np.ndarray) -> None:
+    """The phase strip 0 <= q <= pi [rad] with p [rad/s] padded around ``p_values``; q = pi/2 dotted."""
+    ph.set(xlim=(0.0, math.pi), xlabel="q [rad]", ylabel="p [rad/s]", title="phase strip 0 ≤ q ≤ π")
+    pad = 0.15 * max(1e-3, float(np.ptp(p_values)))
+    ph.set_ylim(float(np.min(p_values)) - pad, float(np.max(p_values)) + pad)
+    ph.axvline(math.pi / 2, color="0.6", lw=0.6, ls=":")
+
+
+def rod_points(xi: float, q: float, l: float) -> tuple[list[float], list[float]]:
+    """x [m] and y [m] of the pivot and the tip of a rod at angle q [rad] from the horizontal."""
+    return [xi, xi + l * math.cos(q)], [0.0, l * math.sin(q)]
+
+
 def _draw(frames: Frames, orbit_q: np.ndarray, orbit_p: np.ndarray, l: float, title: str, dpi: float):
     """The figure, its artists, and the update function of frame i."""
     from matplotlib.figure import Figure
@@ -73,27 +94,21 @@ def _draw(frames: Frames, orbit_q: np.ndarray, orbit_p: np.ndarray, l: float, ti
     # fixed margins: a layout engine would be solved again for every frame
     fig.subplots_adjust(left=0.09, right=0.98, bottom=0.16, top=0.9, wspace=0.32)
     ax, ph = fig.subplots(1, 2, width_ratios=[1.3, 1.0])
-    lo, hi = float(frames.xi.min()) - 1.15 * l, float(frames.xi.max()) + 1.15 * l
-    ax.set(xlim=(lo, hi), ylim=(-0.25 * l, 1.2 * l), aspect="equal", xlabel="x [m]", ylabel="y [m]")
-    ax.axhline(0.0, color="0.3", lw=1.0)  # the horizontal the rod must not cross
-    ax.set_title(title, fontsize=8)
+    rod_axes(ax, frames.xi, l, title)
     rod, = ax.plot([], [], color="#1f77b4", lw=2.5, solid_capstyle="round")
     bob, = ax.plot([], [], "o", color="#1f77b4", ms=6)
     cart, = ax.plot([], [], "s", color="0.25", ms=9)
     clock = ax.text(0.02, 0.92, "", transform=ax.transAxes, fontsize=7)
     ph.plot(orbit_q, orbit_p, color="0.8", lw=1.0)
-    ph.set(xlim=(0.0, math.pi), xlabel="q [rad]", ylabel="p [rad/s]", title="phase strip 0 ≤ q ≤ π")
-    pad = 0.15 * max(1e-3, float(np.ptp(orbit_p)))
-    ph.set_ylim(float(np.min(orbit_p)) - pad, float(np.max(orbit_p)) + pad)
-    ph.axvline(math.pi / 2, color="0.6", lw=0.6, ls=":")
+    phase_axes(ph, orbit_p)
     trace, = ph.plot([], [], color="#d62728", lw=1.2)
     dot, = ph.plot([], [], "o", color="#d62728", ms=4)
 
     def update(i: int):
-        x0, xq, yq = frames.xi[i], frames.xi[i] + l * math.cos(frames.q[i]), l * math.sin(frames.q[i])
-        rod.set_data([x0, xq], [0.0, yq])
-        bob.set_data([xq], [yq])
-        cart.set_data([x0], [0.0])
+        xs, ys = rod_points(frames.xi[i], frames.q[i], l)
+        rod.set_data(xs, ys)
+        bob.set_data(xs[1:], ys[1:])
+        cart.set_data(xs[:1], [0.0])
         clock.set_text(f"t = {frames.t[i] - frames.t[0]:5.2f} s")
         trace.set_data(frames.q[: i + 1], frames.p[: i + 1])
         dot.set_data([frames.q[i]], [frames.p[i]])
@@ -105,6 +120,14 @@ def _draw(frames: Frames, orbit_q: np.ndarray, orbit_p: np.ndarray, l: float, ti
 def write_animation(path: str | os.PathLike, frames: Frames, orbit_q: np.ndarray, orbit_p: np.ndarray,
                     l: float, title: str, fps: float, dpi: float = 80.0) -> None:
     """Write the animation to ``path`` (.gif or .mp4) through a temporary file and a rename."""
+    orbit_q, orbit_p = np.asarray(orbit_q, float), np.asarray(orbit_p, float)
+    save_animation(path, lambda: _draw(frames, orbit_q, orbit_p, l, title, dpi), len(frames.t), fps, dpi)
+
+
+def save_animation(path: str | os.PathLike, draw, n_frames: int, fps: float, dpi: float = 80.0) -> None:
+    """Write ``n_frames`` frames to ``path`` (.gif: Pillow, .mp4: ffmpeg) through a temporary file and
+    a rename, so a failed job leaves no file. ``draw()`` returns (figure, update(i)); it is called in
+    the figure style. The format and ffmpeg are checked before anything is drawn."""
     from matplotlib.animation import FFMpegWriter, FuncAnimation, PillowWriter
 
     path = Path(path)
@@ -118,8 +141,8 @@ def write_animation(path: str | os.PathLike, frames: Frames, orbit_q: np.ndarray
     from nofall.figures import style
 
     with matplotlib.rc_context(style.rcparams()):
-        fig, update = _draw(frames, np.asarray(orbit_q, float), np.asarray(orbit_p, float), l, title, dpi)
-    anim = FuncAnimation(fig, update, frames=len(frames.t), blit=False)
+        fig, update = draw()
+    anim = FuncAnimation(fig, update, frames=int(n_frames), blit=False)
     writer = PillowWriter(fps=fps) if fmt == "gif" else FFMpegWriter(
         fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p", "-threads", "1", "-map_metadata", "-1",
                                              "-fflags", "+bitexact"])
