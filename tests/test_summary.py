@@ -48,3 +48,18 @@ def test_values_and_errors():
         plain_value([1])
     with pytest.raises(ValueError, match="family 'empty' has no numbers"):
         summary_markdown({"empty": {}}, {})
+
+
+def test_animations_are_listed_with_relative_links_after_the_table():
+    anims = [("a periodic orbit", ["results/animations/orbit_moving.gif", "results/animations/orbit_moving.mp4"]),
+             ("the exit maps\nfilling in", ["results/animations/exit_map.gif"])]
+    md = summary_markdown(NUMBERS, FIGURES, base="results", animations=anims)
+    lines = md.splitlines()
+    start = lines.index("## Animations")
+    assert start > max(i for i, line in enumerate(lines) if line.startswith("|"))  # after the table
+    assert ("- a periodic orbit (GIF: [orbit_moving](animations/orbit_moving.gif) · "
+            "MP4: [orbit_moving](animations/orbit_moving.mp4))") in lines
+    assert "- the exit maps filling in (GIF: [exit_map](animations/exit_map.gif))" in lines
+    assert md.endswith("\n") and summary_markdown(NUMBERS, FIGURES) + "\n" == md[: md.index("## Animations")]
+    with pytest.raises(ValueError, match="has no files"):
+        summary_markdown(NUMBERS, FIGURES, animations=[("empty", [])])

@@ -46,9 +46,29 @@ def _figure_links(paths: Sequence[str], base: str) -> str:
     return ", ".join(links)
 
 
+def animation_lines(animations: Sequence[tuple[str, Sequence[str]]], base: str) -> list[str]:
+    """Markdown of the animations: a heading and one item per (description, [paths]) entry, its files
+    linked relative to ``base`` by format ("GIF: [name](rel) · MP4: ..."); nothing for no entries."""
+    if not animations:
+        return []
+    lines = ["## Animations", ""]
+    for description, paths in animations:
+        if not paths:
+            raise ValueError(f"animation {description!r} has no files")
+        links = []
+        for path in paths:
+            rel = posixpath.relpath(path, base) if base else path
+            stem, ext = posixpath.splitext(rel)
+            links.append(f"{ext.lstrip('.').upper()}: [{posixpath.basename(stem)}]({rel})")
+        lines.append(f"- {description.replace(chr(10), ' ')} ({' · '.join(links)})")
+    return [*lines, ""]
+
+
 def summary_markdown(numbers: Mapping[str, Mapping[str, Any]], figures: Mapping[str, Sequence[str]],
-                     base: str = "results", title: str = "nofall: headline numbers") -> str:
-    """The summary page: a heading, one table (family, number, value, figures) and a short legend.
+                     base: str = "results", title: str = "nofall: headline numbers",
+                     animations: Sequence[tuple[str, Sequence[str]]] = ()) -> str:
+    """The summary page: a heading, one table (family, number, value, figures), a short legend and,
+    if any, the animations (``animation_lines``).
 
     ``base`` is the directory the page is written to (links are relative to it); a family's figure
     links fill the Figures cell of its first row. Raises ValueError for a family without numbers.
@@ -67,4 +87,4 @@ def summary_markdown(numbers: Mapping[str, Mapping[str, Any]], figures: Mapping[
     intro = (f"{total} numbers of {len(numbers)} result families, read from each family's numbers.json "
              "(the paper's macros come from the same files). A simulated survival holds to the "
              "family's horizon only; see the paper for what each number shows.")
-    return "\n".join([f"# {title}", "", intro, "", *rows, ""])
+    return "\n".join([f"# {title}", "", intro, "", *rows, "", *animation_lines(animations, base)])
