@@ -86,3 +86,21 @@ def test_validation_notebook_catches_a_tampered_siconos_row(tmp_path):
     io.write_table(table, rows)
     with pytest.raises(papermill.PapermillExecutionError, match="siconos_status_agree"):
         run(tmp_path, params)
+
+
+def test_a_notebook_figure_is_displayed_as_an_image_not_by_its_repr():
+    # nofall.figures builds matplotlib Figures without pyplot, so a cell that ends with one shows the
+    # text "<Figure size ...>" in the HTML (seen in wazewski.html); cells display its PNG instead
+    import json
+    import re
+
+    checked = 0
+    for nb in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        for cell in json.loads(nb.read_text())["cells"]:
+            lines = [x.strip() for x in "".join(cell["source"]).splitlines() if x.strip()]
+            if cell["cell_type"] != "code" or not lines:
+                continue
+            figures = {m.group(1) for x in lines if (m := re.match(r"(\w+)\s*=\s*[\w.]*(?:figure|plot)\w*\(", x))}
+            assert lines[-1] not in figures, f"{nb.name}: a cell ends with the figure {lines[-1]!r}"
+            checked += bool(figures)
+    assert checked >= 3, checked  # not vacuous: several cells draw a figure
