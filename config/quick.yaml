@@ -145,8 +145,8 @@ friction:
 # <<< friction
 
 # >>> animations (workflow/schemas/animations.schema.yaml)
-# CI size: few frames, small frames (the orbit animation keeps config.yaml's settings)
+# CI size: few frames (the frame size and the orbit animation are config.yaml's)
 animations:
-  survivor_pair: {fps: 6, speed: 2.0, dpi: 50}
-  exit_map: {n_frames: 6, fps: 3, dpi: 50}
+  survivor_pair: {fps: 6, speed: 2.0, dpi: 80}
+  exit_map: {n_frames: 6, fps: 3, dpi: 80}
 # <<< animations
