@@ -17,7 +17,7 @@ DEB_PACKAGES += ffmpeg
 .PHONY: all setup debs test test-fast lint bench docs clean setup-slurm slurm-test check-config
 all: check-config setup
 	$(BIN)/snakemake -j$(CORES) --configfile $(CONFIG)
-	$(BIN)/snakemake --configfile $(CONFIG) --report results/report.html
+	$(BIN)/snakemake --configfile $(CONFIG) --report results/report.html --report-stylesheet workflow/report/style.css
 
 # Snakemake reads --configfile before the Snakefile runs, so a wrong path there is a 27-line traceback
 # the workflow cannot catch; `make CONFIG=...` checks it first, in one line.
