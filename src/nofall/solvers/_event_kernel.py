@@ -47,6 +47,7 @@ P71, P72, P73 = T.P7[1], T.P7[2], T.P7[3]
 
 SAFETY, FAC_MIN, FAC_MAX = 0.9, 0.2, 10.0
 N_SAMPLES = 8  # dense-output samples per step for the sign and minimum tests of s p
+EPS = 2.220446049250313e-16  # double machine epsilon
 BISECT_ITERS = 60  # bisection on [0, 1] in theta: 2^-60 < machine epsilon
 STICK_SAMPLES_PER_PERIOD = 64.0  # minima between samples are found from dm/dt sign changes
 
@@ -187,6 +188,42 @@ def bisect_poly_root(y0, h, c0, c1, c2, c3, sgn, lo, hi):
 
 
 @njit(cache=True, error_model="numpy")
+def poly_root(y0, h, c0, c1, c2, c3, sgn, lo, hi):
+    """First theta in [lo, hi] where sgn*y(theta) <= 0, given sgn*y(lo) > 0 >= sgn*y(hi).
+
+    Illinois regula falsi on the quartic (as ``normal_root``): ~6-10 evaluations where bisection
+    needs ~53, the bracket shrunk to 2 eps. Returns a theta with sgn*y <= 0 (the bracket's right
+    end). Where the bracket's signs do not hold (round-off at an end, a guard switched off),
+    ``bisect_poly_root`` decides, as before.
+    """
+    fa = sgn * poly(y0, h, c0, c1, c2, c3, lo)
+    fb = sgn * poly(y0, h, c0, c1, c2, c3, hi)
+    if not (fa > 0.0 and fb <= 0.0):
+        return bisect_poly_root(y0, h, c0, c1, c2, c3, sgn, lo, hi)
+    side = 0
+    for _ in range(4 * BISECT_ITERS):
+        if fb == 0.0 or hi - lo <= 2.0 * EPS:
+            break
+        c = (lo * fb - hi * fa) / (fb - fa)
+        if not (lo < c < hi):
+            c = 0.5 * (lo + hi)
+            if not (lo < c < hi):
+                break
+        fc = sgn * poly(y0, h, c0, c1, c2, c3, c)
+        if fc > 0.0:
+            lo, fa = c, fc
+            if side == 1:
+                fb *= 0.5
+            side = 1
+        else:
+            hi, fb = c, fc
+            if side == -1:
+                fa *= 0.5
+            side = -1
+    return hi
+
+
+@njit(cache=True, error_model="numpy")
 def bisect_dpoly_root(c0, c1, c2, c3, sgn, lo, hi):
     """theta in [lo, hi] where sgn*y' changes from < 0 to >= 0 (a minimum of sgn*y)."""
     for _ in range(BISECT_ITERS):
@@ -300,7 +337,6 @@ C_REC, C_EV, C_STICK, C_STEPS, C_REJ, C_RHS, C_SCAN = 0, 1, 2, 3, 4, 5, 6
 N_COUNTERS = 7
 # What ``normal_event`` asks of the step loop.
 ACT_NONE, ACT_SHRINK, ACT_FLIP = 0, 1, 2
-EPS = 2.220446049250313e-16
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -496,13 +532,13 @@ def stop_root(p, h, cp0, cp1, cp2, cp3, s, fresh, guards, can_shrink):
     for k in range(k_start + 1, N_SAMPLES + 1):
         th = k / N_SAMPLES
         if s * poly(p, h, cp0, cp1, cp2, cp3, th) <= 0.0:
-            return bisect_poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, th)
+            return poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, th)
         dth = s * dpoly(cp0, cp1, cp2, cp3, th)
         # PITFALL: p may touch 0 inside a step and be of sign s at both ends.
         if (guards & G_TOUCH) and dprev < 0.0 and dth >= 0.0:
             thm = bisect_dpoly_root(cp0, cp1, cp2, cp3, s, prev, th)
             if s * poly(p, h, cp0, cp1, cp2, cp3, thm) <= 0.0:
-                return bisect_poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, thm)
+                return poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, thm)
         prev = th
         dprev = dth
     return 2.0
@@ -522,9 +558,9 @@ def exit_root(watch, s, q, qn, h, cq0, cq1, cq2, cq3, th_p):
         th_m = th_p if 0.0 < th_p < 1.0 else 1.0
         qm = qn if th_m >= 1.0 else poly(q, h, cq0, cq1, cq2, cq3, th_m)
         if s < 0.0 and qm < 0.0:
-            return (0.0 if q <= 0.0 else bisect_poly_root(q, h, cq0, cq1, cq2, cq3, 1.0, 0.0, th_m)), EV_EXIT_LEFT
+            return (0.0 if q <= 0.0 else poly_root(q, h, cq0, cq1, cq2, cq3, 1.0, 0.0, th_m)), EV_EXIT_LEFT
         if s > 0.0 and qm > math.pi:
-            th = 0.0 if q >= math.pi else bisect_poly_root(q - math.pi, h, cq0, cq1, cq2, cq3, -1.0, 0.0, th_m)
+            th = 0.0 if q >= math.pi else poly_root(q - math.pi, h, cq0, cq1, cq2, cq3, -1.0, 0.0, th_m)
             return th, EV_EXIT_RIGHT
     return 2.0, -1
 
