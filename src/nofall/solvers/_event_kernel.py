@@ -201,14 +201,19 @@ def poly_root(y0, h, c0, c1, c2, c3, sgn, lo, hi):
     if not (fa > 0.0 and fb <= 0.0):
         return bisect_poly_root(y0, h, c0, c1, c2, c3, sgn, lo, hi)
     side = 0
+    w_old = w_mid = 2.0 * (hi - lo)  # the bracket widths two and one iterations ago
     for _ in range(4 * BISECT_ITERS):
         if fb == 0.0 or hi - lo <= 2.0 * EPS:
             break
+        # PITFALL: regula falsi can crawl (a double root near a tiny fa: s p = 0 touching, q0 ~ 1e-308
+        # at an exit): a bisection step whenever two iterations did not halve the bracket keeps the
+        # count within twice bisection's.
         c = (lo * fb - hi * fa) / (fb - fa)
-        if not (lo < c < hi):
+        if not (lo < c < hi) or hi - lo > 0.5 * w_old:
             c = 0.5 * (lo + hi)
             if not (lo < c < hi):
                 break
+        w_old, w_mid = w_mid, hi - lo
         fc = sgn * poly(y0, h, c0, c1, c2, c3, c)
         if fc > 0.0:
             lo, fa = c, fc

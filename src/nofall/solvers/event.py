@@ -96,6 +96,19 @@ def solve(
     )
 
 
+def _names(codes: np.ndarray, table: dict[int, str]) -> np.ndarray:
+    """``np.array([table[c] for c in codes])`` without a Python loop over the batch (same values, same
+    dtype: as wide as the longest name present); a code missing from ``table`` raises KeyError."""
+    keys = np.array(sorted(table), dtype=np.int64)
+    pos = np.searchsorted(keys, codes)
+    bad = (pos >= keys.size) | (keys[np.minimum(pos, keys.size - 1)] != codes)
+    if bad.any():
+        raise KeyError(int(np.asarray(codes)[bad][0]))
+    names = [table[int(k)] for k in keys]
+    width = max((len(names[i]) for i in np.flatnonzero(np.bincount(pos, minlength=keys.size))), default=0)
+    return np.array(names, dtype=f"<U{max(width, 1)}")[pos]
+
+
 def solve_batch(
     pend: Pendulum, forcing: Forcing, q0s: np.ndarray, p0s: np.ndarray, t0: float, t1: float,
     rtol: float, atol: float, stop_on_exit: bool = True, **options,
@@ -115,9 +128,9 @@ def solve_batch(
         numba.get_num_threads(),
     )
     return BatchResult(
-        status=np.array(STATUSES, dtype=object)[status].astype(str),
+        status=_names(status, dict(enumerate(STATUSES))),
         t_end=t_end, q_end=q_end, p_end=p_end,
-        mode_end=np.array([MODE_NAMES[int(m)] for m in mode_end]) if n else np.array([], dtype=str),
+        mode_end=_names(mode_end, MODE_NAMES) if n else np.array([], dtype=str),
         n_stick=n_stick, n_events=n_events, exit_time=exit_time, n_steps=n_steps, solver="event",
         n_rhs=n_rhs, fail_code=fail, fail_reasons=FAIL_REASONS,
     )
