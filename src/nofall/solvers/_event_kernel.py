@@ -46,6 +46,8 @@ P61, P62, P63 = T.P6[1], T.P6[2], T.P6[3]
 P71, P72, P73 = T.P7[1], T.P7[2], T.P7[3]
 
 SAFETY, FAC_MIN, FAC_MAX = 0.9, 0.2, 10.0
+# Below this error SAFETY err^-0.2 > 1.002 FAC_MAX, so the factor is FAC_MAX: no pow needed (same bits).
+ERR_FAC_MAX = 0.99 * (SAFETY / FAC_MAX) ** 5
 N_SAMPLES = 8  # dense-output samples per step for the sign and minimum tests of s p
 EPS = 2.220446049250313e-16  # double machine epsilon
 BISECT_ITERS = 60  # bisection on [0, 1] in theta: 2^-60 < machine epsilon
@@ -64,6 +66,8 @@ G_ALL = 31
 @njit(cache=True, error_model="numpy", inline="always")
 def accel(t, off, amp, om, ph):
     """a(t) = off + sum_k amp_k sin(om_k t + ph_k) [m/s^2]."""
+    if amp.shape[0] == 1:  # the common single harmonic: no loop in every stage (same sum, same bits)
+        return off + amp[0] * math.sin(om[0] * t + ph[0])
     a = off
     for k in range(amp.shape[0]):
         a += amp[k] * math.sin(om[k] * t + ph[k])
@@ -747,7 +751,7 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
         cnt[C_STEPS] += 1
         redo = 0
         # next step size from the controller (applies after an event too)
-        fac = FAC_MAX if err == 0.0 else min(FAC_MAX, max(FAC_MIN, SAFETY * err ** -0.2))
+        fac = FAC_MAX if err <= ERR_FAC_MAX else min(FAC_MAX, max(FAC_MIN, SAFETY * err ** -0.2))
         th_ev = min(th_n, th_p, th_x)
         if th_ev > 1.0:  # no event: move to the step's end
             t = t1 if last else t + h
@@ -801,7 +805,20 @@ def integrate(
     when a buffer fills, the run stops with fail = FAIL_BUFFER and the caller retries with larger
     buffers. n_scan counts the stick-scan intervals (charged to max_steps with the steps).
     """
-    cnt = np.zeros(N_COUNTERS, dtype=np.int64)
+    return integrate_with(
+        np.empty(N_COUNTERS, dtype=np.int64), q0, p0, t0, t1, l, g, mu, fr, off, amp, om, ph, lip_a, omega_max,
+        rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, record, tb, qb, pb, mb, et, ek, eq_, ep_)
+
+
+@njit(cache=True, error_model="numpy")
+def integrate_with(
+    cnt, q0, p0, t0, t1, l, g, mu, fr, off, amp, om, ph, lip_a, omega_max,
+    rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, record,
+    tb, qb, pb, mb, et, ek, eq_, ep_,
+):
+    """``integrate`` with caller-owned counters ``cnt`` (N_COUNTERS int64, reset here): a batch
+    allocates them once per strand instead of once per trajectory."""
+    cnt[:] = 0
     status = ST_SURVIVED
     exit_time = np.nan
     fail = FAIL_NONE
@@ -871,9 +888,10 @@ def integrate_batch(
     dummy = np.empty(1)
     dummyi = np.empty(1, dtype=np.int64)
     for c in prange(strands):
+        cnt = np.empty(N_COUNTERS, dtype=np.int64)
         for i in range(c, n, strands):
-            r = integrate(
-                q0s[i], p0s[i], t0, t1, l, g, mu, fr, off, amp, om, ph, lip_a, omega_max,
+            r = integrate_with(
+                cnt, q0s[i], p0s[i], t0, t1, l, g, mu, fr, off, amp, om, ph, lip_a, omega_max,
                 rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, False,
                 dummy, dummy, dummy, dummyi, dummy, dummyi, dummy, dummy,
             )
