@@ -1,11 +1,11 @@
 """The event-driven Filippov solver: Dormand–Prince 5(4) on smooth arcs, exact mode switching.
 
 Order 5 (local extrapolation), error estimated by the embedded 4th-order solution, RMS norm scaled by
-atol + rtol |y|. Events are located by bisection on the quartic dense output (Shampine), to machine
-precision in theta; the state at an event is the interpolant's, with the event's own coordinate
+atol + rtol |y|. Events are located on the quartic dense output (Shampine) by safeguarded Illinois
+regula falsi, to a few ulps in theta; the state at an event is the interpolant's, with the event's own coordinate
 snapped exactly (p = 0 at a stop, q = 0 or pi at an exit). Stick arcs end at the first t where the stick
 margin m(t) < -eta (eta: a round-off band, see _event_kernel), located by a Lipschitz-safe scan of a(t)
-and bisection. See ``_event_kernel`` for the algorithm and the pitfalls it guards against.
+and regula falsi. See ``_event_kernel`` for the algorithm and the pitfalls it guards against.
 
 Options: ``max_step`` (default inf), ``max_steps`` (accepted + rejected steps + stick-scan intervals,
 default 10**6 per trajectory), ``max_events`` (default 10**5). A run that hits a cap returns status "failed" with a
