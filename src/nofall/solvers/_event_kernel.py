@@ -46,7 +46,10 @@ P61, P62, P63 = T.P6[1], T.P6[2], T.P6[3]
 P71, P72, P73 = T.P7[1], T.P7[2], T.P7[3]
 
 SAFETY, FAC_MIN, FAC_MAX = 0.9, 0.2, 10.0
+# Below this error SAFETY err^-0.2 > 1.002 FAC_MAX, so the factor is FAC_MAX: no pow needed (same bits).
+ERR_FAC_MAX = 0.99 * (SAFETY / FAC_MAX) ** 5
 N_SAMPLES = 8  # dense-output samples per step for the sign and minimum tests of s p
+EPS = 2.220446049250313e-16  # double machine epsilon
 BISECT_ITERS = 60  # bisection on [0, 1] in theta: 2^-60 < machine epsilon
 STICK_SAMPLES_PER_PERIOD = 64.0  # minima between samples are found from dm/dt sign changes
 
@@ -63,6 +66,8 @@ G_ALL = 31
 @njit(cache=True, error_model="numpy", inline="always")
 def accel(t, off, amp, om, ph):
     """a(t) = off + sum_k amp_k sin(om_k t + ph_k) [m/s^2]."""
+    if amp.shape[0] == 1:  # the common single harmonic: no loop in every stage (same sum, same bits)
+        return off + amp[0] * math.sin(om[0] * t + ph[0])
     a = off
     for k in range(amp.shape[0]):
         a += amp[k] * math.sin(om[k] * t + ph[k])
@@ -187,6 +192,47 @@ def bisect_poly_root(y0, h, c0, c1, c2, c3, sgn, lo, hi):
 
 
 @njit(cache=True, error_model="numpy")
+def poly_root(y0, h, c0, c1, c2, c3, sgn, lo, hi):
+    """First theta in [lo, hi] where sgn*y(theta) <= 0, given sgn*y(lo) > 0 >= sgn*y(hi).
+
+    Illinois regula falsi on the quartic (as ``normal_root``): ~6-10 evaluations where bisection
+    needs ~53, the bracket shrunk to 2 eps. Returns a theta with sgn*y <= 0 (the bracket's right
+    end). Where the bracket's signs do not hold (round-off at an end, a guard switched off),
+    ``bisect_poly_root`` decides, as before.
+    """
+    fa = sgn * poly(y0, h, c0, c1, c2, c3, lo)
+    fb = sgn * poly(y0, h, c0, c1, c2, c3, hi)
+    if not (fa > 0.0 and fb <= 0.0):
+        return bisect_poly_root(y0, h, c0, c1, c2, c3, sgn, lo, hi)
+    side = 0
+    w_old = w_mid = 2.0 * (hi - lo)  # the bracket widths two and one iterations ago
+    for _ in range(4 * BISECT_ITERS):
+        if fb == 0.0 or hi - lo <= 2.0 * EPS:
+            break
+        # PITFALL: regula falsi can crawl (a double root near a tiny fa: s p = 0 touching, q0 ~ 1e-308
+        # at an exit): a bisection step whenever two iterations did not halve the bracket keeps the
+        # count within twice bisection's.
+        c = (lo * fb - hi * fa) / (fb - fa)
+        if not (lo < c < hi) or hi - lo > 0.5 * w_old:
+            c = 0.5 * (lo + hi)
+            if not (lo < c < hi):
+                break
+        w_old, w_mid = w_mid, hi - lo
+        fc = sgn * poly(y0, h, c0, c1, c2, c3, c)
+        if fc > 0.0:
+            lo, fa = c, fc
+            if side == 1:
+                fb *= 0.5
+            side = 1
+        else:
+            hi, fb = c, fc
+            if side == -1:
+                fa *= 0.5
+            side = -1
+    return hi
+
+
+@njit(cache=True, error_model="numpy")
 def bisect_dpoly_root(c0, c1, c2, c3, sgn, lo, hi):
     """theta in [lo, hi] where sgn*y' changes from < 0 to >= 0 (a minimum of sgn*y)."""
     for _ in range(BISECT_ITERS):
@@ -300,7 +346,6 @@ C_REC, C_EV, C_STICK, C_STEPS, C_REJ, C_RHS, C_SCAN = 0, 1, 2, 3, 4, 5, 6
 N_COUNTERS = 7
 # What ``normal_event`` asks of the step loop.
 ACT_NONE, ACT_SHRINK, ACT_FLIP = 0, 1, 2
-EPS = 2.220446049250313e-16
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -496,13 +541,13 @@ def stop_root(p, h, cp0, cp1, cp2, cp3, s, fresh, guards, can_shrink):
     for k in range(k_start + 1, N_SAMPLES + 1):
         th = k / N_SAMPLES
         if s * poly(p, h, cp0, cp1, cp2, cp3, th) <= 0.0:
-            return bisect_poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, th)
+            return poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, th)
         dth = s * dpoly(cp0, cp1, cp2, cp3, th)
         # PITFALL: p may touch 0 inside a step and be of sign s at both ends.
         if (guards & G_TOUCH) and dprev < 0.0 and dth >= 0.0:
             thm = bisect_dpoly_root(cp0, cp1, cp2, cp3, s, prev, th)
             if s * poly(p, h, cp0, cp1, cp2, cp3, thm) <= 0.0:
-                return bisect_poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, thm)
+                return poly_root(p, h, cp0, cp1, cp2, cp3, s, prev, thm)
         prev = th
         dprev = dth
     return 2.0
@@ -522,9 +567,9 @@ def exit_root(watch, s, q, qn, h, cq0, cq1, cq2, cq3, th_p):
         th_m = th_p if 0.0 < th_p < 1.0 else 1.0
         qm = qn if th_m >= 1.0 else poly(q, h, cq0, cq1, cq2, cq3, th_m)
         if s < 0.0 and qm < 0.0:
-            return (0.0 if q <= 0.0 else bisect_poly_root(q, h, cq0, cq1, cq2, cq3, 1.0, 0.0, th_m)), EV_EXIT_LEFT
+            return (0.0 if q <= 0.0 else poly_root(q, h, cq0, cq1, cq2, cq3, 1.0, 0.0, th_m)), EV_EXIT_LEFT
         if s > 0.0 and qm > math.pi:
-            th = 0.0 if q >= math.pi else bisect_poly_root(q - math.pi, h, cq0, cq1, cq2, cq3, -1.0, 0.0, th_m)
+            th = 0.0 if q >= math.pi else poly_root(q - math.pi, h, cq0, cq1, cq2, cq3, -1.0, 0.0, th_m)
             return th, EV_EXIT_RIGHT
     return 2.0, -1
 
@@ -706,7 +751,7 @@ def slip_arc(t, q, p, h, mode, fresh, watch, status, exit_time, t1, eta, l, g, m
         cnt[C_STEPS] += 1
         redo = 0
         # next step size from the controller (applies after an event too)
-        fac = FAC_MAX if err == 0.0 else min(FAC_MAX, max(FAC_MIN, SAFETY * err ** -0.2))
+        fac = FAC_MAX if err <= ERR_FAC_MAX else min(FAC_MAX, max(FAC_MIN, SAFETY * err ** -0.2))
         th_ev = min(th_n, th_p, th_x)
         if th_ev > 1.0:  # no event: move to the step's end
             t = t1 if last else t + h
@@ -760,7 +805,20 @@ def integrate(
     when a buffer fills, the run stops with fail = FAIL_BUFFER and the caller retries with larger
     buffers. n_scan counts the stick-scan intervals (charged to max_steps with the steps).
     """
-    cnt = np.zeros(N_COUNTERS, dtype=np.int64)
+    return integrate_with(
+        np.empty(N_COUNTERS, dtype=np.int64), q0, p0, t0, t1, l, g, mu, fr, off, amp, om, ph, lip_a, omega_max,
+        rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, record, tb, qb, pb, mb, et, ek, eq_, ep_)
+
+
+@njit(cache=True, error_model="numpy")
+def integrate_with(
+    cnt, q0, p0, t0, t1, l, g, mu, fr, off, amp, om, ph, lip_a, omega_max,
+    rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, record,
+    tb, qb, pb, mb, et, ek, eq_, ep_,
+):
+    """``integrate`` with caller-owned counters ``cnt`` (N_COUNTERS int64, reset here): a batch
+    allocates them once per strand instead of once per trajectory."""
+    cnt[:] = 0
     status = ST_SURVIVED
     exit_time = np.nan
     fail = FAIL_NONE
@@ -830,9 +888,10 @@ def integrate_batch(
     dummy = np.empty(1)
     dummyi = np.empty(1, dtype=np.int64)
     for c in prange(strands):
+        cnt = np.empty(N_COUNTERS, dtype=np.int64)
         for i in range(c, n, strands):
-            r = integrate(
-                q0s[i], p0s[i], t0, t1, l, g, mu, fr, off, amp, om, ph, lip_a, omega_max,
+            r = integrate_with(
+                cnt, q0s[i], p0s[i], t0, t1, l, g, mu, fr, off, amp, om, ph, lip_a, omega_max,
                 rtol, atol, max_step, max_steps, max_events, stop_on_exit, guards, False,
                 dummy, dummy, dummy, dummyi, dummy, dummyi, dummy, dummy,
             )
