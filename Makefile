@@ -17,7 +17,7 @@ DEB_PACKAGES += ffmpeg
 .PHONY: all setup debs test test-fast lint bench docs clean setup-slurm slurm-test check-config
 all: check-config setup
 	$(BIN)/snakemake -j$(CORES) --configfile $(CONFIG)
-	$(BIN)/snakemake --configfile $(CONFIG) --report results/report.html
+	$(BIN)/snakemake --configfile $(CONFIG) --report $$($(BIN)/python -m nofall.resultsdir $(CONFIG))/report.html
 
 # Snakemake reads --configfile before the Snakefile runs, so a wrong path there is a 27-line traceback
 # the workflow cannot catch; `make CONFIG=...` checks it first, in one line.
@@ -96,5 +96,6 @@ docs: setup $(DOCS_STAMP)
 	rm -rf docs/api
 	$(BIN)/pdoc --docformat markdown -o docs/api $(DOC_MODULES)
 
+# every config's results_dir (config key; results and results-quick), the fallback before the set-up
 clean:
-	rm -rf results .snakemake
+	rm -rf .snakemake $$($(BIN)/python -m nofall.resultsdir --each config/*.yaml 2>/dev/null || echo results results-quick)

@@ -2,6 +2,11 @@
 # Validated against workflow/schemas/config.schema.yaml, which documents each key, its unit and its
 # range, and fills in defaults. SI units; q [rad] from the horizontal (pi/2 upright), p = dq/dt [rad/s].
 
+# Where this config writes every output, and its name in the archive's file name
+# (results/archive/nofall-results-full-<version>.tar.gz); config/quick.yaml sets its own.
+results_dir: results
+name: full
+
 pendulum:
   l: 1.0    # rod length [m]
   g: 9.81   # gravity [m/s^2]

@@ -1,6 +1,10 @@
 # CI-sized run: the same cases as config/config.yaml with short ladders, one timing repeat and fewer
 # samples (the whole validation family in well under a minute on 2 cores). Merged over config.yaml:
 #   snakemake -j2 --configfile config/quick.yaml
+# Written under results-quick/ (never into the full run's results/), archive
+# results-quick/archive/nofall-results-quick-<version>.tar.gz.
+results_dir: results-quick
+name: quick
 validation:
   orbit:
     settings: {event: 1.0e-12, reference: 1.0e-12, timestep: 1.0e-3, regularized: 1.0e-4}

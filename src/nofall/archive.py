@@ -1,7 +1,8 @@
 """The citable results archive: a deterministic tar.gz with a checksum manifest and metadata, and its check.
 
-Layout of ``nofall-results-<version>.tar.gz``: one top directory ``nofall-results-<version>/`` holding
-``results/...`` (the run's files, paths as in the run), ``MANIFEST.sha256`` (``<sha256>  <path>`` per
+Layout of ``nofall-results-<name>-<version>.tar.gz`` (``<name>``: the config's ``name``, e.g. ``full`` or
+``quick``): one top directory of the same stem holding ``results/...`` (the run's files, paths relative to
+its results directory, whatever ``results_dir`` the config set: an archive is a relocatable snapshot), ``MANIFEST.sha256`` (``<sha256>  <path>`` per
 file, sha256sum format, sorted; every file but the manifest itself) and ``metadata.json`` (git commit
 and dirty flag, package versions, the config and its hash, the platform, wall time per rule from
 Snakemake's ``benchmark:`` files).
@@ -83,14 +84,29 @@ def sha256_file(path: str | os.PathLike) -> str:
     return h.hexdigest()
 
 
-def archive_name(version: str) -> str:
-    """``nofall-results-<version>``: the top directory and the file stem of the archive."""
+def archive_name(version: str, name: str | None = None) -> str:
+    """``nofall-results-<name>-<version>`` (``nofall-results-<version>`` without a config name): the top
+    directory and the file stem of the archive. ``name`` is the config's ``name`` key."""
     if not re.fullmatch(r"[0-9A-Za-z.+_-]+", str(version)):
         raise ValueError(f"version must be a plain version string, got {version!r}")
-    return f"nofall-results-{version}"
+    if name is None:
+        return f"nofall-results-{version}"
+    if not re.fullmatch(r"[a-z][a-z0-9_-]*", str(name)):
+        raise ValueError(f"config name must match [a-z][a-z0-9_-]*, got {name!r}")
+    return f"nofall-results-{name}-{version}"
 
 
 # -- metadata -------------------------------------------------------------------------------------
+def member_path(path: str | os.PathLike, results: str | os.PathLike) -> str:
+    """The archive member ``results/<rel>`` of the run's file ``path`` below its results directory
+    ``results`` (``results_dir`` of the config, e.g. ``results-quick``); ValueError outside it."""
+    rel = PurePosixPath(Path(path).as_posix())
+    root = PurePosixPath(Path(results).as_posix())
+    if rel == root or root not in rel.parents:
+        raise ValueError(f"file {str(path)!r} is not below the results directory {str(results)!r}")
+    return "results/" + rel.relative_to(root).as_posix()
+
+
 def git_info(repo: str | os.PathLike) -> dict[str, Any]:
     """{commit, dirty, commit_time} of the git checkout at ``repo`` ("unknown" outside a checkout)."""
     def git(*args: str) -> str:
@@ -198,16 +214,16 @@ def _tarinfo(name: str, size: int) -> tarfile.TarInfo:
 
 
 def write_archive(out: str | os.PathLike, files: Mapping[str, str | os.PathLike], metadata: Mapping[str, Any],
-                  version: str) -> dict[str, str]:
+                  version: str, name: str | None = None) -> dict[str, str]:
     """Write the archive ``out`` from ``{archive path: source file}`` plus metadata and manifest.
 
     Archive paths are relative (e.g. ``results/validation/orders.csv``); the tar holds them below
-    ``nofall-results-<version>/``. Written through a temporary file and renamed, so an interrupted
+    ``archive_name(version, name)/``. Written through a temporary file and renamed, so an interrupted
     run leaves no archive that looks complete. Returns the manifest ``{path: sha256}``.
     """
     from nofall.io import atomic_write
 
-    top = archive_name(version)
+    top = archive_name(version, name)
     for reserved in (MANIFEST, METADATA):
         if reserved in files:
             raise ValueError(f"files must not contain the reserved name {reserved!r}")

@@ -1,9 +1,10 @@
 """Compare two runs of the DAG file by file, and read SLURM job ids out of a Snakemake log.
 
 Used by ``make slurm-test`` (workflow/slurm/slurm_test.py): a run through the SLURM executor and a
-local run of the same config must agree byte for byte on every file under ``results/`` outside
-``nofall.archive.NONDETERMINISTIC`` (the determinism test's rule); the non-deterministic files must
-exist in both. Paths are posix, relative to the run directory (``results/...``).
+local run of the same config must agree byte for byte on every file under its results directory (the
+config's ``results_dir``, see ``nofall.resultsdir``) outside ``nofall.archive.NONDETERMINISTIC`` (the
+determinism test's rule); the non-deterministic files must exist in both. Paths are posix, named as the
+archive names them (``results/...`` whatever ``results_dir`` is), so the same patterns apply.
 """
 
 from __future__ import annotations
@@ -51,18 +52,21 @@ class RunComparison:
         return "tables DIFFER: " + "; ".join(parts)
 
 
-def result_files(workdir: str | Path) -> dict[str, Path]:
-    """Every file under ``workdir/results``, keyed by its posix path relative to ``workdir``."""
+def result_files(workdir: str | Path, results: str = "results") -> dict[str, Path]:
+    """Every file under ``workdir/<results>`` (``results``: the config's results_dir), keyed
+    ``results/<posix path below it>`` as in the archive."""
     workdir = Path(workdir)
-    base = workdir / "results"
+    base = workdir / results
     if not base.is_dir():
-        raise ValueError(f"workdir has no results/ directory: {str(workdir)!r}")
-    return {p.relative_to(workdir).as_posix(): p for p in sorted(base.rglob("*")) if p.is_file()}
+        raise ValueError(f"workdir has no {results}/ directory (results_dir): {str(workdir)!r}")
+    return {"results/" + p.relative_to(base).as_posix(): p for p in sorted(base.rglob("*")) if p.is_file()}
 
 
-def compare_runs(a: str | Path, b: str | Path, patterns: Sequence[str] = NONDETERMINISTIC) -> RunComparison:
-    """Compare the results of two run directories; files matching ``patterns`` only by presence."""
-    fa, fb = result_files(a), result_files(b)
+def compare_runs(a: str | Path, b: str | Path, patterns: Sequence[str] = NONDETERMINISTIC,
+                 results: str = "results") -> RunComparison:
+    """Compare the results (directory ``results`` in each) of two run directories; files matching
+    ``patterns`` only by presence."""
+    fa, fb = result_files(a, results), result_files(b, results)
     common = sorted(set(fa) & set(fb))
     skipped = [rel for rel in common if is_nondeterministic(rel, patterns)]
     compared = [rel for rel in common if not is_nondeterministic(rel, patterns)]

@@ -1,8 +1,9 @@
-# The citable archive results/archive/nofall-results-<version>.tar.gz: every declared result, the
+# The citable archive <results_dir>/archive/nofall-results-<name>-<version>.tar.gz (name and results_dir:
+# top-level keys of the config; members stay results/...): every declared result, the
 # tables' JSON sidecars, the paper, the executed notebooks, logs and benchmarks, with MANIFEST.sha256
 # and metadata.json (nofall.archive). `nofall verify` checks a later run against it.
 
-ARCHIVE = f"{RESULTS}/archive/{_archive.archive_name(_nofall.__version__)}.tar.gz"
+ARCHIVE = f"{RESULTS}/archive/{_archive.archive_name(_nofall.__version__, config['name'])}.tar.gz"
 
 
 #: Everything the archive holds that the DAG declares (sidecars, logs, benchmarks: added by the script).
@@ -18,7 +19,7 @@ ARCHIVE_INPUTS = sorted(set(
 
 
 rule archive:
-    "Pack the run's results with checksums and metadata (git, packages, config, wall times) into results/archive/."
+    "Pack the run's results with checksums and metadata (git, packages, config, wall times) into <results_dir>/archive/."
     input:
         lib=library_sources("../scripts/archive_build.py"),
         files=ARCHIVE_INPUTS,
@@ -30,6 +31,7 @@ rule archive:
         benchmark_path("archive")
     params:
         version=_nofall.__version__,
+        name=config["name"],
         config=config,
         basedir=lambda wc: workflow.basedir,
         results=lambda wc: RESULTS,

@@ -57,7 +57,9 @@ def _reject_non_finite(node, key=""):
 _reject_non_finite(config)
 
 
-RESULTS = "results"
+#: Directory of every output (config key results_dir: results for the full config, results-quick for the
+#: quick one), relative to the working directory; the schema allows only a relative path of plain names.
+RESULTS = config["results_dir"]
 VALIDATION = f"{RESULTS}/validation"
 LOGS = f"{RESULTS}/logs"
 BENCHMARKS = f"{RESULTS}/benchmarks"

@@ -1,5 +1,5 @@
-# The paper (results/paper/nofall.pdf): generic over the registries of common.smk. Every family in
-# NUMBERS contributes its numbers (as \nf... macros in results/paper/numbers.tex) and its section
+# The paper (<results_dir>/paper/nofall.pdf): generic over the registries of common.smk. Every family in
+# NUMBERS contributes its numbers (as \nf... macros in <results_dir>/paper/numbers.tex) and its section
 # paper/sections/<family>.tex (in nofall.papernumbers.FAMILY_ORDER); every file in PAPER_FIGURES must be
 # read by pdflatex. A family that is not registered is simply absent from the paper.
 import nofall as _nofall
@@ -99,7 +99,7 @@ rule paper_buildinfo:
 
 
 rule paper_pdf:
-    "Build results/paper/nofall.pdf with latexmk from the generated numbers and figures."
+    "Build <results_dir>/paper/nofall.pdf with latexmk from the generated numbers and figures."
     input:
         lib=library_sources("../scripts/paper_build.py"),
         main=os.path.join(PAPER_SOURCE, "nofall.tex"),
@@ -128,6 +128,8 @@ rule paper_pdf:
         benchmark_path("paper_pdf")
     params:
         basedir=lambda wc: workflow.basedir,
+        # the paper reads \nfResultsDir/...: this run's results_dir
+        results=lambda wc: RESULTS,
         sections=lambda wc: PAPER_SECTIONS,
         build_dir=lambda wc, output: os.path.join(os.path.dirname(output.pdf), "build"),
         # the PDF's dates come from the commit, not the clock (SOURCE_DATE_EPOCH)

@@ -1,7 +1,7 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
-  Configuration of the nofall workflow: scientific parameters only (threads, cores and paths come from
-  the command line or workflow/profiles/). Validated by workflow/rules/common.smk before any job;
+  Configuration of the nofall workflow: scientific parameters only, besides results_dir and name (threads,
+  cores and other paths come from the command line or workflow/profiles/). Validated by workflow/rules/common.smk before any job;
   `default` keys fill in missing values, `additionalProperties: false` rejects unknown (misspelt) keys.
   Units: SI; angles q [rad] from the horizontal, p = dq/dt [rad/s], pivot acceleration a [m/s^2], t [s].
 type: object
@@ -77,6 +77,21 @@ $defs:
       t1: {$ref: "#/$defs/positive", description: "end time [s]"}
 
 properties:
+  results_dir:
+    description: >
+      directory of every output of the DAG, relative to the working directory (config/config.yaml:
+      results, config/quick.yaml: results-quick), so that two configs never overwrite each other's
+      results or archive. A relative path of plain names: not absolute, no `..`, not empty.
+    type: string
+    pattern: "^[A-Za-z0-9_][A-Za-z0-9_.-]*(/[A-Za-z0-9_][A-Za-z0-9_.-]*)*$"
+    default: results
+  name:
+    description: >
+      name of the config, in the archive's file name <results_dir>/archive/nofall-results-<name>-<version>.tar.gz
+      (config/config.yaml: full, config/quick.yaml: quick)
+    type: string
+    pattern: "^[a-z][a-z0-9_-]*$"
+    default: full
   pendulum:
     description: the pendulum shared by every result family (friction mu is set per case)
     type: object

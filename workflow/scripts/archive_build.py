@@ -18,9 +18,10 @@ for d, pattern in ((p.logs, "*.log"), (p.benchmarks, "*.tsv")):
 outside = sorted(f for f in paths if not Path(f).as_posix().startswith(f"{p.results}/"))
 if outside:
     raise SystemExit(f"files outside {p.results}/ cannot be archived: {outside[:5]}")
-files = {Path(f).as_posix(): f for f in sorted(paths)}
+# members are results/... whatever the config's results_dir: the archive is a relocatable snapshot
+files = {archive.member_path(f, p.results): f for f in sorted(paths)}
 meta = archive.collect_metadata(p.config, p.basedir, p.benchmarks, exclude=["archive"],
                                 version=p.version, families=list(p.families),
                                 nondeterministic=list(archive.NONDETERMINISTIC))
-entries = archive.write_archive(out.archive, files, meta, p.version)
+entries = archive.write_archive(out.archive, files, meta, p.version, p.name)
 print(f"{out.archive}: {len(entries)} files, total wall time {meta['total_wall_time_s']:.1f} s")

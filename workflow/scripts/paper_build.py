@@ -1,5 +1,6 @@
-"""Snakemake script: results/paper/nofall.pdf with latexmk (pdflatex, bibtex), run from the working
-directory (where results/ is) with the repository on TEXINPUTS/BIBINPUTS (where paper/ is). Fails on a
+"""Snakemake script: <results_dir>/paper/nofall.pdf with latexmk (pdflatex, bibtex), run from the working
+directory (where the results directory is, passed to TeX as \nfResultsDir) with the repository on
+TEXINPUTS/BIBINPUTS (where paper/ is). Fails on a
 LaTeX error, an undefined reference or citation, or a registered figure the paper does not include."""
 import os
 import shutil
@@ -23,7 +24,7 @@ build.mkdir(parents=True)
 base = str(p.basedir)
 env = dict(os.environ)
 env.update({
-    # the working directory first (results/...), then the repository (paper/...), then TeX's own
+    # the working directory first (\nfResultsDir/...), then the repository (paper/...), then TeX's own
     "TEXINPUTS": os.pathsep.join([".", base]) + os.pathsep,
     "BIBINPUTS": os.pathsep.join([".", base]) + os.pathsep,
     "SOURCE_DATE_EPOCH": str(int(p.source_date_epoch)),
@@ -31,7 +32,10 @@ env.update({
     "max_print_line": "10000",  # one warning per log line, for the checks below
 })
 cmd = ["latexmk", "-pdf", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error", "-recorder",
-       f"-outdir={build}", "-jobname=nofall", os.path.join(base, "paper", "nofall.tex")]
+       f"-outdir={build}", "-jobname=nofall",
+       # the paper's paths are \nfResultsDir/...: this run's results_dir (detokenized: a _ is a plain character)
+       f"-usepretex=\\edef\\nfResultsDir{{\\detokenize{{{p.results}}}}}",
+       os.path.join(base, "paper", "nofall.tex")]
 print(" ".join(cmd), flush=True)
 r = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 print(r.stdout, flush=True)

@@ -4,7 +4,7 @@
 2. Runs the DAG with ``--workflow-profile workflow/profiles/slurm`` in ``<scratch>/slurm``.
 3. Runs it locally (the default profile, -j2) in ``<scratch>/local``, or reuses a finished local run
    (``--local-run DIR``).
-4. Compares every file under results/ byte for byte outside ``nofall.archive.NONDETERMINISTIC``
+4. Compares every file under the config's results_dir (results-quick/ for the quick config) byte for byte outside ``nofall.archive.NONDETERMINISTIC``
    (``nofall.runcompare``) and prints the number of SLURM jobs, both wall times and one last line:
    "tables identical (...)" or "tables DIFFER: ...". Exit status 1 on any difference or failed run.
 5. Stops the cluster, unless it was running before.
@@ -120,8 +120,13 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     args = ap.parse_args(argv)
     if not args.config.is_file():
         raise ValueError(f"--config must be an existing file, got {str(args.config)!r}")
-    if args.local_run is not None and not (args.local_run / "results").is_dir():
-        raise ValueError(f"--local-run must be a run directory with results/, got {str(args.local_run)!r}")
+    from nofall.resultsdir import results_dir
+
+    # both runs write where the config says (results_dir), not necessarily results/
+    args.results_dir = results_dir([args.config])
+    if args.local_run is not None and not (args.local_run / args.results_dir).is_dir():
+        raise ValueError(f"--local-run must be a run directory with {args.results_dir}/ (results_dir of "
+                         f"{args.config}), got {str(args.local_run)!r}")
     return args
 
 
@@ -155,7 +160,7 @@ def run_both(args: argparse.Namespace, scratch: Path, summary: dict) -> bool:
         if lrc != 0:
             print(lout[-3000:], file=sys.stderr)
             return False
-    cmp = compare_runs(slurm_dir, local_dir)
+    cmp = compare_runs(slurm_dir, local_dir, results=args.results_dir)
     summary["comparison"] = {"identical": cmp.identical, "compared": len(cmp.compared),
                              "skipped": len(cmp.skipped), "differ": list(cmp.differ),
                              "only_slurm": list(cmp.only_a), "only_local": list(cmp.only_b)}
