@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
+import yaml
 from hypothesis import settings
 
 from nofall.archive import NONDETERMINISTIC, is_nondeterministic  # noqa: F401 (re-exported to the tests)
@@ -30,6 +31,9 @@ settings.register_profile("explore", derandomize=False)
 settings.load_profile(os.environ.get("NOFALL_HYPOTHESIS", "ci"))
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 QUICK = ROOT / "config" / "quick.yaml"
+#: Where the quick config writes (its results_dir, e.g. results-quick), read from config/quick.yaml: the
+#: slow tests read the quick run's outputs below this directory of the run's working directory.
+QUICK_RESULTS = yaml.safe_load(QUICK.read_text())["results_dir"]
 
 #: Targets of the DAG-level tests: the default target (everything) unless NOFALL_TEST_TARGETS names
 #: some (space-separated paths or rule names), e.g. to iterate locally while a family is unfinished.
@@ -52,9 +56,17 @@ def run_snakemake(workdir: Path, *args: str, timeout: float = DAG_TIMEOUT) -> su
 
 
 def result_files(workdir: Path) -> dict[str, Path]:
-    """Every file under workdir/results, by its path relative to workdir (posix)."""
-    base = workdir / "results"
+    """Every file under workdir/QUICK_RESULTS, by its path relative to workdir (posix)."""
+    base = workdir / QUICK_RESULTS
     return {p.relative_to(workdir).as_posix(): p for p in sorted(base.rglob("*")) if p.is_file()}
+
+
+def member(rel: str) -> str:
+    """The archive's name ``results/...`` of a quick-run path ``QUICK_RESULTS/...`` (NONDETERMINISTIC's
+    patterns are written for it)."""
+    prefix = f"{QUICK_RESULTS}/"
+    assert rel.startswith(prefix), rel
+    return "results/" + rel[len(prefix):]
 
 
 def compare_results(a: Path, b: Path) -> tuple[list[str], list[str], list[str]]:
@@ -63,7 +75,7 @@ def compare_results(a: Path, b: Path) -> tuple[list[str], list[str], list[str]]:
     missing = sorted(set(fa) ^ set(fb))
     differ, skipped = [], []
     for rel in sorted(set(fa) & set(fb)):
-        if is_nondeterministic(rel):
+        if is_nondeterministic(member(rel)):
             skipped.append(rel)
         elif fa[rel].read_bytes() != fb[rel].read_bytes():
             differ.append(rel)
@@ -191,12 +203,12 @@ def _start_and_kill(work: Path, log) -> list[int]:
     victims: list[int] = []
     try:
         deadline = time.monotonic() + DAG_TIMEOUT  # a hang guard, not a budget
-        logs = work / "results" / "logs"
+        logs = work / QUICK_RESULTS / "logs"
         while time.monotonic() < deadline and proc.poll() is None:
             # a LONG_RULE job is running and some job has already finished (its benchmark is
             # written at the end), so the rerun has something to keep and something to redo
             running = [p for p in incomplete_outputs(work) if LONG_RULE.split("_")[0] in p]
-            done = list((work / "results" / "benchmarks").glob("*.tsv"))
+            done = list((work / QUICK_RESULTS / "benchmarks").glob("*.tsv"))
             if running and done and list(logs.glob(f"{LONG_RULE}*.log")):
                 break
             time.sleep(0.05)
@@ -237,7 +249,7 @@ def interrupted_run(tmp_path_factory) -> InterruptedRun:
     incomplete = incomplete_outputs(work)
     files = result_files(work)
     before = {rel: (p.stat().st_ino, p.stat().st_mtime_ns) for rel, p in files.items()
-              if rel not in incomplete and not rel.startswith(("results/logs/", "results/benchmarks/"))}
+              if rel not in incomplete and not rel.startswith((f"{QUICK_RESULTS}/logs/", f"{QUICK_RESULTS}/benchmarks/"))}
     unparseable = []
     for rel, p in files.items():
         if rel.endswith(".json") and rel not in incomplete:

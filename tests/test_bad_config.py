@@ -44,6 +44,11 @@ CASES: list[tuple[str, str, str, str]] = [
     ("pendulum_unknown_key", "pendulum: {length: 1.0}", "pendulum", "length"),
     ("top_level_unknown_key", "simulation: {t1: 1.0}", "", "simulation"),
     ("section_wrong_type", "validation: [1, 2]", "validation", "[1, 2]"),
+    # -- results_dir: a relative directory of plain names (no absolute path, no .., not empty)
+    ("results_dir_absolute", "results_dir: /abs", "results_dir", "'/abs'"),
+    ("results_dir_parent", "results_dir: ../x", "results_dir", "'../x'"),
+    ("results_dir_empty", "results_dir: ''", "results_dir", "''"),
+    ("config_name_bad", "name: Full Run", "name", "'Full Run'"),
     # -- validation: seed
     ("seed_negative", "validation: {seed: -1}", "validation.seed", "-1"),
     ("seed_float", "validation: {seed: 1.5}", "validation.seed", "1.5"),

@@ -10,9 +10,9 @@ import json
 import re
 
 import pytest
-from conftest import needs_outputs
+from conftest import QUICK_RESULTS, needs_outputs
 
-TARGET = "results/certificates/numbers.json"
+TARGET = f"{QUICK_RESULTS}/certificates/numbers.json"
 CASES = ("stick_slip", "slip_frictionless", "away_from_orbit", "equilibria")
 
 
@@ -21,7 +21,7 @@ def test_quick_certificates_dag_is_complete(quick_run):
     from nofall.rigorous import CertificationFailed, check_certificate
 
     a = quick_run
-    files = [f"results/certificates/{n}.json" for n in CASES]
+    files = [f"{QUICK_RESULTS}/certificates/{n}.json" for n in CASES]
     needs_outputs(a, TARGET, *files)
     nums = json.loads((a / TARGET).read_text())["numbers"]
     assert all(re.fullmatch(r"[a-z][a-z0-9_]*", k) for k in nums)
@@ -34,5 +34,5 @@ def test_quick_certificates_dag_is_complete(quick_run):
         assert check_certificate(a / f) is True
     with pytest.raises(CertificationFailed, match="failed proof"):
         check_certificate(a / files[2])
-    summary = (a / "results/certificates/summary.csv").read_text().splitlines()
+    summary = (a / f"{QUICK_RESULTS}/certificates/summary.csv").read_text().splitlines()
     assert len(summary) == 1 + len(CASES)

@@ -90,7 +90,10 @@ def test_release_metadata_agrees_everywhere():
     cff, zen = load_cff(), json.loads((ROOT / ".zenodo.json").read_text())
     released = datetime.date.fromisoformat(cff["date-released"])  # a real date, as a quoted string
     assert zen["publication_date"] == released.isoformat()
-    assert archive_name(nofall.__version__) == f"nofall-results-{cff['version']}"
+    # the citable archive is the full config's: results/archive/nofall-results-<name>-<version>.tar.gz
+    name = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["name"]
+    assert archive_name(nofall.__version__, name) == f"nofall-results-{name}-{cff['version']}"
+    assert f"results/archive/nofall-results-{name}-<version>.tar.gz" in (ROOT / "CITATION.cff").read_text()
     # the seed paper is referenced, not supplemented: this artifact is not part of that publication
     seed = {r["identifier"]: r["relation"] for r in zen["related_identifiers"]}[seed_paper(cff)["doi"]]
     assert seed == "references"

@@ -3,7 +3,7 @@
 The -j2 side is the shared run (conftest.quick_run); the -j1 side is conftest.interrupted_run, a -j1
 run killed mid-job and completed by a -j1 rerun, so one DAG run serves this test and test_interruption.
 
-Every file under results/ must be byte-identical, except the files that record times, dates or the
+Every file under the quick run's results directory (QUICK_RESULTS) must be byte-identical, except the files that record times, dates or the
 machine (``nofall.archive.NONDETERMINISTIC``: *_timing.csv, benchmarks, logs, notebooks' execution
 metadata, the paper PDF and its build files, the archive itself). Those must exist in both runs.
 The archives' MANIFEST.sha256 must agree entry by entry outside that list.
@@ -14,21 +14,28 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from conftest import NONDETERMINISTIC, TARGETS, compare_results, is_nondeterministic, result_files
+from conftest import (
+    NONDETERMINISTIC,
+    QUICK_RESULTS,
+    TARGETS,
+    compare_results,
+    is_nondeterministic,
+    member,
+    result_files,
+)
 
 #: The result tables the family tests used to compare between their own -j1 and -j2 runs; the one
 #: whole-DAG comparison here replaces those runs, so it must cover them.
-FAMILY_TABLES = ("results/validation/orbit_errors.csv", "results/validation/orders.csv",
-                 "results/validation/numbers.json", "results/sweeps/harmonic_w1.csv",
-                 "results/sweeps/random_smooth.csv", "results/sweeps/numbers.json",
-                 "results/equilibria/numbers.json")
+FAMILY_TABLES = tuple(f"{QUICK_RESULTS}/{t}" for t in (
+    "validation/orbit_errors.csv", "validation/orders.csv", "validation/numbers.json", "sweeps/harmonic_w1.csv",
+    "sweeps/random_smooth.csv", "sweeps/numbers.json", "equilibria/numbers.json"))
 
 
 def _manifest(workdir: Path) -> dict[str, str] | None:
     """MANIFEST.sha256 of the run's archive (read and checked by nofall.archive), or None."""
     from nofall.archive import read_archive
 
-    archives = sorted((workdir / "results" / "archive").glob("*.tar.gz"))
+    archives = sorted((workdir / QUICK_RESULTS / "archive").glob("*.tar.gz"))
     return read_archive(archives[0]).manifest if archives else None
 
 
@@ -43,18 +50,18 @@ def test_j1_and_j2_runs_are_byte_identical(quick_run, interrupted_run):
     assert not missing, f"files produced by only one of the runs: {missing}"
     assert not differ, f"files that differ between -j2 and -j1 (not in NONDETERMINISTIC): {differ}"
     files = result_files(j1)
-    compared = [f for f in files if not is_nondeterministic(f)]
+    compared = [f for f in files if not is_nondeterministic(member(f))]
     # the comparison is not vacuous: tables, sidecars, numbers and figures are all compared
     assert any(f.endswith(".csv") for f in compared) and any(f.endswith("numbers.json") for f in compared)
     assert any(f.endswith(".pdf") for f in compared) and any(f.endswith(".png") for f in compared)
     if not TARGETS:  # the whole DAG ran: every family's tables are among the compared files
         uncovered = [f for f in FAMILY_TABLES if f not in compared]
         assert not uncovered, f"family tables the -j1/-j2 comparison does not cover: {uncovered}"
-        eq_tables = [f for f in compared if f.startswith("results/equilibria/") and f.endswith(".csv")]
+        eq_tables = [f for f in compared if f.startswith(f"{QUICK_RESULTS}/equilibria/") and f.endswith(".csv")]
         assert len(eq_tables) >= 6, eq_tables
-        assert any(f.startswith("results/validation/") and f.endswith(".csv") for f in compared)
+        assert any(f.startswith(f"{QUICK_RESULTS}/validation/") and f.endswith(".csv") for f in compared)
     # every exception is a pattern of the documented list, and the wall-clock tables are among them
-    assert all(is_nondeterministic(f, NONDETERMINISTIC) for f in skipped)
+    assert all(is_nondeterministic(member(f), NONDETERMINISTIC) for f in skipped)
     assert any(f.endswith("_timing.csv") for f in skipped)
 
     ma, mb = _manifest(quick_run), _manifest(j1)

@@ -10,10 +10,10 @@ import json
 import re
 
 import pytest
-from conftest import needs_outputs
+from conftest import QUICK_RESULTS, needs_outputs
 
-TARGET = "results/equilibria/numbers.json"
-FIGURES = [f"results/equilibria/figures/{n}.{e}" for n in ("stick_sets", "sweep", "trajectories") for e in ("pdf", "png")]
+TARGET = f"{QUICK_RESULTS}/equilibria/numbers.json"
+FIGURES = [f"{QUICK_RESULTS}/equilibria/figures/{n}.{e}" for n in ("stick_sets", "sweep", "trajectories") for e in ("pdf", "png")]
 
 
 @pytest.mark.slow
@@ -27,5 +27,5 @@ def test_quick_equilibria_dag_is_complete(quick_run):
     assert nums["survivors_moving"] >= 1 and nums["failed_total"] == 0
     for f in FIGURES:
         assert (a / f).stat().st_size > 0
-    tables = sorted(p.relative_to(a) for p in (a / "results/equilibria").glob("*.csv") if "timing" not in p.name)
+    tables = sorted(p.relative_to(a) for p in (a / f"{QUICK_RESULTS}/equilibria").glob("*.csv") if "timing" not in p.name)
     assert len(tables) >= 6

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import QUICK_RESULTS
 from snakemake.utils import validate
 
 from nofall import Forcing, Friction, Pendulum, periodic
@@ -178,7 +179,7 @@ def test_headline_numbers_count_classes_and_have_macro_keys():
 
 
 # -- the rules are wired ---------------------------------------------------------------------------------
-TARGETS = ["results/friction/numbers.json", "results/friction/figures/sweep.png"]
+TARGETS = [f"{QUICK_RESULTS}/friction/numbers.json", f"{QUICK_RESULTS}/friction/figures/sweep.png"]
 
 
 def _dry_run(tmp_path, *extra):
@@ -200,7 +201,7 @@ def test_the_family_rules_are_wired_and_a_bad_law_fails_before_the_dag(tmp_path)
     r = _dry_run(tmp_path, str(bad))
     out = r.stdout + r.stderr
     assert r.returncode != 0 and "friction.shooting.cases[0].law" in out and "mu_d" in out, out[-3000:]
-    assert "Job stats" not in out and not (tmp_path / "results").exists()
+    assert "Job stats" not in out and not (tmp_path / QUICK_RESULTS).exists()
 
 
 # -- figures -------------------------------------------------------------------------------------------

@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import LONG_RULE, compare_results, result_files, run_snakemake
+from conftest import LONG_RULE, QUICK_RESULTS, compare_results, result_files, run_snakemake
 
 
 def _job_count(output: str) -> int | None:
@@ -51,7 +51,7 @@ def test_sigkill_mid_job_then_rerun_completes_and_matches(quick_run, interrupted
               (after[rel].stat().st_ino, after[rel].stat().st_mtime_ns) != st]
     reasons = sorted({ln.strip() for ln in out.splitlines() if ln.strip().startswith("reason:")})
     assert not redone, f"the rerun rewrote outputs that were complete: {redone}; its reasons: {reasons}"
-    assert all(rel in after for rel in run.incomplete if rel.startswith("results/")), "killed outputs not rebuilt"
+    assert all(rel in after for rel in run.incomplete if rel.startswith(f"{QUICK_RESULTS}/")), "killed outputs not rebuilt"
     # the rerun ran exactly the jobs its dry run planned, fewer than a full run
     (tmp_path / "plan_full").mkdir()
     full = run_snakemake(tmp_path / "plan_full", "-n", "-j1")

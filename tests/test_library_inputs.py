@@ -15,7 +15,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from conftest import ROOT, SNAKEMAKE, TARGETS, copy_run
+from conftest import QUICK_RESULTS, ROOT, SNAKEMAKE, TARGETS, copy_run
 
 RULES = ROOT / "workflow" / "rules"
 
@@ -72,7 +72,7 @@ def test_touching_the_figure_style_reruns_no_numerics(quick_run, tmp_path):
     # a copy of the repository (mtimes kept), so the checkout under test is not touched
     repo = tmp_path / "repo"
     shutil.copytree(ROOT, repo, symlinks=True, ignore=shutil.ignore_patterns(
-        ".git", ".venv", "results", ".snakemake", ".pytest_cache", ".hypothesis", ".ruff_cache", "__pycache__"))
+        ".git", ".venv", "results", QUICK_RESULTS, ".snakemake", ".pytest_cache", ".hypothesis", ".ruff_cache", "__pycache__"))
     work = copy_run(quick_run, tmp_path / "run")
 
     before = _dry_run(repo / "Snakefile", work)
@@ -80,7 +80,7 @@ def test_touching_the_figure_style_reruns_no_numerics(quick_run, tmp_path):
     assert not _planned_rules(before.stdout), f"the finished run is not up to date: {_planned_rules(before.stdout)}"
 
     style = repo / "src" / "nofall" / "figures" / "style.py"
-    newest = max(p.stat().st_mtime for p in (work / "results").rglob("*") if p.is_file())
+    newest = max(p.stat().st_mtime for p in (work / QUICK_RESULTS).rglob("*") if p.is_file())
     os.utime(style, (newest + 10, newest + 10))
     after = _dry_run(repo / "Snakefile", work)
     assert after.returncode == 0, after.stdout[-3000:] + after.stderr[-3000:]

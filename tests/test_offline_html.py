@@ -13,7 +13,7 @@ import nbformat
 import pytest
 
 from nofall.offline_html import latex_to_mathml, markdown_math_to_mathml, network_loads, render_html
-from tests.conftest import ROOT, needs_outputs
+from tests.conftest import QUICK_RESULTS, ROOT, needs_outputs
 
 
 def _notebook() -> nbformat.NotebookNode:
@@ -74,9 +74,9 @@ def test_make_checks_the_config_before_the_set_up():
 
 @pytest.mark.slow
 def test_the_quick_runs_notebook_pages_load_nothing_from_the_network(quick_run):
-    pages = sorted((quick_run / "results" / "notebooks").glob("*.html"))
-    needs_outputs(quick_run, "results/notebooks/sweeps.html")
+    pages = sorted((quick_run / QUICK_RESULTS / "notebooks").glob("*.html"))
+    needs_outputs(quick_run, f"{QUICK_RESULTS}/notebooks/sweeps.html")
     assert pages
     for page in pages:
         assert network_loads(page.read_text()) == [], page.name
-    assert "<math" in (quick_run / "results" / "notebooks" / "sweeps.html").read_text()
+    assert "<math" in (quick_run / QUICK_RESULTS / "notebooks" / "sweeps.html").read_text()

@@ -14,7 +14,8 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import TARGETS, copy_run, needs_outputs
+import yaml
+from conftest import QUICK_RESULTS, TARGETS, copy_run, needs_outputs
 
 import nofall
 from nofall import archive
@@ -73,8 +74,9 @@ def _flat(text: str) -> str:
 def test_quick_dag_builds_paper_notebooks_and_a_verifiable_archive(quick_run, tmp_path):
     # the shared quick -j2 run (conftest.quick_run); this test only reads it
     work = quick_run
-    needs_outputs(work, "results/paper/nofall.pdf", "results/paper/registry.json", "results/archive")
-    res = work / "results"
+    needs_outputs(work, f"{QUICK_RESULTS}/paper/nofall.pdf", f"{QUICK_RESULTS}/paper/registry.json",
+                  f"{QUICK_RESULTS}/archive")
+    res = work / QUICK_RESULTS
     registry = json.loads((res / "paper" / "registry.json").read_text())
     assert "validation" in registry["families"]
 
@@ -106,7 +108,9 @@ def test_quick_dag_builds_paper_notebooks_and_a_verifiable_archive(quick_run, tm
     figures = [p for f in registry["families"] for p in registry["paper_figures"].get(f, [])]
     assert figures
     for fig in figures:
-        assert f"\\includegraphics[width=\\linewidth]{{{fig}}}" in sources or f"{{{fig}}}" in sources, fig
+        # the paper names the results directory \nfResultsDir (this run's results_dir, set by paper_build)
+        tex = "\\nfResultsDir/" + fig[len(f"{QUICK_RESULTS}/"):]
+        assert f"\\includegraphics[width=\\linewidth]{{{tex}}}" in sources or f"{{{tex}}}" in sources, fig
         assert fig in fls, f"{fig} is registered but pdflatex did not read it"
     assert "undefined" not in (res / "paper" / "nofall_warnings.txt").read_text().lower()
 
@@ -122,10 +126,13 @@ def test_quick_dag_builds_paper_notebooks_and_a_verifiable_archive(quick_run, tm
         assert "<html" in (res / "notebooks" / f"{name}.html").read_text()[:2000].lower()
 
     # the archive: its manifest, its metadata, and nofall verify on the run itself
-    arc_path = res / "archive" / f"{archive.archive_name(nofall.__version__)}.tar.gz"
+    # named after the config (its key name); members are results/... whatever the run's results_dir
+    quick_name = yaml.safe_load(QUICK.read_text())["name"]
+    arc_path = res / "archive" / f"{archive.archive_name(nofall.__version__, quick_name)}.tar.gz"
     arc = archive.read_archive(arc_path)
     assert {"results/paper/nofall.pdf", "results/paper/numbers.tex", *(f"results/notebooks/{n}.html"
-            for n in registry["notebook_inputs"]), *figures} <= set(arc.manifest)
+            for n in registry["notebook_inputs"]), *(archive.member_path(f, QUICK_RESULTS) for f in figures)} \
+        <= set(arc.manifest)
     meta = arc.metadata
     assert {"git", "packages", "config", "config_hash", "platform", "wall_times"} <= set(meta)
     assert meta["wall_times"].get("paper_pdf", 0) > 0
@@ -137,7 +144,7 @@ def test_quick_dag_builds_paper_notebooks_and_a_verifiable_archive(quick_run, tm
     # the report: a caption for every figure and table, built from this run. On a copy: the report
     # and Snakemake's logs would change the shared run, which other tests compare file by file.
     rep = copy_run(work, tmp_path / "run")
-    r = snakemake(*TARGETS, "--directory", str(rep), "--configfile", str(QUICK), "--report", "results/report.html",
-                  timeout=300)
+    r = snakemake(*TARGETS, "--directory", str(rep), "--configfile", str(QUICK), "--report",
+                  f"{QUICK_RESULTS}/report.html", timeout=300)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    assert (rep / "results" / "report.html").stat().st_size > 10_000
+    assert (rep / QUICK_RESULTS / "report.html").stat().st_size > 10_000

@@ -82,10 +82,10 @@ def test_class_figures_draw(tmp_path):
 def test_quick_dag_periodic_family(quick_run):
     import json
 
-    from conftest import needs_outputs
+    from conftest import QUICK_RESULTS, needs_outputs
 
-    targets = ["results/periodic/numbers.json", "results/sweeps/horizon.csv", "results/periodic/figures/orbits.pdf",
-               "results/periodic/figures/classes.png", "results/periodic/figures/horizon.png"]
+    targets = [f"{QUICK_RESULTS}/periodic/numbers.json", f"{QUICK_RESULTS}/sweeps/horizon.csv", f"{QUICK_RESULTS}/periodic/figures/orbits.pdf",
+               f"{QUICK_RESULTS}/periodic/figures/classes.png", f"{QUICK_RESULTS}/periodic/figures/horizon.png"]
     needs_outputs(quick_run, *targets)
     num = json.loads((quick_run / targets[0]).read_text())["numbers"]
     assert num["n_orbits"] == num["n_cases"] >= 2

@@ -535,10 +535,10 @@ def test_second_concurrent_workflow_run_refuses_before_any_job(tmp_path):
     import signal
     import subprocess
 
-    from conftest import ROOT, SNAKEMAKE
+    from conftest import QUICK_RESULTS, ROOT, SNAKEMAKE
 
     cmd = [str(SNAKEMAKE), "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path), "-j1",
-           "results/paper/toolchain.json", "--configfile", str(ROOT / "config" / "quick.yaml")]
+           f"{QUICK_RESULTS}/paper/toolchain.json", "--configfile", str(ROOT / "config" / "quick.yaml")]
     proc = _holder(tmp_path / ".snakemake" / "nofall-run.lock")  # stands in for a live run
     try:
         r = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=900)
@@ -547,10 +547,10 @@ def test_second_concurrent_workflow_run_refuses_before_any_job(tmp_path):
         proc.wait()
     assert r.returncode != 0
     assert "another nofall workflow run is active" in r.stdout + r.stderr
-    assert not (tmp_path / "results").exists()
+    assert not (tmp_path / "results").exists() and not (tmp_path / QUICK_RESULTS).exists()
     r = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=900)  # the plain rerun
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
-    assert (tmp_path / "results" / "paper" / "toolchain.json").is_file()
+    assert (tmp_path / QUICK_RESULTS / "paper" / "toolchain.json").is_file()
     # while a run holds the lock: a dry run takes none (it starts no job), and neither does a job that an
     # executor (SLURM) starts as `snakemake --mode remote`, re-reading the Snakefile
     proc = _holder(tmp_path / ".snakemake" / "nofall-run.lock")
@@ -585,9 +585,9 @@ def test_reordered_config_keys_do_not_rerun_sweep_chunks(tmp_path):
     # before: "Params have changed" for every chunk (params compared by repr, key order included)
     import subprocess
 
-    from conftest import ROOT, SNAKEMAKE
+    from conftest import QUICK_RESULTS, ROOT, SNAKEMAKE
 
-    target = "results/sweeps/chunks/harmonic_w1/mu0.csv"
+    target = f"{QUICK_RESULTS}/sweeps/chunks/harmonic_w1/mu0.csv"
     base = [str(SNAKEMAKE), "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path), "-j1", target,
             "--configfile", str(ROOT / "config" / "quick.yaml")]
     r = subprocess.run(base, cwd=tmp_path, capture_output=True, text=True, timeout=900)

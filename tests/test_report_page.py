@@ -15,7 +15,7 @@ import pytest
 import yaml
 from docutils.core import publish_parts
 
-from tests.conftest import ROOT, copy_run, needs_outputs, snakemake_cmd
+from tests.conftest import QUICK_RESULTS, ROOT, copy_run, needs_outputs, snakemake_cmd
 
 PAGE = ROOT / "workflow" / "report" / "workflow.rst"
 #: The path expression of every ``report(...)`` registration in the rule files.
@@ -70,7 +70,7 @@ def test_every_figure_is_registered_for_the_report_as_png():
 
 @pytest.mark.slow
 def test_report_of_the_quick_run_has_the_landing_page_and_png_figures(quick_run, tmp_path):
-    needs_outputs(quick_run, "results/summary.md")
+    needs_outputs(quick_run, f"{QUICK_RESULTS}/summary.md")
     work = copy_run(quick_run, tmp_path / "run")
     import subprocess
 

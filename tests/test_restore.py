@@ -21,7 +21,7 @@ import pytest
 from nofall import archive
 from nofall.cli import main
 from nofall.restore import restore, source_files
-from tests.conftest import ROOT, needs_outputs, snakemake_cmd
+from tests.conftest import QUICK, QUICK_RESULTS, ROOT, needs_outputs, snakemake_cmd
 from tests.test_archive import VERSION, _retar, build, files_of
 
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -148,12 +148,19 @@ def test_after_restore_snakemake_plans_nothing_and_an_edit_reruns_only_its_depen
 
 @pytest.mark.slow
 def test_restoring_the_quick_runs_archive_leaves_snakemake_nothing_to_do(quick_run, tmp_path):
-    """The shared quick run's own archive, restored into an empty directory: `snakemake -n` plans nothing."""
-    name = f"results/archive/{archive.archive_name(archive_version())}.tar.gz"
+    """The shared quick run's own archive, restored into an empty directory: `snakemake -n` plans nothing.
+
+    The quick config writes to QUICK_RESULTS (not results/) and names its archive after itself; the
+    archive's members are results/..., mapped onto the --results directory."""
+    import yaml
+
+    quick_name = yaml.safe_load(QUICK.read_text())["name"]
+    name = f"{QUICK_RESULTS}/archive/{archive.archive_name(archive_version(), quick_name)}.tar.gz"
     needs_outputs(quick_run, name)
     work = tmp_path / "fresh"
     work.mkdir()
-    assert main(["restore", str(quick_run / name), "--results", str(work / "results"), "--repo", str(ROOT)]) == 0
+    assert main(["restore", str(quick_run / name), "--results", str(work / QUICK_RESULTS), "--repo", str(ROOT)]) == 0
+    assert not (work / "results").exists()
     r = subprocess.run(snakemake_cmd(work, "-n"), cwd=work, capture_output=True, text=True, timeout=1800)
     assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
     assert "Nothing to be done" in r.stdout + r.stderr, (r.stdout + r.stderr)[-4000:]

@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import QUICK_RESULTS
 
 from nofall import io
 from nofall import siconos_compare as sc
@@ -202,13 +203,13 @@ def test_the_workflow_fails_at_once_without_siconos(tmp_path):
     env = dict(os.environ, **{sc.SICONOS_PYTHON_ENV: sys.executable})
     snakemake = Path(sys.executable).with_name("snakemake")
     r = subprocess.run([str(snakemake), "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path),
-                        "-j1", "results/validation/siconos.csv", "--configfile", str(ROOT / "config" / "quick.yaml")],
+                        "-j1", f"{QUICK_RESULTS}/validation/siconos.csv", "--configfile", str(ROOT / "config" / "quick.yaml")],
                        cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
     assert r.returncode != 0
-    log = (tmp_path / "results" / "logs" / "validation_siconos_toolchain.log").read_text()
+    log = (tmp_path / QUICK_RESULTS / "logs" / "validation_siconos_toolchain.log").read_text()
     assert "sudo apt-get update && sudo apt-get install -y python3-siconos" in log
-    assert not list((tmp_path / "results" / "validation").rglob("runs_*.csv"))
-    assert not (tmp_path / "results" / "validation" / "siconos.csv").exists()
+    assert not list((tmp_path / QUICK_RESULTS / "validation").rglob("runs_*.csv"))
+    assert not (tmp_path / QUICK_RESULTS / "validation" / "siconos.csv").exists()
 
 
 def test_ladder_numbers_count_the_acceptance_levels():

@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import needs_outputs
+from conftest import QUICK_RESULTS, needs_outputs
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -45,7 +45,7 @@ def test_bad_sweeps_config_fails_before_any_job(tmp_path, body, key):
     assert r.returncode != 0, out
     assert key in out, out
     assert "Job stats" not in out  # the DAG was never built
-    assert not (tmp_path / "results").exists()
+    assert not (tmp_path / "results").exists() and not (tmp_path / QUICK_RESULTS).exists()
 
 
 @pytest.mark.slow
@@ -53,8 +53,8 @@ def test_quick_sweeps_end_to_end(quick_run):
     # The shared -j2 run (conftest.quick_run); that -j1 gives byte-identical tables (harmonic_w1.csv,
     # random_smooth.csv, numbers.json) is checked for every file under results/ by test_determinism.
     a = quick_run
-    needs_outputs(a, "results/sweeps/numbers.json", "results/sweeps/figures/overview.pdf")
-    sw = a / "results" / "sweeps"
+    needs_outputs(a, f"{QUICK_RESULTS}/sweeps/numbers.json", f"{QUICK_RESULTS}/sweeps/figures/overview.pdf")
+    sw = a / QUICK_RESULTS / "sweeps"
     for name in ("harmonic_w1", "random_smooth", "flat_biased"):
         assert (sw / f"{name}.csv").is_file() and (sw / f"{name}_timing.csv").is_file()
         for ext in ("pdf", "png"):
@@ -75,7 +75,7 @@ def test_quick_sweeps_end_to_end(quick_run):
     assert not [r for r in rnd if r["survivor_class"] == "periodic" and r["amp_over_g"] > 0.0]
     assert not [r for r in rnd if r["survivor_class"] == "permanent_equilibrium" and r["amp_over_g"] > r["mu"]]
     # every chunk left a log with a tqdm bar
-    logs = sorted((a / "results" / "logs").glob("sweeps_chunk_*.log"))
+    logs = sorted((a / QUICK_RESULTS / "logs").glob("sweeps_chunk_*.log"))
     assert len(logs) == 9 and all("point" in p.read_text() for p in logs)
     # horizon.csv is the periodic family's horizon study (tests/test_periodic_study.py)
     tables = sorted(p.name for p in sw.glob("*.csv") if not p.name.endswith("_timing.csv") and p.name != "horizon.csv")

@@ -5,13 +5,13 @@ from __future__ import annotations
 import json
 
 import pytest
-from conftest import needs_outputs
+from conftest import QUICK_RESULTS, needs_outputs
 
 
 @pytest.mark.slow
 def test_quick_dag_of_uniqueness_and_continuity(quick_run):
-    targets = ["results/uniqueness/numbers.json", "results/continuity/numbers.json",
-               "results/uniqueness/figures/rho.pdf", "results/continuity/figures/exit_map.pdf"]
+    targets = [f"{QUICK_RESULTS}/uniqueness/numbers.json", f"{QUICK_RESULTS}/continuity/numbers.json",
+               f"{QUICK_RESULTS}/uniqueness/figures/rho.pdf", f"{QUICK_RESULTS}/continuity/figures/exit_map.pdf"]
     needs_outputs(quick_run, *targets)
     for t in targets[2:]:
         assert (quick_run / t).stat().st_size > 0, t

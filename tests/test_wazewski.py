@@ -230,10 +230,10 @@ def test_check_section_rejects_bad_curves_and_names():
 def test_quick_dag_end_to_end(quick_run):
     import json
 
-    from conftest import needs_outputs
+    from conftest import QUICK_RESULTS, needs_outputs
 
     # reads the shared quick -j2 run (conftest.quick_run) instead of running the DAG again
-    targets = ["results/wazewski/numbers.json", "results/wazewski/figures/family.pdf"]
+    targets = [f"{QUICK_RESULTS}/wazewski/numbers.json", f"{QUICK_RESULTS}/wazewski/figures/family.pdf"]
     needs_outputs(quick_run, *targets)
     assert (quick_run / targets[1]).stat().st_size > 0
     nums = json.loads((quick_run / targets[0]).read_text())["numbers"]

@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import copy_run, needs_outputs, snakemake_cmd
+from conftest import QUICK_RESULTS, copy_run, needs_outputs, snakemake_cmd
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -51,7 +51,7 @@ def test_bad_config_fails_before_any_job(tmp_path, bad_yaml, key):
     assert "Error validating config file" in out, out
     assert key in out, out
     assert "Job stats" not in out  # the DAG was never built
-    assert not (tmp_path / "results").exists()
+    assert not (tmp_path / "results").exists() and not (tmp_path / QUICK_RESULTS).exists()
 
 
 def test_quick_config_is_valid_and_plans_every_validation_output(tmp_path):
@@ -78,7 +78,7 @@ def test_quick_dag_end_to_end(quick_run, tmp_path):
     # The shared -j2 run (conftest.quick_run); that a -j1 run gives byte-identical tables is
     # test_determinism's job, for every file under results/.
     a = quick_run
-    needs_outputs(a, "results/validation/numbers.json", "results/validation/figures/apriori.pdf")
+    needs_outputs(a, f"{QUICK_RESULTS}/validation/numbers.json", f"{QUICK_RESULTS}/validation/figures/apriori.pdf")
     # --summary writes Snakemake's own log and lock directories: ask a copy, not the shared run
     rows = _summary(copy_run(a, tmp_path / "run"))
     assert rows, "the summary lists no outputs"
@@ -88,17 +88,17 @@ def test_quick_dag_end_to_end(quick_run, tmp_path):
     outputs = {row["output_file"] for row in rows}
     for ext in ("pdf", "png"):
         for fig in ("orbit_errors", "work_precision", "energy", "apriori"):
-            assert f"results/validation/figures/{fig}.{ext}" in outputs
+            assert f"{QUICK_RESULTS}/validation/figures/{fig}.{ext}" in outputs
     # every job left a log and a benchmark (the archive reads the wall times from the benchmarks)
-    assert len(list((a / "results" / "benchmarks").glob("*.tsv"))) >= 10
-    assert all(p.stat().st_size > 0 for p in (a / "results" / "benchmarks").glob("*.tsv"))
+    assert len(list((a / QUICK_RESULTS / "benchmarks").glob("*.tsv"))) >= 10
+    assert all(p.stat().st_size > 0 for p in (a / QUICK_RESULTS / "benchmarks").glob("*.tsv"))
 
-    numbers = json.loads((a / "results" / "validation" / "numbers.json").read_text())["numbers"]
+    numbers = json.loads((a / QUICK_RESULTS / "validation" / "numbers.json").read_text())["numbers"]
     assert numbers["apriori_fraction"] == 1.0
     assert numbers["orbit_max_error_event"] <= 1e-9
     assert 4.0 <= numbers["order_constant_event"] <= 7.0
-    meta = json.loads((a / "results" / "validation" / "orbit_errors.json").read_text())
+    meta = json.loads((a / QUICK_RESULTS / "validation" / "orbit_errors.json").read_text())
     assert {"config_hash", "nofall_version", "seed"} <= set(meta)
-    va = a / "results" / "validation"
+    va = a / QUICK_RESULTS / "validation"
     tables = sorted(p.name for p in va.glob("*.csv") if not p.name.endswith("_timing.csv"))
     assert "orbit_errors.csv" in tables and "orders.csv" in tables
