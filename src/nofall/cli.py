@@ -286,8 +286,9 @@ checks:
                      nofall.archive.NONDETERMINISTIC)
 exit status: 0 all match, 1 any difference (a table of every one is printed), 2 bad input
 
-example:
-  nofall verify results/archive/nofall-results-0.1.0.tar.gz --results results --rtol 1e-9
+examples (the members are results/..., mapped onto --results; each config has its results_dir):
+  nofall verify results/archive/nofall-results-full-0.1.0.tar.gz --results results --rtol 1e-9
+  nofall verify results-quick/archive/nofall-results-quick-0.1.0.tar.gz --results results-quick
 """
 
 
@@ -295,7 +296,7 @@ def _add_verify(sub: argparse._SubParsersAction) -> None:
     pv = sub.add_parser(
         "verify",
         help="check a fresh run's results/ against a results archive (checksums, tables within rtol)",
-        description="Compare the files of a results archive (nofall-results-<version>.tar.gz) with a fresh run.",
+        description="Compare the files of a results archive (nofall-results-<name>-<version>.tar.gz) with a fresh run.",
         epilog=_VERIFY_EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
@@ -342,9 +343,11 @@ what it does:
      'snakemake -n' plans nothing; edit one figure module and only what depends on it reruns
 DIR must be new or empty. The archive is also copied to DIR/archive/, where the DAG writes it.
 
-example:
-  nofall restore nofall-results-0.1.0.tar.gz --results results
+examples (DIR: the results_dir of the config the archive was made with):
+  nofall restore nofall-results-full-0.1.0.tar.gz --results results
   snakemake -n        # nothing to be done
+  nofall restore nofall-results-quick-0.1.0.tar.gz --results results-quick
+  snakemake -n --configfile config/quick.yaml
 """
 
 
@@ -352,7 +355,7 @@ def _add_restore(sub: argparse._SubParsersAction) -> None:
     pr = sub.add_parser(
         "restore",
         help="put a results archive back in place (checksums first), dated so Snakemake sees it up to date",
-        description="Restore the results of an archive (nofall-results-<version>.tar.gz) into a fresh clone.",
+        description="Restore the results of an archive (nofall-results-<name>-<version>.tar.gz) into a fresh clone.",
         epilog=_RESTORE_EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
