@@ -1,4 +1,4 @@
-# The one-page summary results/summary.md: every family's numbers.json (the NUMBERS registry) in one
+# The one-page summary <results_dir>/summary.md: every family's numbers.json (the NUMBERS registry) in one
 # Markdown table, with links to the figures of PAPER_FIGURES (their PNGs, which a browser shows).
 # Included after paper.smk (PAPER_FAMILIES, PAPER_FIGURE_FILES); not a result family, so it is
 # registered in TARGETS only after paper.smk and archive.smk have read the families from TARGETS.
@@ -7,7 +7,7 @@ SUMMARY = f"{RESULTS}/summary.md"
 
 
 rule summary:
-    "results/summary.md: every family's headline numbers in one table, with links to the figures."
+    "<results_dir>/summary.md: every family's headline numbers in one table, with links to the figures."
     input:
         lib=library_sources("../scripts/summary_write.py"),
         numbers=[NUMBERS[f] for f in PAPER_FAMILIES],
