@@ -1,7 +1,8 @@
 # Local execution. Snakemake loads it by default: it looks for profiles/default next to the Snakefile,
 # and the repository's profiles/ is a link to workflow/profiles/. Threads and cores live here, not in config/.
 cores: 2
-printshellcmds: true
+# Off: every rule but one runs a script, for which Snakemake would print "Shell command: None".
+printshellcmds: false
 keep-going: false
 rerun-incomplete: true
 show-failed-logs: true

@@ -25,7 +25,8 @@ jobs: 100                 # jobs queued or running at once
 latency-wait: 60          # [s] shared file systems can be slow to show a job's outputs
 retries: 1                # resubmit a failed or cancelled job once (node failure, scancel, preemption)
 rerun-incomplete: true
-printshellcmds: true
+# Off: every rule but one runs a script, for which Snakemake would print "Shell command: None".
+printshellcmds: false
 show-failed-logs: true
 keep-going: true          # one failed job does not stop independent ones
 # As in profiles/default: a killed run's directory lock would block the plain rerun (see README).
