@@ -31,8 +31,8 @@ from typing import Iterable
 
 from nofall import archive as _archive
 
-#: Directories of a checkout that hold no sources (results, caches, the venv).
-_NOT_SOURCES = {".git", ".snakemake", ".venv", "results", "__pycache__", ".pytest_cache", ".ruff_cache"}
+#: Directories of a checkout that hold no sources (the two configs' results directories, caches, the venv).
+_NOT_SOURCES = {".git", ".snakemake", ".venv", "results", "results-quick", "__pycache__", ".pytest_cache", ".ruff_cache"}
 
 
 @dataclass(frozen=True)
