@@ -63,3 +63,30 @@ def test_animations_are_listed_with_relative_links_after_the_table():
     assert md.endswith("\n") and summary_markdown(NUMBERS, FIGURES) + "\n" == md[: md.index("## Animations")]
     with pytest.raises(ValueError, match="has no files"):
         summary_markdown(NUMBERS, FIGURES, animations=[("empty", [])])
+
+
+def test_headline_table_comes_first_in_the_given_order_then_every_number():
+    heads = {"sweeps": ("n_survivors",), "validation": ("ratio", "max_error"), "absent_family": ("x",)}
+    md = summary_markdown(NUMBERS, FIGURES, headlines=heads)
+    lines = md.splitlines()
+    top, full = lines.index("## Headline numbers"), lines.index("## All numbers")
+    assert top < full
+    head_rows = [line for line in lines[top:full] if line.startswith("| ") and "`" in line]
+    # paper order of families, the headlines' own key order, a family named once
+    assert head_rows == ["| validation | `ratio` | n/a |", "|  | `max_error` | 1.235e-11 |",
+                         "| sweeps | `n_survivors` | 12 |"]
+    all_rows = [line for line in lines[full:] if line.startswith("| ") and "`" in line]
+    assert len(all_rows) == sum(len(v) for v in NUMBERS.values())
+    # without headlines the page is the one table of before
+    assert "## Headline numbers" not in summary_markdown(NUMBERS, FIGURES)
+
+
+def test_a_headline_the_numbers_lack_is_an_error_naming_it():
+    with pytest.raises(ValueError, match=r"headline number sweeps\.n_typo is not in"):
+        summary_markdown(NUMBERS, FIGURES, headlines={"sweeps": ("n_typo",)})
+
+
+def test_the_headlines_are_a_page():
+    from nofall.summary import HEADLINES
+    assert sum(len(v) for v in HEADLINES.values()) <= 40  # a page of table rows, not the ~500 numbers
+    assert all(keys and len(set(keys)) == len(keys) for keys in HEADLINES.values())

@@ -1,10 +1,14 @@
-"""The one-page summary ``results/summary.md``: every family's headline numbers in one Markdown table.
+"""The summary page ``<results_dir>/summary.md``: the headline numbers on one page, then every number.
 
 Input is plain data: ``{family: {key: value}}`` as the families' ``numbers.json`` hold them (read with
 ``nofall.papernumbers.load_numbers``) and ``{family: [figure paths]}`` as registered in
 ``PAPER_FIGURES``. Families come in the paper's order (``papernumbers.family_order``), keys sorted.
 Figure links are relative to the summary's directory; a registered ``.pdf`` is linked through its
 ``.png`` sibling (which browsers and Markdown viewers show), with the PDF next to it.
+
+A run has about 500 numbers; the page opens with ``HEADLINES``, a few per family (counts, shares,
+worst errors: keys that every config produces, none named after a configured case), and the full
+table follows under "All numbers".
 """
 
 from __future__ import annotations
@@ -15,6 +19,20 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from nofall import papernumbers as pn
+
+#: The numbers of the summary's first table, per family, in this order. A key a family's numbers.json
+#: does not hold is an error (a renamed number must be renamed here too, not dropped silently).
+HEADLINES: dict[str, tuple[str, ...]] = {
+    "validation": ("orbit_max_error_event", "order_forced_event", "siconos_max_extrapolated_diff", "failed_runs"),
+    "uniqueness": ("max_rho_over_l", "transversality_holds", "physical_violations", "n_failed_runs"),
+    "continuity": ("max_amplification", "slope_median", "n_eps_failed"),
+    "wazewski": ("n_cases", "n_confirmed", "n_all_time", "n_finite_horizon"),
+    "sweeps": ("grid_points", "all_time_points", "all_time_share", "brackets_confirmed", "failed_points"),
+    "equilibria": ("sweep_points", "sweep_share_nonempty", "sweep_share_agree", "failed_total"),
+    "periodic": ("n_cases", "n_orbits"),
+    "certificates": ("n_cases", "n_proved", "n_failed"),
+    "friction": ("sweep_n_all_time", "sweep_n_finite_horizon", "limit_same_events"),
+}
 
 
 def plain_value(value: Any) -> str:
@@ -64,11 +82,26 @@ def animation_lines(animations: Sequence[tuple[str, Sequence[str]]], base: str) 
     return [*lines, ""]
 
 
+def headline_lines(numbers: Mapping[str, Mapping[str, Any]], headlines: Mapping[str, Sequence[str]]) -> list[str]:
+    """Markdown of the headline table (family, number, value) for the families of ``numbers``, in the
+    paper's order, keys in ``headlines``' order; ValueError naming family and key for a missing one."""
+    rows = ["## Headline numbers", "", "| Family | Number | Value |", "|---|---|---|"]
+    for family in pn.family_order(numbers):
+        for i, key in enumerate(headlines.get(family, ())):
+            if key not in numbers[family]:
+                raise ValueError(f"headline number {family}.{key} is not in the family's numbers.json "
+                                 f"(nofall.summary.HEADLINES names it)")
+            rows.append(f"| {family if i == 0 else ''} | `{key}` | {plain_value(numbers[family][key])} |")
+    return [*rows, ""]
+
+
 def summary_markdown(numbers: Mapping[str, Mapping[str, Any]], figures: Mapping[str, Sequence[str]],
                      base: str = "results", title: str = "nofall: headline numbers",
-                     animations: Sequence[tuple[str, Sequence[str]]] = ()) -> str:
-    """The summary page: a heading, one table (family, number, value, figures), a short legend and,
-    if any, the animations (``animation_lines``).
+                     animations: Sequence[tuple[str, Sequence[str]]] = (),
+                     headlines: Mapping[str, Sequence[str]] | None = None) -> str:
+    """The summary page: a heading, a short legend, the headline table (``headline_lines``) when
+    ``headlines`` is given, one table of every number (family, number, value, figures) and, if any,
+    the animations (``animation_lines``).
 
     ``base`` is the directory the page is written to (links are relative to it); a family's figure
     links fill the Figures cell of its first row. Raises ValueError for a family without numbers.
@@ -87,4 +120,5 @@ def summary_markdown(numbers: Mapping[str, Mapping[str, Any]], figures: Mapping[
     intro = (f"{total} numbers of {len(numbers)} result families, read from each family's numbers.json "
              "(the paper's macros come from the same files). A simulated survival holds to the "
              "family's horizon only; see the paper for what each number shows.")
-    return "\n".join([f"# {title}", "", intro, "", *rows, "", *animation_lines(animations, base)])
+    top = [*headline_lines(numbers, headlines), "## All numbers", ""] if headlines is not None else []
+    return "\n".join([f"# {title}", "", intro, "", *top, *rows, "", *animation_lines(animations, base)])

@@ -8,7 +8,7 @@ SUMMARY = f"{RESULTS}/summary.md"
 
 
 rule summary:
-    "<results_dir>/summary.md: every family's headline numbers in one table, with links to the figures."
+    "<results_dir>/summary.md: the headline numbers on one page, then every number with links to the figures."
     input:
         lib=library_sources("../scripts/summary_write.py"),
         numbers=[NUMBERS[f] for f in PAPER_FAMILIES],
