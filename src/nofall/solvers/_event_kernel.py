@@ -123,6 +123,21 @@ def frozen_margin(t, sq, cq, g, mu, off, amp, om, ph):
     return mu * abs(n0) - abs(fl), (mu * sn * cq - sf * sq) * ad
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def illinois_step(lo, hi, fa, fb, side, c, fc, left):
+    """One Illinois update of the bracket [lo, hi] (values fa, fb) by the point c (value fc): c
+    replaces the left end when ``left``, else the right one; an end kept twice in a row has its
+    value halved (what stops plain regula falsi from keeping one end for ever). ``side`` is the end
+    replaced last (1 left, -1 right, 0 none). Returns (lo, hi, fa, fb, side)."""
+    if left:
+        if side == 1:
+            fb *= 0.5
+        return c, hi, fc, fb, 1
+    if side == -1:
+        fa *= 0.5
+    return lo, c, fa, fc, -1
+
+
 @njit(cache=True, error_model="numpy")
 def release_time(ta, fa, tb, fb, sq, cq, g, mu, off, amp, om, ph):
     """First t in [ta, tb] with m(t) < 0, given m(ta) = fa >= 0 > fb = m(tb).
@@ -139,16 +154,7 @@ def release_time(ta, fa, tb, fb, sq, cq, g, mu, off, amp, om, ph):
         if not (ta < c < tb):
             c = 0.5 * (ta + tb)
         fc, _ = frozen_margin(c, sq, cq, g, mu, off, amp, om, ph)
-        if fc >= 0.0:
-            ta, fa = c, fc
-            if side == 1:
-                fb *= 0.5
-            side = 1
-        else:
-            tb, fb = c, fc
-            if side == -1:
-                fa *= 0.5
-            side = -1
+        ta, tb, fa, fb, side = illinois_step(ta, tb, fa, fb, side, c, fc, fc >= 0.0)
     return tb
 
 
@@ -219,16 +225,7 @@ def poly_root(y0, h, c0, c1, c2, c3, sgn, lo, hi):
                 break
         w_old, w_mid = w_mid, hi - lo
         fc = sgn * poly(y0, h, c0, c1, c2, c3, c)
-        if fc > 0.0:
-            lo, fa = c, fc
-            if side == 1:
-                fb *= 0.5
-            side = 1
-        else:
-            hi, fb = c, fc
-            if side == -1:
-                fa *= 0.5
-            side = -1
+        lo, hi, fa, fb, side = illinois_step(lo, hi, fa, fb, side, c, fc, fc > 0.0)
     return hi
 
 
