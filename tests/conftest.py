@@ -258,7 +258,8 @@ def _descendants(pid: int) -> list[int]:
     return out
 
 
-def _alive(pid: int) -> bool:
+def alive(pid: int) -> bool:
+    """Process ``pid`` exists and is not a zombie (read from /proc)."""
     try:
         return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
     except (OSError, IndexError):
@@ -317,7 +318,7 @@ def _start_and_kill(work: Path, log) -> list[int]:
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGKILL)
     time.sleep(0.5)
-    return [p for p in victims if _alive(p)]
+    return [p for p in victims if alive(p)]
 
 
 def make_interrupted_run(base: Path) -> InterruptedRun:

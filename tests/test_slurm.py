@@ -26,7 +26,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from conftest import ROOT
+from conftest import ROOT, alive
 
 from nofall.runcompare import compare_runs, local_rule_jobs, result_files, slurm_job_ids
 
@@ -144,14 +144,6 @@ def _require_cluster_possible() -> None:
     pytest.skip(msg)
 
 
-def _alive(pid: int) -> bool:
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
-    except (OSError, IndexError):
-        return False
-    return state != "Z"
-
-
 def _driver(tmp_path: Path, local_run: Path, *extra: str) -> tuple[subprocess.CompletedProcess, dict]:
     summary = tmp_path / "summary.json"
     r = subprocess.run([sys.executable, str(DRIVER), "--scratch", str(tmp_path / "scratch"),
@@ -201,6 +193,6 @@ def test_make_slurm_test_with_a_scancelled_chunk_on_a_real_cluster(quick_run, tm
     # the cluster script stopped exactly the daemons it started, unless the cluster ran before
     if not s["cluster_was_running"]:
         assert set(s["started_pids"]) == {"slurmctld", "slurmd"} | ({"munged"} & set(s["started_pids"]))
-        left = {n: p for n, p in s["started_pids"].items() if _alive(p)}
+        left = {n: p for n, p in s["started_pids"].items() if alive(p)}
         assert not left, f"daemons left running: {left}"
         assert not _cluster_running()
