@@ -19,6 +19,7 @@ import numpy as np
 import yaml
 
 from nofall import sweeps
+from nofall.families import sweeps as sweeps_family
 
 
 def main() -> None:
@@ -28,7 +29,7 @@ def main() -> None:
     ap.add_argument("--n-amp", type=int, default=7)
     args = ap.parse_args()
     cfg = yaml.safe_load(Path(__file__).resolve().parents[1].joinpath("config", "config.yaml").read_text())
-    sw = sweeps.get_sweep(cfg["sweeps"], cfg.get("pendulum"), args.sweep)
+    sw = sweeps_family.get_sweep(cfg["sweeps"], cfg.get("pendulum"), args.sweep)
     sub = dataclasses.replace(sw, mu=tuple(np.linspace(min(sw.mu), max(sw.mu), args.n_mu)),
                               amp_over_g=tuple(np.linspace(min(sw.amp_over_g), max(sw.amp_over_g), args.n_amp)))
     out = {}

@@ -10,6 +10,7 @@ import pytest
 
 from nofall import Forcing, Pendulum, analytic, simulate
 from nofall import equilibria as eq
+from nofall.families import equilibria as equilibria_family
 
 G = 9.81
 # The enumeration's end-points are grid points; a grid point inside the closed set sticks and the next
@@ -184,7 +185,7 @@ def test_sweep_agrees_everywhere_on_a_small_grid():
     rows = eq.sweep_harmonic(1.0, G, [0.0, 0.5, 1.0], [0.0, 0.25, 0.5, 1.0], 4.0, 0.0, 3.0, 201)
     assert len(rows) == 12
     assert all(r["agree"] for r in rows), [r for r in rows if not r["agree"]]
-    nums = eq.sweep_numbers(rows)
+    nums = equilibria_family.sweep_numbers(rows)
     assert nums["sweep_share_agree"] == 1.0 and nums["sweep_max_discrepancy_grid"] <= 1.0
     # the closed form is non-empty exactly where A <= mu g
     for r in rows:
@@ -213,7 +214,7 @@ def test_headline_number_keys_are_macro_safe():
     sweep = eq.sweep_harmonic(1.0, G, [0.5], [0.2], 4.0, 0.0, 2.0, 101)
     ivs, summ = eq.default_interval_rows(pend, f, 0.0, 2.0, 101)
     fan = eq.fan_survivors(pend, f, 0.0, 2.0, (ivs[0]["lo"], ivs[0]["hi"]), 0.02, 2, [0.0, 1.0])
-    nums = eq.headline_numbers(sweep, ivs, summ, fan, [])
+    nums = equilibria_family.headline_numbers(sweep, ivs, summ, fan, [])
     assert all(re.fullmatch(r"[a-z][a-z_]*", k) for k in nums)
     assert nums["default_discrepancy_grid"] <= 1.0 and nums["failed_total"] == 0
 
@@ -259,13 +260,13 @@ def test_bad_input_other_functions():
 def test_check_section_names_the_key():
     good = {"default": {"t0": 0.0, "t1": 1.0},
             "sweep": {"t0": 0.0, "t1": 1.0, "mu": {"min": 0, "max": 2, "n": 3}, "amplitude_over_g": {"min": 0, "max": 1, "n": 2}}}
-    eq.check_section(good)
+    equilibria_family.check_section(good)
     bad = {**good, "sweep": {**good["sweep"], "mu": {"min": 2, "max": 1, "n": 3}}}
     with pytest.raises(ValueError, match=r"equilibria\.sweep\.mu\.min"):
-        eq.check_section(bad)
+        equilibria_family.check_section(bad)
     bad = {**good, "default": {"t0": 1.0, "t1": 1.0}}
     with pytest.raises(ValueError, match=r"equilibria\.default\.t1"):
-        eq.check_section(bad)
+        equilibria_family.check_section(bad)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from nofall import io, sweeps
+from nofall.families import sweeps as sweeps_family
 from nofall.forcing import Forcing
 
 SECTION = {
@@ -53,7 +54,7 @@ def stand_in_shoot(pend, forcing, curve, t0=0.0, horizon=20.0, tol=1e-12, *, n_g
 
 @pytest.fixture(scope="module")
 def parsed():
-    return {s.name: s for s in sweeps.parse_section(SECTION, PEND)}
+    return {s.name: s for s in sweeps_family.parse_section(SECTION, PEND)}
 
 
 # -- parsing and bad input ---------------------------------------------------------------------------
@@ -107,18 +108,18 @@ def _with(grid_index=None, **changes):
 )
 def test_bad_sections_are_rejected_naming_the_key(section, match):
     with pytest.raises(ValueError, match=match):
-        sweeps.parse_section(section, PEND)
+        sweeps_family.parse_section(section, PEND)
 
 
 def test_scaling_spec_is_checked_against_the_grids(parsed):
     sw = list(parsed.values())
-    spec = sweeps.parse_scaling({"seed": 3, "scaling": {"grid": "harm", "tol_points": 9, "tols": [1e-3, 1e-6],
-                                                        "n_points": [1, 9]}}, sw)
+    spec = sweeps_family.parse_scaling({"seed": 3, "scaling": {"grid": "harm", "tol_points": 9, "tols": [1e-3, 1e-6],
+                                                               "n_points": [1, 9]}}, sw)
     assert spec.sweep.name == "harm" and spec.n_points == (1, 9) and spec.tol_points == 9 and spec.seed == 3
     for sc, match in (({"grid": "nope"}, "scaling.grid"), ({"tol_points": 10}, "scaling.tol_points"),
                       ({"n_points": [1, 10]}, "scaling.n_points")):
         with pytest.raises(ValueError, match=match):
-            sweeps.parse_scaling({"scaling": sc}, sw)
+            sweeps_family.parse_scaling({"scaling": sc}, sw)
 
 
 def test_sample_points_is_a_seeded_permutation_of_the_grid(parsed):
@@ -129,10 +130,10 @@ def test_sample_points_is_a_seeded_permutation_of_the_grid(parsed):
 
 
 def test_section_for_keeps_only_one_grid():
-    sec = sweeps.section_for({**SECTION, "scaling": {"grid": "harm"}}, "multi")
+    sec = sweeps_family.section_for({**SECTION, "scaling": {"grid": "harm"}}, "multi")
     assert [g["name"] for g in sec["grids"]] == ["multi"] and "scaling" not in sec
     with pytest.raises(ValueError, match="name"):
-        sweeps.section_for(SECTION, "absent")
+        sweeps_family.section_for(SECTION, "absent")
 
 
 # -- grid points, chunks and merging -----------------------------------------------------------------
@@ -162,7 +163,7 @@ def test_failed_shooting_is_recorded_with_its_reason(parsed):
     row, _ = sweeps.run_point(parsed["harm"], 0, 1, shoot=broken)
     assert row["status"] == "failed" and not row["found"] and row["kind"] == ""
     assert row["reason"] == "RuntimeError: bisection lost the label change"
-    num = sweeps.headline_numbers([row])
+    num = sweeps_family.headline_numbers([row])
     assert row["survivor_class"] == "none"
     assert num["failed_points"] == 1 and num["class_none"] == 1 and num["all_time_points"] == 0
 
@@ -218,7 +219,7 @@ def test_read_rows_rejects_unknown_columns_and_bad_booleans(tmp_path):
 # -- numbers and figures ------------------------------------------------------------------------------
 def test_headline_numbers_on_the_stand_in(parsed):
     rows = [r for sw in parsed.values() for r in sweeps.run_sweep(sw, shoot=stand_in_shoot)[0]]
-    num = sweeps.headline_numbers(rows)
+    num = sweeps_family.headline_numbers(rows)
     n = sum(sw.n_points for sw in parsed.values())
     # the stand-in claims nothing beyond its horizon: every point is finite_horizon, none all-time
     assert num["grid_points"] == n == 15 and num["class_finite_horizon"] == n and num["all_time_share"] == 0.0
@@ -272,7 +273,7 @@ def real_sweep():
     sec = {"horizon": 6.0, "n_grid": 33, "grids": [
         {"name": "real", "forcing": {"family": "harmonic", "omega": 3.0}, "mu": {"min": 0.5, "max": 1.0, "n": 2},
          "amp_over_g": {"min": 0.5, "max": 1.5, "n": 2}}]}
-    return sweeps.parse_section(sec, PEND)[0]
+    return sweeps_family.parse_section(sec, PEND)[0]
 
 
 def test_real_shoot_prop_two_point_has_positive_margin(real_sweep):
@@ -327,11 +328,11 @@ def test_scaling_rows_count_the_shootings_cost(parsed, tmp_path):
 
 
 def test_setup_numbers_describe_the_grids(parsed):
-    num = sweeps.setup_numbers(list(parsed.values()))
+    num = sweeps_family.setup_numbers(list(parsed.values()))
     assert num["mu_max"] == 2.0 and num["amp_max"] == 3.0 and num["tol"] == 1e-8 and num["slope"] == 1.0
     assert num["harmonic_omegas"] == "3" and math.isnan(num["phase_omega"])  # no sweep named PAPER_SWEEP
-    renamed = sweeps.parse_section(_with(0, name=sweeps.PAPER_SWEEP), PEND)
-    assert sweeps.setup_numbers(renamed)["phase_omega"] == 3.0
+    renamed = sweeps_family.parse_section(_with(0, name=sweeps.PAPER_SWEEP), PEND)
+    assert sweeps_family.setup_numbers(renamed)["phase_omega"] == 3.0
 
 
 def test_failed_exit_map_trajectories_are_counted_with_a_reason(parsed):
@@ -345,12 +346,12 @@ def test_failed_exit_map_trajectories_are_counted_with_a_reason(parsed):
     assert row["n_failed"] == n and row["n_survived"] == 0 and row["n_exit_left"] == row["n_exit_right"] == 1
     assert row["reason"].startswith(f"{n} of {sw.n_grid} exit-map trajectories failed")
     assert "max_steps" in row["reason"] and row["status"] == "ok"
-    assert sweeps.headline_numbers([row])["failed_trajectories"] == n
+    assert sweeps_family.headline_numbers([row])["failed_trajectories"] == n
 
 
 def test_unreached_survivors_are_reported_with_the_time_reached(parsed):
     rows = sweeps.run_sweep(parsed["harm"], shoot=stand_in_shoot)[0]
-    num = sweeps.headline_numbers(rows)
+    num = sweeps_family.headline_numbers(rows)
     moving = [r for r in rows if r["kind"] == "moving"]  # the stand-in's moving survivors stop at 3 s < 4 s
     assert num["unreached"] == len(moving) > 0
     assert num["unreached_min_t_survived"] == num["unreached_max_t_survived"] == 3.0
@@ -370,7 +371,7 @@ def test_boundary_sweep_yields_class_boundary_only_where_flat_is_permanent():
     assert hi["min_margin"] <= 1e-8 and hi["confirmed"]
     assert not lo["flat_permanent"] and lo["prop_two"] and lo["survivor_class"] != "boundary"
     assert lo["min_margin"] > 0.0  # Proposition 2
-    num = sweeps.class_numbers(rows)
+    num = sweeps_family.class_numbers(rows)
     assert num["flat_permanent_points"] == 1 and num["flat_permanent_boundary"] == 1
     assert num["boundary_outside_flat_permanent"] == 0 and num["flat_permanent_margin_share"] == 0.0
     assert num["flat_prop_two_margin_share"] == 1.0 and num["flat_strong_margin_share"] == 0.0

@@ -211,7 +211,7 @@ def test_moving_survivor_under_strong_forcing():
 
 
 def test_check_section_rejects_bad_curves_and_names():
-    from nofall.wazewski import check_section
+    from nofall.families.wazewski import check_section
 
     case = {"name": "x", "mu": 0.5, "forcing": {"family": "constant", "a": 0.0}, "slope": 1.0}
     check_section({"cases": [case], "families": []})

@@ -26,7 +26,7 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from nofall import _validate, io
+from nofall import _moved, _validate, io
 from nofall.analytic import permanent_stick_interval, permanent_stick_set, stick_set
 from nofall.forcing import Forcing, ForcingRange, forcing_range
 from nofall.model import Pendulum
@@ -49,7 +49,6 @@ __all__ = [
     "interval_discrepancy",
     "set_discrepancy",
     "sweep_harmonic",
-    "sweep_numbers",
     "fan_survivors",
 ]
 
@@ -349,23 +348,6 @@ def sweep_harmonic(
     return rows
 
 
-def sweep_numbers(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
-    """Headline numbers of a sweep: max discrepancy [grid spacings], share agreeing, counts."""
-    if not rows:
-        raise ValueError("rows must not be empty, got []")
-    d = np.array([float(r["discrepancy_grid"]) for r in rows])
-    agree = np.array([io.flag(r["agree"]) for r in rows])
-    nonempty = np.array([float(r["closed_width"]) >= 0.0 for r in rows])
-    return {
-        "sweep_points": int(len(rows)),
-        "sweep_max_discrepancy_grid": float(np.max(d)),
-        "sweep_share_agree": float(np.mean(agree)),
-        "sweep_share_nonempty": float(np.mean(nonempty)),
-        "sweep_grid_spacing": float(rows[0]["grid_spacing"]),
-        "sweep_failed": int(sum(int(r["n_failed"]) for r in rows)),
-    }
-
-
 # ---------------------------------------------------------------------------------------------
 # Non-constant survivors near the equilibrium set
 # ---------------------------------------------------------------------------------------------
@@ -532,69 +514,9 @@ def default_interval_rows(
     return rows, summary
 
 
-def headline_numbers(
-    sweep_rows: Sequence[Mapping[str, Any]],
-    interval_rows: Sequence[Mapping[str, Any]],
-    interval_summary: Mapping[str, Any],
-    fan_rows: Sequence[Mapping[str, Any]],
-    trajectory_summary: Sequence[Mapping[str, Any]],
-    extra: Mapping[str, Any] | None = None,
-) -> dict[str, Any]:
-    """numbers.json of the family: sweep agreement, the default case's interval, survivor counts.
-
-    ``extra`` (e.g. the parameters the paper quotes) is merged in first; keys must match [a-z][a-z_]*.
-    """
-    out: dict[str, Any] = {}
-    for k, v in (extra or {}).items():
-        if not isinstance(k, str) or not all(c.islower() or c == "_" for c in k) or not k[:1].isalpha():
-            raise ValueError(f"extra key must match [a-z][a-z_]*, got {k!r}")
-        out[k] = v
-    out.update(sweep_numbers(sweep_rows))
-    nan = math.nan
-    cen = {r["source"]: r for r in interval_rows if io.flag(r["central"])}
-    c, n = cen.get("closed"), cen.get("numerical")
-    out.update({
-        "default_a_min": float(interval_summary["a_min"]),
-        "default_a_max": float(interval_summary["a_max"]),
-        "default_closed_lo": float(c["lo"]) if c else nan,
-        "default_closed_hi": float(c["hi"]) if c else nan,
-        "default_closed_width": float(c["width"]) if c else 0.0,
-        "default_numerical_lo": float(n["lo"]) if n else nan,
-        "default_numerical_hi": float(n["hi"]) if n else nan,
-        "default_grid_spacing": float(interval_summary["grid_spacing"]),
-        "default_discrepancy_grid": float(interval_summary["central_discrepancy_grid"]),
-        "default_set_discrepancy_grid": float(interval_summary["set_discrepancy_grid"]),
-        "default_intervals": int(sum(1 for r in interval_rows if r["source"] == "closed")),
-        "default_failed": int(interval_summary["n_failed"]),
-    })
-    surv = [r for r in fan_rows if io.flag(r["survivor"])]
-    out.update({
-        "fan_starts": int(len(fan_rows)),
-        "fan_failed": int(sum(1 for r in fan_rows if r["status"] == "failed")),
-        "survivors_moving": int(len(surv)),
-        "survivors_end_in_set": int(sum(1 for r in surv if io.flag(r["ends_in_set"]))),
-        "survivors_slipping_at_end": int(sum(1 for r in surv if r["mode_end"] != "stick")),
-        "fan_rest_starts": int(sum(1 for r in fan_rows if float(r["p0"]) == 0.0)),
-        "fan_rest_fallen": int(sum(1 for r in fan_rows if float(r["p0"]) == 0.0 and r["status"] in ("exit_left", "exit_right"))),
-        "trajectories_failed": int(sum(1 for r in trajectory_summary if r["status"] == "failed")),
-    })
-    out["failed_total"] = out["sweep_failed"] + out["default_failed"] + out["fan_failed"] + out["trajectories_failed"]
-    return out
-
-
-def check_section(sec: Mapping[str, Any]) -> None:
-    """Cross-key checks of the config section ``equilibria`` that its schema cannot express.
-
-    Raises ValueError naming the key (``config equilibria.<key> must ...``): t1 > t0 for the default
-    case and the sweep; min <= max on each sweep axis, and n >= 2 unless min == max.
-    """
-    for name in ("default", "sweep"):
-        t0, t1 = sec[name]["t0"], sec[name]["t1"]
-        if not t1 > t0:
-            raise ValueError(f"config equilibria.{name}.t1 must be > t0 = {t0!r}, got {t1!r}")
-    for axis in ("mu", "amplitude_over_g"):
-        ax = sec["sweep"][axis]
-        if ax["min"] > ax["max"]:
-            raise ValueError(f"config equilibria.sweep.{axis}.min must be <= max = {ax['max']!r}, got {ax['min']!r}")
-        if ax["n"] == 1 and ax["min"] != ax["max"]:
-            raise ValueError(f"config equilibria.sweep.{axis}.n must be >= 2 when min != max, got {ax['n']!r}")
+# The config check and the numbers.json builders live in nofall.families.equilibria; their names
+# stay importable from here, resolved lazily so that this module never imports its caller.
+__getattr__ = _moved.forward(__name__, "nofall.families.equilibria", (
+    "headline_numbers",
+    "check_section",
+))

@@ -10,10 +10,10 @@ config.setdefault("equilibria", {})
 validate(config["equilibria"], "../schemas/equilibria.schema.yaml")
 
 try:
-    from nofall import equilibria as equilibria_lib
+    from nofall.families import equilibria as equilibria_lib
 except ImportError:  # snakemake run outside the project venv: use the source tree
     sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall import equilibria as equilibria_lib
+    from nofall.families import equilibria as equilibria_lib
 
 # Cross-key checks the schema cannot express (t1 > t0, min <= max), before any job: ValueError naming the key.
 equilibria_lib.check_section(config["equilibria"])

@@ -4,7 +4,8 @@ import sys
 import numpy as np
 
 import nofall
-from nofall import io, wazewski
+from nofall import io
+from nofall.families import wazewski
 from nofall.figures import animation_pair
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)

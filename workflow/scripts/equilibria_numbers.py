@@ -3,7 +3,7 @@ import sys
 
 import nofall
 from nofall import Forcing, io
-from nofall import equilibria as eq
+from nofall.families import equilibria as equilibria_family
 from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
@@ -23,7 +23,7 @@ extra = {  # the parameters the paper quotes, so that no number is typed by hand
     "sweep_horizon": sw["t1"] - sw["t0"], "sweep_n_grid": sw["n_grid"],
     "fan_dq": sec["fan"]["dq"], "fan_n_q": sec["fan"]["n_q"],
 }
-numbers = eq.headline_numbers(rows["sweep"], rows["intervals"], interval_summary, rows["fan"], rows["summary"], extra)
+numbers = equilibria_family.headline_numbers(rows["sweep"], rows["intervals"], interval_summary, rows["fan"], rows["summary"], extra)
 meta = provenance({"pendulum": p.pendulum, "equilibria": p.section}, p.seed, nofall_version=nofall.__version__)
 io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})
 print(numbers)

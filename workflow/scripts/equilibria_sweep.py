@@ -7,6 +7,7 @@ import numpy as np
 
 from nofall import equilibria as eq
 from nofall import io
+from nofall.families import equilibria as equilibria_family
 from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
@@ -26,4 +27,4 @@ meta = provenance(sections, p.seed, pendulum=p.pendulum, sweep=sec, rtol=p.rtol,
 io.write_table(snakemake.output.table, rows, meta)
 timing = [{"points": len(rows), "n_grid": sec["n_grid"], "threads": int(snakemake.threads), "wall_s": wall}]
 io.write_table(snakemake.output.timing, timing, {**meta, "note": "wall-clock time: not reproducible"})
-print(f"{len(rows)} sweep points in {wall:.2f} s", eq.sweep_numbers(rows))
+print(f"{len(rows)} sweep points in {wall:.2f} s", equilibria_family.sweep_numbers(rows))

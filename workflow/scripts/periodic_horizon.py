@@ -2,7 +2,8 @@
 import sys
 
 import nofall
-from nofall import io, periodic_study, sweeps
+from nofall import io, periodic_study
+from nofall.families import sweeps as sweeps_family
 from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
@@ -10,7 +11,7 @@ out, p = snakemake.output, snakemake.params  # noqa: F821
 study = p.study
 rows = []
 for name, section in p.sweeps.items():
-    sw = sweeps.get_sweep(section, p.pendulum, name)
+    sw = sweeps_family.get_sweep(section, p.pendulum, name)
     rows += periodic_study.horizon_rows(sw, study["mu"], study["amp_over_g"], study["horizons"])
     print(f"{name}: {len(rows)} rows")
 meta = provenance({"periodic": {"horizon_study": study}, "sweeps": p.sweeps, "pendulum": p.pendulum}, p.seed,

@@ -5,12 +5,13 @@ import numba
 
 import nofall
 from nofall import io, sweeps
+from nofall.families import sweeps as sweeps_family
 from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 numba.set_num_threads(max(1, min(snakemake.threads, numba.config.NUMBA_NUM_THREADS)))
 p, w, out = snakemake.params, snakemake.wildcards, snakemake.output
-sweep = sweeps.get_sweep(p.section, p.pendulum, w.sweep)
+sweep = sweeps_family.get_sweep(p.section, p.pendulum, w.sweep)
 i_mu = int(w.i_mu)
 rows, timing = sweeps.run_chunk(sweep, i_mu, progress=sys.stderr)
 meta = provenance({"sweeps": p.section, "pendulum": p.pendulum}, p.section["seed"], nofall_version=nofall.__version__,

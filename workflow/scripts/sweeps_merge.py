@@ -3,11 +3,12 @@ import sys
 
 import nofall
 from nofall import io, sweeps
+from nofall.families import sweeps as sweeps_family
 from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 p, inp, out = snakemake.params, snakemake.input, snakemake.output
-sweep = sweeps.get_sweep(p.section, p.pendulum, snakemake.wildcards.sweep)
+sweep = sweeps_family.get_sweep(p.section, p.pendulum, snakemake.wildcards.sweep)
 rows = sweeps.merge_chunks(sweep, [sweeps.read_rows(f) for f in inp.chunks])
 timing = sweeps.merge_chunks(sweep, [sweeps.read_rows(f, sweeps.TIMING_TYPES) for f in inp.timings])
 meta = provenance({"sweeps": p.section, "pendulum": p.pendulum}, p.section["seed"], nofall_version=nofall.__version__,

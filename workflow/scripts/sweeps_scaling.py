@@ -5,13 +5,14 @@ import numba
 
 import nofall
 from nofall import io, sweeps
+from nofall.families import sweeps as sweeps_family
 from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 numba.set_num_threads(max(1, min(snakemake.threads, numba.config.NUMBA_NUM_THREADS)))
 p = snakemake.params
-sw = sweeps.parse_section(p.section, p.pendulum)
-spec = sweeps.parse_scaling(p.section, sw)
+sw = sweeps_family.parse_section(p.section, p.pendulum)
+spec = sweeps_family.parse_scaling(p.section, sw)
 sweeps.run_point(spec.sweep, 0, 0)  # compile (numba cache) outside the measurements
 rows = sweeps.scaling_rows(spec.sweep, spec.tols, spec.n_points, tol_points=spec.tol_points, seed=spec.seed,
                           repeats=spec.repeats)

@@ -2,7 +2,8 @@
 import sys
 
 import nofall
-from nofall import io, wazewski
+from nofall import io
+from nofall.families import wazewski
 from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)

@@ -1,0 +1,6 @@
+"""The glue of each result family: config-section checks, table rows and numbers.json builders.
+
+One module per family (``wazewski``, ``sweeps``, ``equilibria``, ``uniqueness``, ``continuity``,
+``validation``). Each imports the science module of its family (``nofall.wazewski``, ...) and never
+the reverse: the science modules hold the mathematics only.
+"""
