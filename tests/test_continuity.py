@@ -9,6 +9,7 @@ import pytest
 
 from nofall import Forcing, Pendulum, simulate
 from nofall.checks import continuity as C
+from nofall.families import continuity as continuity_family
 from nofall.wazewski import LinearCurve
 
 
@@ -77,7 +78,7 @@ def test_exit_map_scan_finds_the_survivor_jumps():
     # exactly the jumps next to the survivors and bracket them to grid step / 2**20
     pend, f = Pendulum(mu=0.3), Forcing.harmonic(3.0, 2.0)
     em, jumps, info = C.exit_map_scan(pend, f, LinearCurve(1.0), 201, 0.0, 10.0, refine_steps=20)
-    summ = C.exit_summary(em, jumps, info)
+    summ = continuity_family.exit_summary(em, jumps, info)
     assert summ["n_exit_left"] > 50 and summ["n_exit_right"] > 50
     assert summ["n_jumps"] >= 1 and summ["n_tangency"] == 0
     assert all(j.kind in ("survivor", "side_change") for j in jumps)
@@ -110,7 +111,7 @@ def test_headline_numbers_keys_and_values():
     slopes = [{"state": "exit", "direction": d, **s} for d, s in C.slopes_by_direction(rows, 1e-11).items()]
     em, jumps, info = C.exit_map_scan(Pendulum(mu=0.3), Forcing.harmonic(3.0, 2.0), LinearCurve(1.0), 51, 0.0, 10.0,
                                       refine_steps=10)
-    n = C.headline_numbers(rows, slopes, [C.exit_summary(em, jumps, info)], C.jump_rows(jumps))
+    n = continuity_family.headline_numbers(rows, slopes, [continuity_family.exit_summary(em, jumps, info)], continuity_family.jump_rows(jumps))
     assert n["slope_exit_q"] == pytest.approx(1.0, abs=0.02)
     assert n["exit_jumps"] == len(jumps) and n["n_eps_runs"] == 4
     assert all(k.replace("_", "").isalpha() and k == k.lower() for k in n)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from nofall import io
-from nofall import validation as v
+from nofall.families import validation as validation_family
 
 
 def _write(tmp_path, rows, **kw):
@@ -36,7 +36,7 @@ def test_read_rows_explicit_types_and_bad_cells(tmp_path):
 def test_read_rows_agrees_with_rows_from_columns_except_booleans(tmp_path):
     rows = [{"x": 1.5, "ok": True, "s": "a"}, {"x": 2.0, "ok": False, "s": "b"}]
     path = _write(tmp_path, rows)
-    old = v.rows_from_columns(io.read_table(path))
+    old = validation_family.rows_from_columns(io.read_table(path))
     assert [r["ok"] for r in old] == ["true", "false"]  # the old reader leaves them as text
     assert io.read_rows(path) == [{**r, "ok": io.flag(r["ok"])} for r in old]
 

@@ -17,6 +17,7 @@ from jupyter_client.kernelspec import KernelSpecManager, NoSuchKernel  # noqa: E
 from nofall import io  # noqa: E402
 from nofall import siconos_compare as sc  # noqa: E402
 from nofall import validation as v  # noqa: E402
+from nofall.families import validation as validation_family  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 CASE = {"name": "stop_and_stick", "mu": 0.5, "a": 0.0, "q0": 1.2, "p0": 1.0, "t1": 2.0}
@@ -37,7 +38,7 @@ def inputs(tmp_path: Path) -> dict[str, str]:
     io.write_table(tmp_path / "results" / "orbit_errors.csv", rows)
     srows = siconos_rows()
     io.write_table(tmp_path / "results" / "siconos.csv", srows)
-    numbers = {**v.headline_numbers(rows, [], [], []), **sc.headline_numbers(srows)}
+    numbers = {**validation_family.headline_numbers(rows, [], [], []), **sc.headline_numbers(srows)}
     io.write_json(tmp_path / "results" / "numbers.json", {"numbers": numbers})
     io.write_json(tmp_path / "results" / "config.json", cfg)
     return {"numbers": "results/numbers.json", "orbit_errors": "results/orbit_errors.csv", "config": "results/config.json",
@@ -71,7 +72,7 @@ def test_validation_notebook_runs_and_catches_a_tampered_row(tmp_path):
     # the stored error of the event solver, changed by 1e-9 (the assertion allows 1e-12)
     table = tmp_path / "results" / "orbit_errors.csv"
     cols = io.read_table(table)
-    rows = v.rows_from_columns(cols)
+    rows = validation_family.rows_from_columns(cols)
     rows[0]["error"] = float(rows[0]["error"]) + 1e-9
     io.write_table(table, rows)
     with pytest.raises(papermill.PapermillExecutionError, match="AssertionError"):
@@ -81,7 +82,7 @@ def test_validation_notebook_runs_and_catches_a_tampered_row(tmp_path):
 def test_validation_notebook_catches_a_tampered_siconos_row(tmp_path):
     params = inputs(tmp_path)
     table = tmp_path / "results" / "siconos.csv"
-    rows = v.rows_from_columns(io.read_table(table))
+    rows = validation_family.rows_from_columns(io.read_table(table))
     rows[-1]["status"] = "exit_left"  # one status that no longer agrees with numbers.json's count
     io.write_table(table, rows)
     with pytest.raises(papermill.PapermillExecutionError, match="siconos_status_agree"):

@@ -15,7 +15,7 @@ from conftest import QUICK_RESULTS
 
 from nofall import io
 from nofall import siconos_compare as sc
-from nofall import validation as v
+from nofall.families import validation as validation_family
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "workflow" / "scripts" / "siconos_run.py"
@@ -175,8 +175,8 @@ def test_real_siconos_run_agrees_with_the_event_solver(tmp_path):
     r = subprocess.run([sc.SICONOS_PYTHON, str(SCRIPT), str(cases), "stop", *map(str, out)],
                        capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
-    runs = v.rows_from_columns(io.read_table(out[0]))
-    samples = v.rows_from_columns(io.read_table(out[1]))
+    runs = validation_family.rows_from_columns(io.read_table(out[0]))
+    samples = validation_family.rows_from_columns(io.read_table(out[1]))
     assert {(x["form"], x["h"]) for x in runs} == {(f, h) for f in sc.FORMS for h in (1e-3, 5e-4)}
     case = spec["cases"][0]
     ref = sc.reference(case, 1.0, 9.81, 1e-12)

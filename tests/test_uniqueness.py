@@ -10,6 +10,7 @@ import pytest
 
 from nofall import Forcing, Pendulum, simulate
 from nofall.checks import uniqueness as U
+from nofall.families import uniqueness as uniqueness_family
 
 BOX = U.Box(0.0, math.pi, -3.0, 3.0, 0.0, 5.0)
 HARM = Forcing.harmonic(4.0, 3.0)
@@ -159,7 +160,7 @@ def test_headline_numbers_from_small_tables():
     srows = [{"state": "x", "reference_events": U.event_signature(ref), "reference_status": ref.status, **r} for r in rows]
     rates = [{"state": "x", "solver": k, "rate": v} for k, v in U.observed_rates(rows, 1e-10).items()]
     back = U.backward_pair(Pendulum(mu=0.5), 0.0, 1.2, 1.0, 1.9, 2.0)
-    n = U.headline_numbers(summary, trans, rates, srows, back)
+    n = uniqueness_family.headline_numbers(summary, trans, rates, srows, back)
     assert n["max_rho_over_l"] <= 1.0 and n["control_violates"] and n["physical_violations"] == 0
     assert n["covers_stick"] and not n["covers_exit"]
     assert n["merge_time"] == back["t_merge"]

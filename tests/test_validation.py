@@ -10,6 +10,7 @@ import pytest
 
 from nofall import Forcing, Pendulum
 from nofall import validation as v
+from nofall.families import validation as validation_family
 from nofall.model import p_star, slip_accel
 
 # The arcs of config/config.yaml: stop and stick, reversal + N flip + exit, two N flips + exit right,
@@ -171,11 +172,11 @@ def test_headline_numbers_from_tables(tmp_path):
 
     orbit = v.orbit_errors([CASES[0]], [v.Setting("reference", 1e-10)])
     io.write_table(tmp_path / "o.csv", orbit)
-    back = v.rows_from_columns(io.read_table(tmp_path / "o.csv"))
+    back = validation_family.rows_from_columns(io.read_table(tmp_path / "o.csv"))
     orders = [{"case": "constant", "solver": "timestep", "order": 1.0}]
     energy = [{"check": "conservation", "solver": "reference", "param": 1e-6, "value": 1e-5}]
     apriori = [{"fraction": 1.0, "min_margin": 2.0, "n_samples": 10}]
-    out = v.headline_numbers(back, orders, energy, apriori)
+    out = validation_family.headline_numbers(back, orders, energy, apriori)
     assert out["orbit_max_error_reference"] == orbit[0]["error"]
     assert out["orbit_events_agree_reference"] is True
     assert out["order_constant_timestep"] == 1.0
@@ -185,4 +186,4 @@ def test_headline_numbers_from_tables(tmp_path):
     # a failed run stays in the table, with its reason, and is counted
     assert orbit[0]["reason"] == ""
     capped = [dict(orbit[0], status="failed", reason="step cap max_steps=3 reached")]
-    assert v.headline_numbers(capped, [], [], [])["failed_runs"] == 1
+    assert validation_family.headline_numbers(capped, [], [], [])["failed_runs"] == 1

@@ -8,10 +8,10 @@ config.setdefault("continuity", {})
 validate(config["continuity"], "../schemas/continuity.schema.yaml")
 
 try:
-    from nofall.checks import continuity as continuity_lib
+    from nofall.families import continuity as continuity_lib
 except ImportError:  # snakemake run outside the project venv: use the source tree
     sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall.checks import continuity as continuity_lib
+    from nofall.families import continuity as continuity_lib
 
 # Cross-key checks the schema cannot express (min < max, unique names, ...), before any job.
 continuity_lib.check_section(config["continuity"])

@@ -3,6 +3,7 @@ import sys
 
 from nofall import Forcing, Pendulum, io
 from nofall.checks import continuity as C
+from nofall.families import continuity as continuity_family
 from nofall.io import provenance
 from nofall.wazewski import LinearCurve
 
@@ -17,11 +18,11 @@ for case in sec["cases"]:
                                    jump_tol=sec["jump_tol"], refine_steps=sec["refine_steps"],
                                    rtol=sec["rtol"], atol=sec["rtol"] / 100.0)
     part = {"case": [case["name"]] * len(em), "t0": [float(case["t0"])] * len(em),
-            "horizon": [float(case["horizon"])] * len(em), **C.exit_map_rows(em)}
+            "horizon": [float(case["horizon"])] * len(em), **continuity_family.exit_map_rows(em)}
     for k, v in part.items():
         cols.setdefault(k, []).extend(list(v))
-    jumps += [{"case": case["name"], **j} for j in C.jump_rows(js)]
-    row = {"case": case["name"], **C.exit_summary(em, js, info)}
+    jumps += [{"case": case["name"], **j} for j in continuity_family.jump_rows(js)]
+    row = {"case": case["name"], **continuity_family.exit_summary(em, js, info)}
     summary.append(row)
     print(row)
 meta = provenance({"pendulum": p.pendulum, "continuity.exit_map": sec}, p.seed,

@@ -3,13 +3,13 @@ import sys
 
 import nofall
 from nofall import io
-from nofall.checks import continuity as C
+from nofall.families import continuity as continuity_family
 from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 inp, p = snakemake.input, snakemake.params
 t = {k: io.read_rows(getattr(inp, k)) for k in ("table", "slopes", "summary", "jumps")}
-numbers = C.headline_numbers(t["table"], t["slopes"], t["summary"], t["jumps"])
+numbers = continuity_family.headline_numbers(t["table"], t["slopes"], t["summary"], t["jumps"])
 meta = provenance({"pendulum": p.pendulum, "continuity": p.section}, p.seed, nofall_version=nofall.__version__)
 io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})
 print(numbers)

@@ -3,13 +3,13 @@ import sys
 
 import nofall
 from nofall import io
-from nofall.checks import uniqueness as U
+from nofall.families import uniqueness as uniqueness_family
 from nofall.io import provenance
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 inp, p = snakemake.input, snakemake.params
 t = {k: io.read_rows(getattr(inp, k)) for k in ("summary", "transversality", "rates", "solvers", "backward")}
-numbers = U.headline_numbers(t["summary"], t["transversality"], t["rates"], t["solvers"], t["backward"][0])
+numbers = uniqueness_family.headline_numbers(t["summary"], t["transversality"], t["rates"], t["solvers"], t["backward"][0])
 meta = provenance({"pendulum": p.pendulum, "uniqueness": p.section}, p.seed, nofall_version=nofall.__version__)
 io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})
 print(numbers)

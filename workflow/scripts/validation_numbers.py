@@ -3,12 +3,12 @@ import sys
 
 import nofall
 from nofall import io, siconos_compare
-from nofall import validation as v
+from nofall.families import validation as validation_family
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 inp, p = snakemake.input, snakemake.params
 tables = {k: io.read_rows(getattr(inp, k)) for k in ("orbits", "orders", "energy", "apriori")}
-numbers = v.headline_numbers(tables["orbits"], tables["orders"], tables["energy"], tables["apriori"])
+numbers = validation_family.headline_numbers(tables["orbits"], tables["orders"], tables["energy"], tables["apriori"])
 numbers.update(siconos_compare.headline_numbers(io.read_rows(inp.siconos)))
 numbers.update(siconos_compare.section_numbers(p.validation["siconos"], p.validation["orbit"]["cases"]))
 # the Siconos build the comparison ran (recorded by its toolchain check in the table's sidecar)

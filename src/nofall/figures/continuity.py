@@ -1,6 +1,6 @@
 """Figures of the continuity family: eps(delta) curves and the exit map along a curve of starts.
 
-Inputs are table rows (lists of dicts, as ``nofall.validation.rows_from_columns`` returns them).
+Inputs are table rows (lists of dicts, as ``nofall.families.validation.rows_from_columns`` returns them).
 Units: q [rad], p [rad/s], t [s]; delta in the unit of the perturbed coordinate.
 """
 

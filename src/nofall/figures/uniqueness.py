@@ -1,6 +1,6 @@
 """Figures of the uniqueness family: inequality (4) and its control, solver convergence, backward merge.
 
-Inputs are table rows (lists of dicts, as ``nofall.validation.rows_from_columns`` returns them).
+Inputs are table rows (lists of dicts, as ``nofall.families.validation.rows_from_columns`` returns them).
 Units: q [rad], p [rad/s], t [s], rho [1/s].
 """
 
