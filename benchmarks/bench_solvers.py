@@ -1,12 +1,13 @@
 """Speed of the compiled event solver: 1 and 2 threads, the C yardstick, the reference, first-call cost.
 
-    .venv/bin/python benchmarks/bench_solvers.py [--rounds R] [--n N] [--ref-sample M] [--json PATH]
+    .venv/bin/python benchmarks/bench_solvers.py [--rounds R] [--reps K] [--n N] [--ref-sample M] [--json PATH]
 
 Two batches of N = 10000 starts, q0 = 0.2 + 2.7 i/(N-1) rad, p0 = 0.5 rad/s, l = 1 m, g = 9.81 m/s^2,
 a(t) = A sin(3 t), t in [0, 20] s, rtol 1e-8, atol 1e-10: "standard" (mu = 0.3, A = 5 m/s^2, every start
 falls) and "sticky" (mu = 1.0, A = 2 m/s^2, long stick episodes). Per batch and round, interleaved:
 ``simulate_batch`` on 1 numba thread, on 2 threads, and the C yardstick (one thread) when ``cc`` and its
-source (``--c-source``, default ../shared/perf/pend.c beside the repository) are present. Medians over
+source (``--c-source``, default ../shared/perf/pend.c beside the repository) are present. Each timed
+sample is the median of K consecutive batches (``--reps``, the C yardstick's own --reps alike). Medians over
 the rounds are reported, of wall time and of CPU time (on a machine shared with other work the CPU time
 of a one-thread run is the steadier per-core measure). Printed: traj/s, accepted steps, RHS
 evaluations per trajectory, statuses, the ratio nofall/C per core, the 2-thread speed-up, and the load
@@ -108,14 +109,20 @@ def _pendulum(name: str) -> tuple[nofall.Pendulum, nofall.Forcing]:
     return nofall.Pendulum(l=L, g=G, mu=mu), nofall.Forcing.harmonic(amplitude=amplitude, omega=OMEGA)
 
 
-def time_batch(name: str, n: int, threads: int) -> dict:
-    """One ``simulate_batch`` call of batch ``name`` on ``threads`` numba threads: wall and CPU time."""
+def time_batch(name: str, n: int, threads: int, reps: int = 1) -> dict:
+    """``reps`` consecutive ``simulate_batch`` calls of batch ``name`` on ``threads`` numba threads: the
+    median wall and CPU time of one call (one call lasts ~0.1 s; a run of several averages out the
+    host's short stalls, and the C yardstick is timed the same way with its --reps)."""
     pend, forcing = _pendulum(name)
     q0s, p0s = _starts(n)
     numba.set_num_threads(threads)
-    w, c = time.perf_counter(), time.process_time()
-    batch = nofall.simulate_batch(pend, forcing, q0s, p0s, 0.0, T1, rtol=RTOL, atol=ATOL)
-    wall, cpu = time.perf_counter() - w, time.process_time() - c
+    walls, cpus = [], []
+    for _ in range(reps):
+        w, c = time.perf_counter(), time.process_time()
+        batch = nofall.simulate_batch(pend, forcing, q0s, p0s, 0.0, T1, rtol=RTOL, atol=ATOL)
+        walls.append(time.perf_counter() - w)
+        cpus.append(time.process_time() - c)
+    wall, cpu = statistics.median(walls), statistics.median(cpus)
     numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
     statuses, counts = np.unique(batch.status, return_counts=True)
     return {"wall_s": wall, "cpu_s": cpu, "accepted_steps": int(batch.n_steps.sum()),
@@ -133,17 +140,19 @@ def build_c(source: Path) -> Path | None:
     return exe if proc.returncode == 0 else None
 
 
-def time_c(exe: Path, name: str, n: int) -> dict:
-    """One run of the C yardstick on batch ``name``: its own batch wall time, and its CPU time (rusage)."""
+def time_c(exe: Path, name: str, n: int, reps: int = 1) -> dict:
+    """One run of the C yardstick on batch ``name`` with ``reps`` repetitions: the median wall time of one
+    batch as it reports it, and its CPU time per batch (rusage of the whole process / reps)."""
     mu, amplitude = REGIMES[name]
     r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    out = subprocess.run([str(exe), "--B", str(n), "--reps", "1", "--nevent", "1", "--mu", repr(mu), "--A", repr(amplitude),
+    out = subprocess.run([str(exe), "--B", str(n), "--reps", str(reps), "--nevent", "1", "--mu", repr(mu), "--A", repr(amplitude),
                           "--omega", repr(OMEGA), "--t1", repr(T1), "--p0", repr(P0), "--rtol", repr(RTOL), "--atol", repr(ATOL)],
                          capture_output=True, text=True, check=True).stdout
     r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     field = {m.group(1): m.group(2) for m in re.finditer(r"^(\w+) (\S+)", out, re.M)}
     st = re.search(r"t1_moving (\d+)\s+t1_stuck (\d+)\s+exit_q0 (\d+)\s+exit_qpi (\d+)", out)
-    return {"wall_s": float(field["median_time_s"]), "cpu_s": (r1.ru_utime + r1.ru_stime) - (r0.ru_utime + r0.ru_stime),
+    cpu = ((r1.ru_utime + r1.ru_stime) - (r0.ru_utime + r0.ru_stime)) / reps
+    return {"wall_s": float(field["median_time_s"]), "cpu_s": cpu,
             "accepted_steps": int(field["total_accepted_steps"]), "rhs_per_traj": float(field["rhs_per_traj"]),
             "statuses": {k: v for k, v in (("survived", int(st.group(1)) + int(st.group(2))), ("exit_left", int(st.group(3))),
                                            ("exit_right", int(st.group(4)))) if v} if st else {}}
@@ -158,16 +167,17 @@ def strand_balance(work: np.ndarray, strands: int = 2) -> dict:
     return {"contiguous": total / max(blocks), "interleaved": total / max(inter)}
 
 
-def run_regime(name: str, n: int, rounds: int, c_exe: Path | None) -> dict:
-    """Interleaved rounds of 1 thread, 2 threads and C on one batch; medians."""
+def run_regime(name: str, n: int, rounds: int, c_exe: Path | None, reps: int = 1) -> dict:
+    """Interleaved rounds of 1 thread, 2 threads and C on one batch (``reps`` batches each); medians."""
     time_batch(name, min(n, 10), 1)  # compile or cache load, not timed
     runs: dict[str, list[dict]] = {"nofall_1": [], "nofall_2": [], "C": []}
     for _ in range(rounds):
-        runs["nofall_1"].append(time_batch(name, n, 1))
-        runs["nofall_2"].append(time_batch(name, n, 2))
+        runs["nofall_1"].append(time_batch(name, n, 1, reps))
+        runs["nofall_2"].append(time_batch(name, n, 2, reps))
         if c_exe is not None:
-            runs["C"].append(time_c(c_exe, name, n))
-    out = {"regime": name, "mu": REGIMES[name][0], "amplitude": REGIMES[name][1], "n": n, "rounds": rounds}
+            runs["C"].append(time_c(c_exe, name, n, reps))
+    out = {"regime": name, "mu": REGIMES[name][0], "amplitude": REGIMES[name][1], "n": n, "rounds": rounds,
+           "reps": reps}
     for key, rs in runs.items():
         if not rs:
             continue
@@ -254,7 +264,8 @@ def print_report(rows: list[dict], refs: list[dict | None], fresh: dict | None, 
     print(f"nofall {env['nofall']}, Python {env['python']}, numba {env.get('numba', '?')}, {env['cpu_count']} CPUs; "
           f"load average (1 min) {load[0]:.1f} before, {load[1]:.1f} after")
     print(f"l={L} m, g={G} m/s^2, a(t)=A sin({OMEGA} t), q0 in [{Q0_RANGE[0]}, {Q0_RANGE[1]}] rad, p0={P0} rad/s, "
-          f"t1={T1} s, rtol={RTOL}, atol={ATOL}; medians of {rows[0]['rounds']} interleaved rounds")
+          f"t1={T1} s, rtol={RTOL}, atol={ATOL}; medians of {rows[0]['rounds']} interleaved rounds of "
+          f"{rows[0]['reps']} batches each")
     print()
     print("| batch | solver | traj/s (wall) | traj/s per CPU-s | accepted steps | RHS/traj | statuses |")
     print("|---|---|---|---|---|---|---|")
@@ -294,6 +305,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--n", type=int, default=10000, help="batch size N (default: %(default)s)")
     ap.add_argument("--rounds", type=int, default=7, help="interleaved rounds, medians reported (default: %(default)s, as measured in the README)")
+    ap.add_argument("--reps", type=int, default=5,
+                    help="batches per timed sample, median taken (default: %(default)s; the C yardstick alike)")
     ap.add_argument("--ref-sample", type=int, default=100, metavar="M",
                     help="starts run through the reference solver, evenly spread; 0 skips (default: %(default)s)")
     ap.add_argument("--fresh-runs", type=int, default=3, help="warm fresh processes timed, median reported; 0 skips (default: 3)")
@@ -302,7 +315,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="C yardstick source; skipped if absent (default: ../shared/perf/pend.c beside the repository)")
     ap.add_argument("--json", type=Path, default=None, metavar="PATH", help="also write the results as JSON")
     args = ap.parse_args(argv)
-    for name in ("n", "rounds"):
+    for name in ("n", "rounds", "reps"):
         if getattr(args, name) < 1:
             ap.error(f"--{name} must be >= 1, got {getattr(args, name)}")
     if numba.config.NUMBA_NUM_THREADS < 2:
@@ -311,7 +324,7 @@ def main(argv: list[str] | None = None) -> int:
     env = environment()
     load0 = os.getloadavg()[0]
     c_exe = build_c(args.c_source)
-    rows = [run_regime(name, args.n, args.rounds, c_exe) for name in (args.regime or list(REGIMES))]
+    rows = [run_regime(name, args.n, args.rounds, c_exe, args.reps) for name in (args.regime or list(REGIMES))]
     refs = [reference_check(r, args.ref_sample) if args.ref_sample > 0 else None for r in rows]
     load1 = os.getloadavg()[0]
     fresh = fresh_process(args.fresh_runs) if args.fresh_runs > 0 else None
