@@ -10,8 +10,9 @@ source (``--c-source``, default ../shared/perf/pend.c beside the repository) are
 sample is the median of K consecutive batches (``--reps``, the C yardstick's own --reps alike). Medians over
 the rounds are reported, of wall time and of CPU time (on a machine shared with other work the CPU time
 of a one-thread run is the steadier per-core measure). Printed: traj/s, accepted steps, RHS
-evaluations per trajectory, statuses, the ratio nofall/C per core, the 2-thread speed-up, and the load
-average before and after.
+evaluations per trajectory, statuses, the ratio nofall/C per core, the 2-thread speed-up, the machine's
+own two-core scaling (two C runs started at once against one: the ceiling for the speed-up on a host
+shared with other guests), and the load average before and after.
 
 Then a sample of M starts (default 100) runs through the reference solver: the statuses must agree and
 the exit times lie within 1e-5 s (exit status 1 otherwise). Last, first-call cost in fresh
@@ -140,16 +141,37 @@ def build_c(source: Path) -> Path | None:
     return exe if proc.returncode == 0 else None
 
 
+def _c_command(exe: Path, name: str, n: int, reps: int) -> list[str]:
+    mu, amplitude = REGIMES[name]
+    return [str(exe), "--B", str(n), "--reps", str(reps), "--nevent", "1", "--mu", repr(mu), "--A", repr(amplitude),
+            "--omega", repr(OMEGA), "--t1", repr(T1), "--p0", repr(P0), "--rtol", repr(RTOL), "--atol", repr(ATOL)]
+
+
+def _c_field(out: str) -> dict[str, str]:
+    return {m.group(1): m.group(2) for m in re.finditer(r"^(\w+) (\S+)", out, re.M)}
+
+
+def time_c_pair(exe: Path, name: str, n: int, reps: int = 1) -> float:
+    """Two C yardstick runs started at once: the slower one's median batch wall time [s].
+
+    One C batch time over this is the machine's own two-core scaling for independent single-thread work
+    (2.0 on two free cores; less where the host's other guests take time from one of them), the
+    ceiling the 2-thread speed-up of nofall is read against.
+    """
+    procs = [subprocess.Popen(_c_command(exe, name, n, reps), stdout=subprocess.PIPE, text=True) for _ in range(2)]
+    outs = [pr.communicate()[0] for pr in procs]
+    if any(pr.returncode for pr in procs):
+        raise RuntimeError(f"C yardstick failed (status {[pr.returncode for pr in procs]})")
+    return max(float(_c_field(o)["median_time_s"]) for o in outs)
+
+
 def time_c(exe: Path, name: str, n: int, reps: int = 1) -> dict:
     """One run of the C yardstick on batch ``name`` with ``reps`` repetitions: the median wall time of one
     batch as it reports it, and its CPU time per batch (rusage of the whole process / reps)."""
-    mu, amplitude = REGIMES[name]
     r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    out = subprocess.run([str(exe), "--B", str(n), "--reps", str(reps), "--nevent", "1", "--mu", repr(mu), "--A", repr(amplitude),
-                          "--omega", repr(OMEGA), "--t1", repr(T1), "--p0", repr(P0), "--rtol", repr(RTOL), "--atol", repr(ATOL)],
-                         capture_output=True, text=True, check=True).stdout
+    out = subprocess.run(_c_command(exe, name, n, reps), capture_output=True, text=True, check=True).stdout
     r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    field = {m.group(1): m.group(2) for m in re.finditer(r"^(\w+) (\S+)", out, re.M)}
+    field = _c_field(out)
     st = re.search(r"t1_moving (\d+)\s+t1_stuck (\d+)\s+exit_q0 (\d+)\s+exit_qpi (\d+)", out)
     cpu = ((r1.ru_utime + r1.ru_stime) - (r0.ru_utime + r0.ru_stime)) / reps
     return {"wall_s": float(field["median_time_s"]), "cpu_s": cpu,
@@ -171,11 +193,13 @@ def run_regime(name: str, n: int, rounds: int, c_exe: Path | None, reps: int = 1
     """Interleaved rounds of 1 thread, 2 threads and C on one batch (``reps`` batches each); medians."""
     time_batch(name, min(n, 10), 1)  # compile or cache load, not timed
     runs: dict[str, list[dict]] = {"nofall_1": [], "nofall_2": [], "C": []}
+    pair: list[float] = []
     for _ in range(rounds):
         runs["nofall_1"].append(time_batch(name, n, 1, reps))
         runs["nofall_2"].append(time_batch(name, n, 2, reps))
         if c_exe is not None:
             runs["C"].append(time_c(c_exe, name, n, reps))
+            pair.append(time_c_pair(c_exe, name, n, reps))
     out = {"regime": name, "mu": REGIMES[name][0], "amplitude": REGIMES[name][1], "n": n, "rounds": rounds,
            "reps": reps}
     for key, rs in runs.items():
@@ -190,6 +214,8 @@ def run_regime(name: str, n: int, rounds: int, c_exe: Path | None, reps: int = 1
     if "C" in out:
         out["ratio_to_C_wall"] = out["C"]["wall_s"] / out["nofall_1"]["wall_s"]
         out["ratio_to_C_cpu"] = out["C"]["cpu_s"] / out["nofall_1"]["cpu_s"]
+        out["C_pair_wall_s_all"] = pair
+        out["machine_2_core_scaling"] = 2.0 * out["C"]["wall_s"] / statistics.median(pair)
     out["_batch"] = runs["nofall_1"][-1]["_batch"]
     # machine-independent: RHS evaluations per start as the work measure
     out["balance_2_strands"] = strand_balance(out["_batch"].n_rhs)
@@ -280,8 +306,10 @@ def print_report(rows: list[dict], refs: list[dict | None], fresh: dict | None, 
         c = (f"nofall/C per core {r['ratio_to_C_wall']:.2f} (wall), {r['ratio_to_C_cpu']:.2f} (CPU)" if "C" in r
              else "C yardstick not run (no cc or no source)")
         b = r["balance_2_strands"]
+        m = (f"; two C runs at once do {r['machine_2_core_scaling']:.2f}x the work of one (the machine's own two-core "
+             f"scaling)" if "machine_2_core_scaling" in r else "")
         print(f"{r['regime']}: {c}; 2 threads / 1 thread {r['speedup_2_threads']:.2f}x (wall); split of the RHS work "
-              f"over 2 threads allows {b['interleaved']:.3f}x interleaved ({b['contiguous']:.3f}x as contiguous blocks)")
+              f"over 2 threads allows {b['interleaved']:.3f}x interleaved ({b['contiguous']:.3f}x as contiguous blocks){m}")
     for r, ref in zip(rows, refs):
         if ref is None:
             continue
