@@ -1,4 +1,4 @@
-"""Cost of the survivor classes (issue 11): a sweep sub-grid with and without ``classify``.
+"""Cost of the survivor classes: a sweep sub-grid with and without ``classify``.
 
     .venv/bin/python benchmarks/bench_classes.py [--sweep harmonic_w3] [--n-mu 5] [--n-amp 7]
 

@@ -1,4 +1,4 @@
-"""Time of one ``nofall.periodic.find_periodic`` call per orbit kind (issue 11: target <= 1 s per orbit).
+"""Time of one ``nofall.periodic.find_periodic`` call per orbit kind (target <= 1 s per orbit).
 
     .venv/bin/python benchmarks/bench_periodic.py [--repeat R] [--json PATH]
 

@@ -347,7 +347,7 @@ def test_the_finite_check_reaches_every_depth(tmp_path):
             check(bad)
 
 
-# -- one short message (issue 18): a misspelt key, section or top-level key, and a swallowed target ----
+# -- one short message: a misspelt key, section or top-level key, and a swallowed target ----
 SHORT_CASES = [
     # (id, YAML, text the message must hold, closest valid name it must suggest)
     ("misspelt_key", "pendulum: {lenght: 1.0}", "pendulum.lenght", "'pendulum.l'"),

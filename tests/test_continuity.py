@@ -119,7 +119,7 @@ def test_headline_numbers_keys_and_values():
 
 def test_degenerate_states_are_continuous_from_both_sides():
     # at rest on the edge pi/2 + atan(mu) of the stick band (a = 0): inside it stays, outside it slides
-    # off; both sides must give eps(delta) -> 0 (issue 11)
+    # off; both sides must give eps(delta) -> 0
     from nofall.checks import continuity as C
 
     pend, f = Pendulum(mu=0.5), Forcing.constant(0.0)

@@ -288,7 +288,7 @@ def test_figures_write_files(tmp_path):
 
 
 def test_nonempty_test_is_exact_at_the_tangency():
-    # A = mu g on the grid: the arctangents alone round some of these to "empty" (issue 11)
+    # A = mu g on the grid: the arctangents alone round some of these to "empty"
     mus = np.linspace(0.0, 2.0, 41)
     amps = np.linspace(0.0, 3.0, 61)
     n = sum(eq.central_interval_nonempty(m, -r, r) for m in mus for r in amps)

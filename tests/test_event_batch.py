@@ -1,5 +1,5 @@
 """The batch path of the event kernel: the standard batch's statuses, independence of the thread
-count, the load split over threads, and the size of the kernel's functions (issue 14)."""
+count, the load split over threads, and the size of the kernel's functions."""
 
 from __future__ import annotations
 

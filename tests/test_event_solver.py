@@ -45,7 +45,7 @@ def _compare(pend, a, q0, p0, t1, **opts):
 
 @pytest.mark.parametrize("name,mu,a,q0,p0,t1", CLOSED_FORM_CASES, ids=[c[0] for c in CLOSED_FORM_CASES])
 def test_matches_closed_form(name, mu, a, q0, p0, t1):
-    # Acceptance criterion of the foundation issue: <= 1e-9 in state and event times at
+    # The solver's accuracy target: <= 1e-9 in state and event times at
     # rtol = atol = 1e-12. DOPRI5's global error there is ~1e-11, so 1e-9 leaves a 100x margin
     # for the quartic interpolant used at events.
     ex, tr, err = _compare(Pendulum(1.0, G, mu), a, q0, p0, t1)

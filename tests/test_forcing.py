@@ -149,7 +149,7 @@ def test_constructor_validation():
         Forcing.multiharmonic([1.0], [-2.0])
 
 
-# -- Forcing.period() (issue 11) ----------------------------------------------------------------------
+# -- Forcing.period() ------------------------------------------------------------------------------
 @pytest.mark.parametrize("f,expected", [
     (Forcing.harmonic(3.0, 2.0, 0.7), math.pi),
     (Forcing.harmonic(8.0, 3.0), 2.0 * math.pi / 3.0),

@@ -1,4 +1,4 @@
-"""Regressions of issue 13 in the solver kernels: the stick scan counts against the caps and stops
+"""Regressions in the solver kernels: the stick scan counts against the caps and stops
 when time no longer advances; a start whose first step underflows fails cleanly per trajectory; a
 batch says why each trajectory failed.
 
@@ -62,7 +62,7 @@ def run_case(which: str, t0: float, t1: float, **kw) -> dict:
     return json.loads(proc.stdout.strip().splitlines()[-1])
 
 
-# Issue 13, item 1: mu = 1, a = sin 3t held at q = pi/2 sticks for ever (A < mu g).
+# mu = 1, a = sin 3t held at q = pi/2 sticks for ever (A < mu g).
 @pytest.mark.parametrize("which", ["event", "reference"])
 def test_stick_scan_counts_against_max_steps(which):
     r = run_case(which, 0.0, 1e9, max_steps=10, max_events=10)  # was: 31 s, "survived"
@@ -121,7 +121,7 @@ def unchecked(cls, **fields):
     return obj
 
 
-# Issue 13, item 3: h0 = 0 from initial_step (d1 = inf) raised ZeroDivisionError / SystemError.
+# h0 = 0 from initial_step (d1 = inf) raised ZeroDivisionError / SystemError.
 OVERFLOW_STARTS = [
     ("p0=1e154", Pendulum(mu=0.3), Forcing.harmonic(5.0, 3.0), 1.0, 1e154),
     ("p0=1e200", Pendulum(mu=0.3), Forcing.harmonic(5.0, 3.0), 1.0, 1e200),
@@ -142,7 +142,7 @@ def test_overflowing_start_fails_cleanly(name, pend, forcing, q0, p0):
     assert b.fail_reasons[b.fail_code[0]] == "step size underflow"
 
 
-# Issue 13, minor: a failure reason per trajectory in BatchResult.
+# A failure reason per trajectory in BatchResult.
 def test_batch_result_gives_a_reason_per_trajectory():
     pend, f = Pendulum(mu=0.3), Forcing.harmonic(5.0, 3.0)
     b = simulate_batch(pend, f, [0.05, 1.5], 0.0, 0.0, 20.0, rtol=1e-8, atol=1e-10, max_steps=20)

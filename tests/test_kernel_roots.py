@@ -1,4 +1,4 @@
-"""Event location on the dense output (issue 14): ``poly_root`` (Illinois with a bisection safeguard)
+"""Event location on the dense output: ``poly_root`` (Illinois with a bisection safeguard)
 against the bisection it replaced, and the vectorised decoding of batch statuses and modes."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Periodic non-falling solutions (issue 11): closed forms, the stick–slip orbit of the moving case,
+"""Periodic non-falling solutions: closed forms, the stick–slip orbit of the moving case,
 a slip-only orbit, period-k, far starts and bad input.
 
 Tolerances. The event solver runs at rtol 1e-12, atol 1e-14. Multipliers of slip orbits come from the

@@ -1,4 +1,4 @@
-"""The periodic family's library (issue 11): orbits of the cases, the horizon study, numbers, figures."""
+"""The periodic family's library: orbits of the cases, the horizon study, numbers, figures."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Regression tests of issue 13 (reliability defects found by adversarial input).
+"""Regression tests of reliability defects found by adversarial input.
 
 Each test fails on the code before the fix (f0122c0) and states the defect it pins. The rule they
 check: bad input gives a ``ValueError`` naming the parameter and value (before any work), a CLI exit 2

@@ -1,4 +1,4 @@
-"""The DAG on a real SLURM cluster (issue 16).
+"""The DAG on a real SLURM cluster.
 
 Fast: ``nofall.runcompare`` (the comparison ``make slurm-test`` prints), the profile and the
 local-rule list against the workflow's rules, the cluster script's usage.

@@ -1,4 +1,4 @@
-"""Survivor classes (issue 11): all-time ranges, permanent sets, classes from shoot, honest t_resolved."""
+"""Survivor classes: all-time ranges, permanent sets, classes from shoot, honest t_resolved."""
 
 from __future__ import annotations
 
@@ -53,7 +53,7 @@ def test_random_law_has_no_permanent_equilibrium_with_amplitude_above_mu_g(mu, r
 
 
 def test_random_law_survivor_is_not_a_permanent_equilibrium():
-    # mu = 1, A/g = 1.4: at rest through [0, 20] s but released later (issue 11: falls at ~104 s)
+    # mu = 1, A/g = 1.4: at rest through [0, 20] s but released later (falls at ~104 s)
     pend, f = Pendulum(mu=1.0), Forcing.random_smooth(1.4 * G, 10.0, 8, seed=1)
     sv = shoot(pend, f, LinearCurve(1.0), horizon=20.0, n_grid=65, rtol=1e-10, atol=1e-12, confirm=False)
     assert sv.survivor_class == "finite_horizon", sv.class_reason
@@ -87,7 +87,7 @@ def test_moving_case_shadows_an_unstable_periodic_orbit():
     sv = shoot(pend, f, LinearCurve(1.0), horizon=20.0, confirm=False)
     assert sv.survivor_class == "periodic", sv.class_reason
     assert sv.period_residual <= survivors.PERIODIC_RESIDUAL
-    # the stick-slip orbit's return-map slope (issue 11: about 90 per period); unstable
+    # the stick-slip orbit's return-map slope (about 90 per period); unstable
     assert 30.0 < sv.max_multiplier < 300.0
 
 
@@ -147,7 +147,7 @@ def test_chain_resolved_stops_at_the_first_large_join():
 
 
 def test_t_resolved_on_the_moving_case():
-    # mu = 0.5, a = 8 sin 3t: the refreshed chain reaches the horizon, its joins do not (issue 11)
+    # mu = 0.5, a = 8 sin 3t: the refreshed chain reaches the horizon, its joins do not
     pend, f = Pendulum(mu=0.5), Forcing.harmonic(8.0, 3.0)
     sv = shoot(pend, f, LinearCurve(1.0), horizon=20.0, tol=1e-12, confirm=False, classify=False)
     assert sv.t_survived == 20.0 and sv.n_refresh >= 1

@@ -359,7 +359,7 @@ def test_unreached_survivors_are_reported_with_the_time_reached(parsed):
     assert num["reached_horizon_share"] == pytest.approx(1.0 - len(moving) / len(rows), rel=1e-15)
 
 
-# -- Proposition 1's boundary case (issue 11) ----------------------------------------------------------
+# -- Proposition 1's boundary case ------------------------------------------------------------------
 def test_boundary_sweep_yields_class_boundary_only_where_flat_is_permanent():
     # the flat survivor rests ~1e-13 rad above q = 0, so the reference solver must be that accurate to
     # confirm it (at rtol 1e-10 it stops 7e-12 rad below q = 0): tolerances as in nofall.wazewski.shoot

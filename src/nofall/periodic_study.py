@@ -18,7 +18,7 @@ from nofall import _validate, io
 from nofall.forcing import Forcing
 from nofall.model import Pendulum
 
-#: Columns of results/sweeps/horizon.csv (issue 11), then the extras the figure needs.
+#: Columns of results/sweeps/horizon.csv, then the extras the figure needs.
 HORIZON_COLUMNS = ("sweep", "mu", "amp_over_g", "horizon", "survivor_class", "kind", "survival_fraction", "t_direct",
                    "t_resolved", "interval_width", "reached_horizon", "n_trajectories")
 #: Columns of results/periodic/orbits.csv: the case, its survivor, its orbit (nofall.periodic.orbit_row).

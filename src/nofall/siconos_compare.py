@@ -35,7 +35,7 @@ SICONOS_PYTHON_ENV = "NOFALL_SICONOS_PYTHON"
 SICONOS_DEB = "python3-siconos"
 #: The two ways of writing the state-dependent friction bound (see workflow/scripts/siconos_run.py).
 FORMS = ("linear", "nonlinear")
-#: Acceptance levels of the cross-check (issue 19): pairwise orders in this band, extrapolated
+#: Acceptance levels of the cross-check: pairwise orders in this band, extrapolated
 #: differences at most DIFF_LEVEL; the numbers count how many ladders meet them.
 ORDER_BAND = (0.9, 1.1)
 DIFF_LEVEL = 1e-6

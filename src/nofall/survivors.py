@@ -27,7 +27,7 @@ from nofall.model import STICK, Pendulum
 CLASSES = ("permanent_equilibrium", "periodic", "boundary", "finite_horizon", "none")
 #: Classes that show survival for all time (not only up to a horizon).
 ALL_TIME = ("permanent_equilibrium", "periodic", "boundary")
-#: Largest |P(x) - x| of the stroboscopic map accepted as a closed orbit (issue 11).
+#: Largest |P(x) - x| of the stroboscopic map accepted as a closed orbit.
 PERIODIC_RESIDUAL = 1e-10
 #: Period [s] used for a constant law (every positive period is one; this one keeps the map cheap).
 CONSTANT_PERIOD = 1.0
