@@ -327,11 +327,11 @@ def test_scaling_rows_count_the_shootings_cost(parsed, tmp_path):
 
 
 def test_setup_numbers_describe_the_grids(parsed):
-    num = sweeps.setup_numbers(list(parsed.values()))
+    num = sweeps.setup_numbers(list(parsed.values()), paper_sweep="harmonic_w1")
     assert num["mu_max"] == 2.0 and num["amp_max"] == 3.0 and num["tol"] == 1e-8 and num["slope"] == 1.0
-    assert num["harmonic_omegas"] == "3" and math.isnan(num["phase_omega"])  # no sweep named PAPER_SWEEP
-    renamed = sweeps.parse_section(_with(0, name=sweeps.PAPER_SWEEP), PEND)
-    assert sweeps.setup_numbers(renamed)["phase_omega"] == 3.0
+    assert num["harmonic_omegas"] == "3" and math.isnan(num["phase_omega"])  # no sweep of that name
+    renamed = sweeps.parse_section(_with(0, name="harmonic_w1"), PEND)
+    assert sweeps.setup_numbers(renamed, paper_sweep="harmonic_w1")["phase_omega"] == 3.0
 
 
 def test_failed_exit_map_trajectories_are_counted_with_a_reason(parsed):

@@ -311,27 +311,6 @@ def get_sweep(section: Mapping[str, Any], pendulum: Mapping[str, Any] | None, na
     return parse_section(section_for(section, name), pendulum)[0]
 
 
-# -- output paths (the workflow's layout, pure functions of the parsed sweeps) -----------------------
-def chunk_paths(sweep: Sweep, directory: str, timing: bool = False) -> list[str]:
-    """Chunk tables of ``sweep`` under ``directory``, one per mu row, in row order."""
-    suffix = "_timing.csv" if timing else ".csv"
-    return [f"{directory}/chunks/{sweep.name}/mu{i}{suffix}" for i in range(sweep.n_chunks)]
-
-
-#: Figures of the family besides one phase diagram per sweep (``phase_<name>``).
-FIGURES = ("overview", "scaling")
-
-
-def target_paths(sweeps: Iterable[Sweep], directory: str) -> list[str]:
-    """Every output of the sweeps family under ``directory`` (tables, timing tables, figures, numbers)."""
-    out: list[str] = []
-    for sw in sweeps:
-        out += [f"{directory}/{sw.name}.csv", f"{directory}/{sw.name}_timing.csv"]
-        out += [f"{directory}/figures/phase_{sw.name}.{ext}" for ext in ("pdf", "png")]
-    out += [f"{directory}/figures/{f}.{ext}" for f in FIGURES for ext in ("pdf", "png")]
-    return out + [f"{directory}/scaling_timing.csv", f"{directory}/numbers.json"]
-
-
 # -- one grid point ----------------------------------------------------------------------------------
 def _default_shoot() -> Shooter:
     from nofall.wazewski import shoot
@@ -521,18 +500,18 @@ def _share(k: int, n: int) -> float:
     return float(k) / n if n else float("nan")
 
 
-#: The sweep whose phase diagram the paper shows (its section quotes this sweep's omega as phase_omega).
-PAPER_SWEEP = "harmonic_w1"
-
-
 def _fmt_list(values: Iterable[float]) -> str:
     return ", ".join(f"{v:g}" for v in values)
 
 
-def setup_numbers(sweeps: Sequence[Sweep]) -> dict[str, Any]:
-    """Numbers describing the sweeps' set-up (grid ranges, tolerance, curve, frequencies) for the paper."""
+def setup_numbers(sweeps: Sequence[Sweep], *, paper_sweep: str) -> dict[str, Any]:
+    """Numbers describing the sweeps' set-up (grid ranges, tolerance, curve, frequencies) for the paper.
+
+    ``paper_sweep`` names the sweep whose phase diagram the paper shows (the workflow's choice): its
+    omega is ``phase_omega``, NaN if no harmonic sweep has that name.
+    """
     harm = sorted({float(s.forcing["omega"]) for s in sweeps if s.family == "harmonic"})
-    paper = [s for s in sweeps if s.name == PAPER_SWEEP and s.family == "harmonic"]
+    paper = [s for s in sweeps if s.name == paper_sweep and s.family == "harmonic"]
     return {
         "mu_max": max(max(s.mu) for s in sweeps),
         "amp_max": max(max(s.amp_over_g) for s in sweeps),

@@ -2,16 +2,11 @@
 # to results/certificates/<name>.json (the certificate, or the reason it failed); a summary re-checks
 # every certificate from its file alone. Wall times go only to *_timing.csv.
 
-import sys
 
 config.setdefault("certificates", {})
 validate(config["certificates"], "../schemas/certificates.schema.yaml")
 
-try:
-    from nofall.rigorous import family as certificates_lib
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall.rigorous import family as certificates_lib
+from nofall.rigorous import family as certificates_lib
 
 certificates_lib.check_section(config["certificates"])
 

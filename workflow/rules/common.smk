@@ -1,8 +1,17 @@
 # Helpers shared by all the .smk files: config validation (before any job) and output paths.
 import functools
+import sys
 from pathlib import Path
 
 from snakemake.utils import validate as _snakemake_validate
+
+# Once for every rule file: the library from the source tree when snakemake runs outside the project
+# venv, and this folder's plain-Python helpers (the families' output layouts, e.g. sweeps_layout.py).
+try:
+    import nofall as _nofall_library
+except ImportError:
+    sys.path.insert(0, str(Path(workflow.basedir, "src")))
+sys.path.append(str(Path(workflow.basedir, "workflow", "rules")))
 
 
 def validate(data, schema, set_default=True):

@@ -2,16 +2,11 @@
 # in each regime (smooth slip, stick-slip, exit) and the exit map along p = c (q - pi/2) with its
 # jumps located and classified. Tables, figures and numbers.json under results/continuity/.
 
-import sys
 
 config.setdefault("continuity", {})
 validate(config["continuity"], "../schemas/continuity.schema.yaml")
 
-try:
-    from nofall.checks import continuity as continuity_lib
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall.checks import continuity as continuity_lib
+from nofall.checks import continuity as continuity_lib
 
 # Cross-key checks the schema cannot express (min < max, unique names, ...), before any job.
 continuity_lib.check_section(config["continuity"])

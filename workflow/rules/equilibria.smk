@@ -4,16 +4,11 @@
 # Wall times only go to sweep_timing.csv and results/benchmarks/; every other table is byte-identical
 # for any -j (simulate_batch computes each start independently of the thread count).
 
-import sys
 
 config.setdefault("equilibria", {})
 validate(config["equilibria"], "../schemas/equilibria.schema.yaml")
 
-try:
-    from nofall import equilibria as equilibria_lib
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall import equilibria as equilibria_lib
+from nofall import equilibria as equilibria_lib
 
 # Cross-key checks the schema cannot express (t1 > t0, min <= max), before any job: ValueError naming the key.
 equilibria_lib.check_section(config["equilibria"])

@@ -2,16 +2,11 @@
 # a Stribeck case, inequality (4) per law, Ważewski shooting under Stribeck and its sweep over
 # (mu_s/mu_d, v_s, A/g), every survivor classified -> results/friction/. Plugs in through the
 # registries of common.smk only. Every table is deterministic (the rho sampler is seeded).
-import sys
 
 config.setdefault("friction", {})
 validate(config["friction"], "../schemas/friction.schema.yaml")
 
-try:
-    from nofall import friction_family as friction_lib
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall import friction_family as friction_lib
+from nofall import friction_family as friction_lib
 
 # Cross-key checks (mu_d <= mu_s, unique names, increasing ranges), before any job.
 friction_lib.check_section(config["friction"])

@@ -1,16 +1,11 @@
 # Periodic non-falling solutions (issue 11): the periodic orbits that Wazewski survivors shadow, the
 # survivor classes of every sweep over (mu, A/g), and the horizon study (sweep points re-shot at longer
 # horizons) -> results/periodic/ and results/sweeps/horizon.csv. Needs sweeps.smk (SWEEPS, SWEEPS_DIR).
-import sys
 
 config.setdefault("periodic", {})
 validate(config["periodic"], "../schemas/periodic.schema.yaml")
 
-try:
-    from nofall import periodic_study as periodic_lib
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall import periodic_study as periodic_lib
+from nofall import periodic_study as periodic_lib
 
 # Cross-key checks (unique names, sweeps that exist, increasing horizons), before any job.
 periodic_lib.check_section(config["periodic"], list(SWEEPS))

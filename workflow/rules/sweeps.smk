@@ -3,16 +3,12 @@
 # drawn as phase diagrams and summarised in results/sweeps/numbers.json. Wall times only go to
 # *_timing.csv tables and results/benchmarks/; every other table is byte-identical for any -j and
 # for any chunking.
-import sys
 
 config.setdefault("sweeps", {})
 validate(config["sweeps"], "../schemas/sweeps.schema.yaml")
 
-try:
-    from nofall import sweeps as sweeps_lib
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall import sweeps as sweeps_lib
+from nofall import sweeps as sweeps_lib
+import sweeps_layout
 
 # Cross-key checks the schema cannot express (empty ranges, unique names, list lengths, scaling
 # indices), before any job: ValueError naming the key.
@@ -54,8 +50,8 @@ rule sweeps_merge:
     "Merge the mu rows of one sweep into results/sweeps/<sweep>.csv (byte-identical for any chunking)."
     input:
         lib=library_sources("../scripts/sweeps_merge.py"),
-        chunks=lambda wildcards: sweeps_lib.chunk_paths(SWEEPS[wildcards.sweep], SWEEPS_DIR),
-        timings=lambda wildcards: sweeps_lib.chunk_paths(SWEEPS[wildcards.sweep], SWEEPS_DIR, timing=True),
+        chunks=lambda wildcards: sweeps_layout.chunk_paths(SWEEPS[wildcards.sweep], SWEEPS_DIR),
+        timings=lambda wildcards: sweeps_layout.chunk_paths(SWEEPS[wildcards.sweep], SWEEPS_DIR, timing=True),
     output:
         table=report(
             f"{SWEEPS_DIR}/{{sweep}}.csv",
@@ -167,17 +163,18 @@ rule sweeps_numbers:
     params:
         section=canonical(config["sweeps"]),
         pendulum=canonical(config["pendulum"]),
+        paper_sweep=sweeps_layout.PAPER_SWEEP,
     conda:
         NOFALL_ENV
     script:
         "../scripts/sweeps_numbers.py"
 
 
-TARGETS["sweeps"] = lambda: sweeps_lib.target_paths(SWEEPS.values(), SWEEPS_DIR)
+TARGETS["sweeps"] = lambda: sweeps_layout.target_paths(SWEEPS.values(), SWEEPS_DIR)
 NUMBERS["sweeps"] = f"{SWEEPS_DIR}/numbers.json"
-# paper/sections/sweeps.tex shows the phase diagram of sweeps_lib.PAPER_SWEEP (in both configs)
+# paper/sections/sweeps.tex shows the phase diagram of sweeps_layout.PAPER_SWEEP (in both configs)
 PAPER_FIGURES["sweeps"] = [f"{SWEEPS_DIR}/figures/overview.pdf", f"{SWEEPS_DIR}/figures/scaling.pdf"] + [
-    f"{SWEEPS_DIR}/figures/phase_{name}.pdf" for name in SWEEPS if name == sweeps_lib.PAPER_SWEEP
+    f"{SWEEPS_DIR}/figures/phase_{name}.pdf" for name in SWEEPS if name == sweeps_layout.PAPER_SWEEP
 ]
 NOTEBOOK_INPUTS["sweeps"] = {
     "numbers": f"{SWEEPS_DIR}/numbers.json",

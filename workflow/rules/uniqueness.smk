@@ -3,16 +3,11 @@
 # three solvers at decreasing tolerance, and a pair of starts that merge in a stick (backward
 # non-uniqueness). Tables, figures and numbers.json under results/uniqueness/.
 
-import sys
 
 config.setdefault("uniqueness", {})
 validate(config["uniqueness"], "../schemas/uniqueness.schema.yaml")
 
-try:
-    from nofall.checks import uniqueness as uniqueness_lib
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall.checks import uniqueness as uniqueness_lib
+from nofall.checks import uniqueness as uniqueness_lib
 
 # Cross-key checks the schema cannot express (min < max, unique names, ...), before any job.
 uniqueness_lib.check_section(config["uniqueness"])

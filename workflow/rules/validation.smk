@@ -265,13 +265,8 @@ rule validation_numbers:
 # Siconos (INRIA) integrates the orbit arcs and a few forced stick-slip cases by Moreau-Jean with a
 # relay, in two forms of the friction bound, under /usr/bin/python3 (a separate process that imports
 # nothing of nofall); nofall.siconos_compare compares its runs with the event solver.
-import sys as _sys
 
-try:
-    from nofall import siconos_compare as _siconos
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    _sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall import siconos_compare as _siconos
+from nofall import siconos_compare as _siconos
 
 # (the section itself is validated, with its defaults, in common.smk); cross-key checks (every h divides output_dt and each t1, known case names) before any job
 SICONOS_SPEC = _siconos.siconos_spec(

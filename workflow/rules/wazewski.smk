@@ -3,16 +3,11 @@
 # solver; named single cases and families of disjoint lines -> results/wazewski/.
 # Wall times only go to *_timing.csv; every other table is byte-identical for any -j.
 
-import sys
 
 config.setdefault("wazewski", {})
 validate(config["wazewski"], "../schemas/wazewski.schema.yaml")
 
-try:
-    from nofall import wazewski as wazewski_lib
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall import wazewski as wazewski_lib
+from nofall import wazewski as wazewski_lib
 
 # Cross-key checks (curve sigma(0) < 0 < sigma(pi), unique names, distinct offsets), before any job.
 wazewski_lib.check_section(config["wazewski"])

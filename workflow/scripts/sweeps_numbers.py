@@ -8,7 +8,8 @@ from nofall.io import provenance
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 p = snakemake.params
 rows = [r for path in snakemake.input.tables for r in sweeps.read_rows(path)]
-numbers = {**sweeps.headline_numbers(rows), **sweeps.setup_numbers(sweeps.parse_section(p.section, p.pendulum))}
+setup = sweeps.setup_numbers(sweeps.parse_section(p.section, p.pendulum), paper_sweep=p.paper_sweep)
+numbers = {**sweeps.headline_numbers(rows), **setup}
 meta = provenance({"sweeps": p.section, "pendulum": p.pendulum}, p.section["seed"], nofall_version=nofall.__version__)
 io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})
 print(numbers)
