@@ -5,8 +5,8 @@ from pathlib import Path
 
 from snakemake.utils import validate as _snakemake_validate
 
-# Once for every rule file: the library from the source tree when snakemake runs outside the project
-# venv, and this folder's plain-Python helpers (the families' output layouts, e.g. sweeps_layout.py).
+# Once for all the .smk files here: the library from the source tree when snakemake runs outside the
+# project venv, and this folder's plain-Python helpers (a family's output layout, e.g. sweeps_layout.py).
 try:
     import nofall as _nofall_library
 except ImportError:
