@@ -56,11 +56,13 @@ debs:
 
 test: setup setup-slurm
 	$(BIN)/ruff check .
+	$(BIN)/snakefmt --check Snakefile workflow/rules
 	$(BIN)/python -m pytest -q
 
-# For iteration: ruff and every test but the slow DAG runs.
+# For iteration: ruff, snakefmt and every test but the slow DAG runs.
 test-fast: setup
 	$(BIN)/ruff check .
+	$(BIN)/snakefmt --check Snakefile workflow/rules
 	$(BIN)/python -m pytest -q -m "not slow and not slurm"
 
 # The SLURM executor plugin (pyproject's [slurm] extra): `make setup-slurm`, or `make setup SLURM=1`.

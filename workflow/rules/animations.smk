@@ -1,8 +1,9 @@
 # Animations (issue 18): a periodic orbit of section periodic on its moving pivot, beside the
 # phase-strip trace -> results/animations/orbit_<case>.gif / .mp4; a Ważewski survivor beside a
-# start that falls -> survivor_pair.*; the exit maps filling in as the horizon grows -> exit_map.*. Drawn from the periodic tables, so
-# an animation change reruns no orbit search. Not a result family (no numbers, no paper section): it
-# is listed in ARTIFACT_KEYS (paper.smk) and included after paper.smk, before archive.smk (archived).
+# start that falls -> survivor_pair.*; the exit maps filling in as the horizon grows -> exit_map.*.
+# Drawn from the periodic tables, so an animation change reruns no orbit search. Not a result family
+# (no numbers, no paper section): it is listed in ARTIFACT_KEYS (paper.smk) and included after
+# paper.smk, before archive.smk (archived).
 
 config.setdefault("animations", {})
 validate(config["animations"], "../schemas/animations.schema.yaml")
@@ -11,33 +12,51 @@ ANIMATIONS_DIR = f"{RESULTS}/animations"
 _periodic_cases = {c["name"]: c for c in config["periodic"]["cases"]}
 for _case in config["animations"]["cases"]:
     if _case not in _periodic_cases:
-        raise ValueError(f"config animations.cases: {_case!r} is not a case of section periodic "
-                         f"(its cases: {', '.join(sorted(_periodic_cases))})")
+        raise ValueError(
+            f"config animations.cases: {_case!r} is not a case of section periodic "
+            f"(its cases: {', '.join(sorted(_periodic_cases))})"
+        )
 
-ANIMATION_TARGETS = [f"{ANIMATIONS_DIR}/orbit_{c}.{ext}" for c in config["animations"]["cases"]
-                     for ext in config["animations"]["formats"]]
+ANIMATION_TARGETS = [
+    f"{ANIMATIONS_DIR}/orbit_{c}.{ext}"
+    for c in config["animations"]["cases"]
+    for ext in config["animations"]["formats"]
+]
 
 # The Ważewski animations (a survivor beside a fall; the exit maps filling in) read the wazewski tables.
 _wazewski_cases = {c["name"]: c for c in config["wazewski"]["cases"]}
-for _key, _names in (("survivor_pair.case", [config["animations"]["survivor_pair"]["case"]]),
-                     ("exit_map.cases", config["animations"]["exit_map"]["cases"])):
+for _key, _names in (
+    ("survivor_pair.case", [config["animations"]["survivor_pair"]["case"]]),
+    ("exit_map.cases", config["animations"]["exit_map"]["cases"]),
+):
     for _name in _names:
         if _name not in _wazewski_cases:
-            raise ValueError(f"config animations.{_key}: {_name!r} is not a case of section wazewski "
-                             f"(its cases: {', '.join(sorted(_wazewski_cases))})")
-ANIMATION_TARGETS += [f"{ANIMATIONS_DIR}/{n}.{ext}" for n in ("survivor_pair", "exit_map")
-                      for ext in config["animations"]["formats"]]
+            raise ValueError(
+                f"config animations.{_key}: {_name!r} is not a case of section wazewski "
+                f"(its cases: {', '.join(sorted(_wazewski_cases))})"
+            )
+ANIMATION_TARGETS += [
+    f"{ANIMATIONS_DIR}/{n}.{ext}" for n in ("survivor_pair", "exit_map") for ext in config["animations"]["formats"]
+]
 
 #: (description, files) of every animation, for the summary page.
 ANIMATION_ENTRIES = [
-    *((f"periodic orbit of case {c} on its moving pivot, with its phase-strip trace",
-       [f"{ANIMATIONS_DIR}/orbit_{c}.{ext}" for ext in config["animations"]["formats"]])
-      for c in config["animations"]["cases"]),
-    (f"Ważewski survivor of case {config['animations']['survivor_pair']['case']} (to the shooting's horizon) "
-     "beside a start just off it that falls",
-     [f"{ANIMATIONS_DIR}/survivor_pair.{ext}" for ext in config["animations"]["formats"]]),
-    ("the Ważewski exit maps filling in as the horizon grows",
-     [f"{ANIMATIONS_DIR}/exit_map.{ext}" for ext in config["animations"]["formats"]]),
+    *(
+        (
+            f"periodic orbit of case {c} on its moving pivot, with its phase-strip trace",
+            [f"{ANIMATIONS_DIR}/orbit_{c}.{ext}" for ext in config["animations"]["formats"]],
+        )
+        for c in config["animations"]["cases"]
+    ),
+    (
+        f"Ważewski survivor of case {config['animations']['survivor_pair']['case']} (to the shooting's horizon) "
+        "beside a start just off it that falls",
+        [f"{ANIMATIONS_DIR}/survivor_pair.{ext}" for ext in config["animations"]["formats"]],
+    ),
+    (
+        "the Ważewski exit maps filling in as the horizon grows",
+        [f"{ANIMATIONS_DIR}/exit_map.{ext}" for ext in config["animations"]["formats"]],
+    ),
 ]
 
 
@@ -53,18 +72,21 @@ rule animations_orbit:
         orbits=f"{PERIODIC}/orbits.csv",
         trajectories=f"{PERIODIC}/orbit_trajectories.csv",
     output:
-        animation=report(f"{ANIMATIONS_DIR}/orbit_{{anim_case}}.{{anim_format}}",
-                         caption="../report/animations_orbit.rst", category="Animations"),
+        animation=report(
+            f"{ANIMATIONS_DIR}/orbit_{{anim_case}}.{{anim_format}}",
+            caption="../report/animations_orbit.rst",
+            category="Animations",
+        ),
     log:
         log_path("animations_orbit_{anim_case}_{anim_format}"),
     benchmark:
         benchmark_path("animations_orbit_{anim_case}_{anim_format}")
+    conda:
+        NOFALL_ENV
     params:
         case=lambda wc: _periodic_cases[wc.anim_case],
         section=config["animations"],
         l=config["pendulum"]["l"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/animations_orbit.py"
 
@@ -76,20 +98,23 @@ rule animations_survivor_pair:
         survivors=f"{WAZEWSKI}/survivors.csv",
         trajectories=f"{WAZEWSKI}/trajectories.csv",
     output:
-        animation=report(f"{ANIMATIONS_DIR}/survivor_pair.{{anim_format}}",
-                         caption="../report/animations_survivor_pair.rst", category="Animations"),
+        animation=report(
+            f"{ANIMATIONS_DIR}/survivor_pair.{{anim_format}}",
+            caption="../report/animations_survivor_pair.rst",
+            category="Animations",
+        ),
     log:
         log_path("animations_survivor_pair_{anim_format}"),
     benchmark:
         benchmark_path("animations_survivor_pair_{anim_format}")
+    conda:
+        NOFALL_ENV
     params:
         case=_wazewski_cases[config["animations"]["survivor_pair"]["case"]],
         section=config["animations"]["survivor_pair"],
         wazewski=config["wazewski"],
         pendulum=config["pendulum"],
         l=config["pendulum"]["l"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/animations_survivor_pair.py"
 
@@ -100,18 +125,21 @@ rule animations_exit_map:
         lib=library_sources("../scripts/animations_exit_map.py"),
         exit_maps=f"{WAZEWSKI}/exit_maps.csv",
     output:
-        animation=report(f"{ANIMATIONS_DIR}/exit_map.{{anim_format}}",
-                         caption="../report/animations_exit_map.rst", category="Animations"),
+        animation=report(
+            f"{ANIMATIONS_DIR}/exit_map.{{anim_format}}",
+            caption="../report/animations_exit_map.rst",
+            category="Animations",
+        ),
     log:
         log_path("animations_exit_map_{anim_format}"),
     benchmark:
         benchmark_path("animations_exit_map_{anim_format}")
+    conda:
+        NOFALL_ENV
     params:
         section=config["animations"]["exit_map"],
         wazewski=config["wazewski"],
         labels={c["name"]: c.get("label") or c["name"] for c in config["wazewski"]["cases"]},
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/animations_exit_map.py"
 

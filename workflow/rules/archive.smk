@@ -7,19 +7,33 @@ ARCHIVE = f"{RESULTS}/archive/{_archive.archive_name(_nofall.__version__, config
 
 
 #: Everything the archive holds that the DAG declares (sidecars, logs, benchmarks: added by the script).
-ARCHIVE_INPUTS = sorted(set(
-    FAMILY_TARGETS + PAPER_TARGETS + NOTEBOOK_TARGETS
-    + [f"{PAPER}/{n}" for n in ("numbers_table.tex", "families.tex", "buildinfo.tex", "reproducibility.tex",
-                                "toolchain.json", "nofall.log", "nofall_warnings.txt")]
-    # summary.smk is included after this file; without the summary, `nofall restore` of the archive
-    # would leave Snakemake a job to plan
-    + [f"{RESULTS}/summary.md"]
-    + ANIMATION_TARGETS
-))
+ARCHIVE_INPUTS = sorted(
+    set(
+        FAMILY_TARGETS
+        + PAPER_TARGETS
+        + NOTEBOOK_TARGETS
+        + [
+            f"{PAPER}/{n}"
+            for n in (
+                "numbers_table.tex",
+                "families.tex",
+                "buildinfo.tex",
+                "reproducibility.tex",
+                "toolchain.json",
+                "nofall.log",
+                "nofall_warnings.txt",
+            )
+        ]
+        # summary.smk is included after this file; without the summary, `nofall restore` of the archive
+        # would leave Snakemake a job to plan
+        + [f"{RESULTS}/summary.md"]
+        + ANIMATION_TARGETS
+    )
+)
 
 
 rule archive:
-    "Pack the run's results with checksums and metadata (git, packages, config, wall times) into <results_dir>/archive/."
+    "Pack the run's results with checksums and metadata (git, packages, config, wall times) into <results_dir>/archive."
     input:
         lib=library_sources("../scripts/archive_build.py"),
         files=ARCHIVE_INPUTS,
@@ -29,6 +43,8 @@ rule archive:
         log_path("archive"),
     benchmark:
         benchmark_path("archive")
+    conda:
+        NOFALL_ENV
     params:
         version=_nofall.__version__,
         name=config["name"],
@@ -38,8 +54,6 @@ rule archive:
         logs=lambda wc: LOGS,
         benchmarks=lambda wc: BENCHMARKS,
         families=[f for f in TARGETS if f not in ARTIFACT_KEYS],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/archive_build.py"
 

@@ -20,25 +20,25 @@ CERTIFICATES_OUTPUTS = (
 
 
 rule certificates_case:
-    "Computer-assisted proof in ball arithmetic (python-flint) of one configured case: the certificate or why it failed."
+    "Computer-assisted proof in ball arithmetic (python-flint) of one configured case: a certificate or why it failed."
     input:
         lib=library_sources("../scripts/certificates_case.py"),
     output:
         record=f"{CERTIFICATES}/{{name}}.json",
         timing=f"{CERTIFICATES}/timing/{{name}}_timing.csv",
-    wildcard_constraints:
-        name="|".join(CERTIFICATE_CASES) or "no-case",
     log:
         log_path("certificates_case_{name}"),
     benchmark:
         benchmark_path("certificates_case_{name}")
+    wildcard_constraints:
+        name="|".join(CERTIFICATE_CASES) or "no-case",
+    conda:
+        NOFALL_ENV
     params:
         case=lambda wc: CERTIFICATE_CASES[wc.name],
         pendulum=config["pendulum"],
         precision_bits=config["certificates"]["precision_bits"],
         radius=config["certificates"]["radius"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/certificates_case.py"
 
@@ -63,11 +63,11 @@ rule certificates_summary:
         log_path("certificates_summary"),
     benchmark:
         benchmark_path("certificates_summary")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["certificates"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/certificates_summary.py"
 

@@ -31,8 +31,9 @@ def validate(data, schema, set_default=True):
 
         # the family sections validate config[family]: find which one for the key path
         prefix = "" if data is config else next((k for k, v in config.items() if v is data), "")
-        raise WorkflowError("Error validating config file.",
-                            describe(cause, prefix, list(workflow.overwrite_configfiles or []))) from None
+        raise WorkflowError(
+            "Error validating config file.", describe(cause, prefix, list(workflow.overwrite_configfiles or []))
+        ) from None
 
 
 # Fills in the schema's defaults and rejects unknown keys and out-of-range values before the DAG is
@@ -113,7 +114,7 @@ def _imported_names(tree, module, is_package=False):
                 base = ".".join(pkg + ([base] if base else []))
             names.add(base)
             names.update(f"{base}.{a.name}" for a in node.names)
-        elif (isinstance(node, ast.Call) and getattr(node.func, "attr", None) == "import_module" and node.args):
+        elif isinstance(node, ast.Call) and getattr(node.func, "attr", None) == "import_module" and node.args:
             arg = node.args[0]
             if isinstance(arg, ast.Constant):
                 names.add(arg.value)
@@ -175,6 +176,7 @@ def library_sources(*scripts):
             raise ValueError(f"library_sources: no script {s!r} (relative to workflow/rules/ or the repository)")
         files.update(_closure(str(path)))
     return sorted(files)
+
 
 #: The software environment of every rule (relative to the rule files in workflow/rules/).
 NOFALL_ENV = "../envs/nofall.yaml"

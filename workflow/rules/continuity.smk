@@ -12,11 +12,13 @@ from nofall.checks import continuity as continuity_lib
 continuity_lib.check_section(config["continuity"])
 
 CONTINUITY = f"{RESULTS}/continuity"
-CONTINUITY_FIGURES = ('eps_delta', 'exit_map')
+CONTINUITY_FIGURES = ("eps_delta", "exit_map")
 #: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
 CONTINUITY_OUTPUTS = [f"{CONTINUITY}/figures/{f}.{ext}" for f in CONTINUITY_FIGURES for ext in ("pdf", "png")] + [
-    f"{CONTINUITY}/{n}" for n in ('eps_delta.csv', 'slopes.csv', 'exit_map.csv', 'exit_jumps.csv', 'exit_summary.csv', 'numbers.json')
+    f"{CONTINUITY}/{n}"
+    for n in ("eps_delta.csv", "slopes.csv", "exit_map.csv", "exit_jumps.csv", "exit_summary.csv", "numbers.json")
 ]
+
 
 rule continuity_eps_delta:
     "Continuous dependence on initial data: eps(delta) curves for smooth-slip, stick-slip and exit states."
@@ -36,12 +38,12 @@ rule continuity_eps_delta:
         log_path("continuity_eps_delta"),
     benchmark:
         benchmark_path("continuity_eps_delta")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["continuity"]["eps_delta"],
         seed=config["continuity"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/continuity_eps_delta.py"
 
@@ -66,12 +68,12 @@ rule continuity_exit_map:
         log_path("continuity_exit_map"),
     benchmark:
         benchmark_path("continuity_exit_map")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["continuity"]["exit_map"],
         seed=config["continuity"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/continuity_exit_map.py"
 
@@ -93,10 +95,10 @@ rule continuity_figure_eps_delta:
         log_path("continuity_figure_eps_delta"),
     benchmark:
         benchmark_path("continuity_figure_eps_delta")
-    params:
-        fit_floor=config["continuity"]["eps_delta"]["fit_floor"],
     conda:
         NOFALL_ENV
+    params:
+        fit_floor=config["continuity"]["eps_delta"]["fit_floor"],
     script:
         "../scripts/continuity_figure_eps_delta.py"
 
@@ -144,12 +146,12 @@ rule continuity_numbers:
         log_path("continuity_numbers"),
     benchmark:
         benchmark_path("continuity_numbers")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["continuity"],
         seed=config["continuity"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/continuity_numbers.py"
 

@@ -16,22 +16,19 @@ equilibria_lib.check_section(config["equilibria"])
 EQUILIBRIA = f"{RESULTS}/equilibria"
 EQUILIBRIA_FIGURES = ("stick_sets", "sweep", "trajectories")
 #: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
-EQUILIBRIA_OUTPUTS = (
-    [f"{EQUILIBRIA}/figures/{f}.{ext}" for f in EQUILIBRIA_FIGURES for ext in ("pdf", "png")]
-    + [
-        f"{EQUILIBRIA}/{n}"
-        for n in (
-            "stick_sets.csv",
-            "sweep.csv",
-            "sweep_timing.csv",
-            "default_intervals.csv",
-            "fan.csv",
-            "trajectories.csv",
-            "trajectory_summary.csv",
-            "numbers.json",
-        )
-    ]
-)
+EQUILIBRIA_OUTPUTS = [f"{EQUILIBRIA}/figures/{f}.{ext}" for f in EQUILIBRIA_FIGURES for ext in ("pdf", "png")] + [
+    f"{EQUILIBRIA}/{n}"
+    for n in (
+        "stick_sets.csv",
+        "sweep.csv",
+        "sweep_timing.csv",
+        "default_intervals.csv",
+        "fan.csv",
+        "trajectories.csv",
+        "trajectory_summary.csv",
+        "numbers.json",
+    )
+]
 
 
 rule equilibria_stick_sets:
@@ -50,12 +47,12 @@ rule equilibria_stick_sets:
         log_path("equilibria_stick_sets"),
     benchmark:
         benchmark_path("equilibria_stick_sets")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["equilibria"]["stick_sets"],
         seed=config["equilibria"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/equilibria_stick_sets.py"
 
@@ -78,6 +75,8 @@ rule equilibria_sweep:
         log_path("equilibria_sweep"),
     benchmark:
         benchmark_path("equilibria_sweep")
+    conda:
+        NOFALL_ENV
     threads: 2
     params:
         pendulum=config["pendulum"],
@@ -85,8 +84,6 @@ rule equilibria_sweep:
         rtol=config["equilibria"]["rtol"],
         atol=config["equilibria"]["atol"],
         seed=config["equilibria"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/equilibria_sweep.py"
 
@@ -107,14 +104,14 @@ rule equilibria_default:
         log_path("equilibria_default"),
     benchmark:
         benchmark_path("equilibria_default")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["equilibria"]["default"],
         rtol=config["equilibria"]["rtol"],
         atol=config["equilibria"]["atol"],
         seed=config["equilibria"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/equilibria_default.py"
 
@@ -140,6 +137,8 @@ rule equilibria_survivors:
         log_path("equilibria_survivors"),
     benchmark:
         benchmark_path("equilibria_survivors")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         default=config["equilibria"]["default"],
@@ -148,8 +147,6 @@ rule equilibria_survivors:
         rtol=config["equilibria"]["rtol"],
         atol=config["equilibria"]["atol"],
         seed=config["equilibria"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/equilibria_survivors.py"
 
@@ -171,10 +168,10 @@ rule equilibria_figure_stick_sets:
         log_path("equilibria_figure_stick_sets"),
     benchmark:
         benchmark_path("equilibria_figure_stick_sets")
-    params:
-        pendulum=config["pendulum"],
     conda:
         NOFALL_ENV
+    params:
+        pendulum=config["pendulum"],
     script:
         "../scripts/equilibria_figure_stick_sets.py"
 
@@ -221,10 +218,10 @@ rule equilibria_figure_trajectories:
         log_path("equilibria_figure_trajectories"),
     benchmark:
         benchmark_path("equilibria_figure_trajectories")
-    params:
-        default=config["equilibria"]["default"],
     conda:
         NOFALL_ENV
+    params:
+        default=config["equilibria"]["default"],
     script:
         "../scripts/equilibria_figure_trajectories.py"
 
@@ -248,12 +245,12 @@ rule equilibria_numbers:
         log_path("equilibria_numbers"),
     benchmark:
         benchmark_path("equilibria_numbers")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["equilibria"],
         seed=config["equilibria"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/equilibria_numbers.py"
 

@@ -28,7 +28,12 @@ rule friction_validation:
     input:
         lib=library_sources("../scripts/friction_validation.py"),
     output:
-        limit=report(f"{FRICTION}/coulomb_limit.csv", caption="../report/friction_limit_table.rst", category="Friction laws", subcategory="Tables"),
+        limit=report(
+            f"{FRICTION}/coulomb_limit.csv",
+            caption="../report/friction_limit_table.rst",
+            category="Friction laws",
+            subcategory="Tables",
+        ),
         limit_meta=f"{FRICTION}/coulomb_limit.json",
         agreement=f"{FRICTION}/agreement.csv",
         agreement_meta=f"{FRICTION}/agreement.json",
@@ -36,13 +41,13 @@ rule friction_validation:
         log_path("friction_validation"),
     benchmark:
         benchmark_path("friction_validation")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         limit=config["friction"]["coulomb_limit"],
         agreement=config["friction"]["agreement"],
         seed=config["friction"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/friction_validation.py"
 
@@ -52,7 +57,12 @@ rule friction_uniqueness:
     input:
         lib=library_sources("../scripts/friction_uniqueness.py"),
     output:
-        table=report(f"{FRICTION}/uniqueness.csv", caption="../report/friction_uniqueness_table.rst", category="Friction laws", subcategory="Tables"),
+        table=report(
+            f"{FRICTION}/uniqueness.csv",
+            caption="../report/friction_uniqueness_table.rst",
+            category="Friction laws",
+            subcategory="Tables",
+        ),
         meta=f"{FRICTION}/uniqueness.json",
         bins=f"{FRICTION}/uniqueness_bins.csv",
         bins_meta=f"{FRICTION}/uniqueness_bins.json",
@@ -60,12 +70,12 @@ rule friction_uniqueness:
         log_path("friction_uniqueness"),
     benchmark:
         benchmark_path("friction_uniqueness")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["friction"]["uniqueness"],
         seed=config["friction"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/friction_uniqueness.py"
 
@@ -75,14 +85,26 @@ rule friction_shooting:
     input:
         lib=library_sources("../scripts/friction_shooting.py"),
     output:
-        case=report(f"{FRICTION}/shooting.csv", caption="../report/friction_shooting_table.rst", category="Friction laws", subcategory="Tables"),
+        case=report(
+            f"{FRICTION}/shooting.csv",
+            caption="../report/friction_shooting_table.rst",
+            category="Friction laws",
+            subcategory="Tables",
+        ),
         case_meta=f"{FRICTION}/shooting.json",
-        sweep=report(f"{FRICTION}/sweep.csv", caption="../report/friction_sweep_table.rst", category="Friction laws", subcategory="Tables"),
+        sweep=report(
+            f"{FRICTION}/sweep.csv",
+            caption="../report/friction_sweep_table.rst",
+            category="Friction laws",
+            subcategory="Tables",
+        ),
         sweep_meta=f"{FRICTION}/sweep.json",
     log:
         log_path("friction_shooting"),
     benchmark:
         benchmark_path("friction_shooting")
+    conda:
+        NOFALL_ENV
     threads: 2
     params:
         pendulum=config["pendulum"],
@@ -90,8 +112,6 @@ rule friction_shooting:
         sweep=config["friction"]["sweep"],
         shoot=FRICTION_SHOOT,
         seed=config["friction"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/friction_shooting.py"
 
@@ -107,11 +127,26 @@ rule friction_figures:
         sweep=rules.friction_shooting.output.sweep,
     output:
         agreement=f"{FRICTION}/figures/agreement.pdf",
-        agreement_png=report(f"{FRICTION}/figures/agreement.png", caption="../report/friction_agreement.rst", category="Friction laws", subcategory="Figures"),
+        agreement_png=report(
+            f"{FRICTION}/figures/agreement.png",
+            caption="../report/friction_agreement.rst",
+            category="Friction laws",
+            subcategory="Figures",
+        ),
         uniqueness=f"{FRICTION}/figures/uniqueness.pdf",
-        uniqueness_png=report(f"{FRICTION}/figures/uniqueness.png", caption="../report/friction_uniqueness.rst", category="Friction laws", subcategory="Figures"),
+        uniqueness_png=report(
+            f"{FRICTION}/figures/uniqueness.png",
+            caption="../report/friction_uniqueness.rst",
+            category="Friction laws",
+            subcategory="Figures",
+        ),
         sweep=f"{FRICTION}/figures/sweep.pdf",
-        sweep_png=report(f"{FRICTION}/figures/sweep.png", caption="../report/friction_sweep.rst", category="Friction laws", subcategory="Figures"),
+        sweep_png=report(
+            f"{FRICTION}/figures/sweep.png",
+            caption="../report/friction_sweep.rst",
+            category="Friction laws",
+            subcategory="Figures",
+        ),
     log:
         log_path("friction_figures"),
     benchmark:
@@ -132,16 +167,21 @@ rule friction_numbers:
         case=rules.friction_shooting.output.case,
         sweep=rules.friction_shooting.output.sweep,
     output:
-        numbers=report(f"{FRICTION}/numbers.json", caption="../report/friction_numbers.rst", category="Friction laws", subcategory="Tables"),
+        numbers=report(
+            f"{FRICTION}/numbers.json",
+            caption="../report/friction_numbers.rst",
+            category="Friction laws",
+            subcategory="Tables",
+        ),
     log:
         log_path("friction_numbers"),
     benchmark:
         benchmark_path("friction_numbers")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["friction"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/friction_numbers.py"
 

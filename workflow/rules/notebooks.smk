@@ -46,10 +46,10 @@ rule notebook_config:
         log_path("notebook_config"),
     benchmark:
         benchmark_path("notebook_config")
-    params:
-        config=config,
     conda:
         NOFALL_ENV
+    params:
+        config=config,
     script:
         "../scripts/notebook_config.py"
 
@@ -66,13 +66,13 @@ rule notebook_run:
         log_path("notebook_run_{notebook}"),
     benchmark:
         benchmark_path("notebook_run_{notebook}")
+    conda:
+        NOFALL_ENV
     params:
         parameters=lambda wc: dict(NOTEBOOK_INPUTS[wc.notebook]),
         kernel=config["paper"]["kernel"],
         timeout=config["paper"]["notebook_timeout"],
         failed=lambda wc: f"{LOGS}/notebook_run_{wc.notebook}.failed.ipynb",
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/notebook_run.py"
 

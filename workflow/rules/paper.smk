@@ -6,7 +6,6 @@ import nofall as _nofall
 from nofall import archive as _archive
 from nofall import papernumbers as _papernumbers
 
-
 config.setdefault("paper", {})
 validate(config["paper"], "../schemas/paper.schema.yaml")
 
@@ -32,6 +31,7 @@ PAPER_TARGETS = [f"{PAPER}/{n}" for n in ("nofall.pdf", "numbers.tex", "registry
 
 rule paper_toolchain:
     "Check the TeX toolchain first and record its versions (fails at once with the apt-get line)."
+
     # a job without inputs, first in line: a machine without TeX fails at once, with the apt-get line
     output:
         versions=f"{PAPER}/toolchain.json",
@@ -60,12 +60,12 @@ rule paper_numbers:
         log_path("paper_numbers"),
     benchmark:
         benchmark_path("paper_numbers")
+    conda:
+        NOFALL_ENV
     params:
         numbers={f: NUMBERS[f] for f in PAPER_FAMILIES},
         figures={f: list(PAPER_FIGURES.get(f, [])) for f in PAPER_FAMILIES},
         notebooks={f: dict(v) for f, v in NOTEBOOK_INPUTS.items()},
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/paper_numbers.py"
 
@@ -84,6 +84,8 @@ rule paper_buildinfo:
         log_path("paper_buildinfo"),
     benchmark:
         benchmark_path("paper_buildinfo")
+    conda:
+        NOFALL_ENV
     params:
         repository_url=config["paper"]["repository_url"],
         git=GIT,
@@ -92,8 +94,6 @@ rule paper_buildinfo:
         config=config,
         benchmarks=lambda wc: BENCHMARKS,
         exclude=ARTIFACT_JOBS,
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/paper_buildinfo.py"
 
@@ -126,6 +126,8 @@ rule paper_pdf:
         log_path("paper_pdf"),
     benchmark:
         benchmark_path("paper_pdf")
+    conda:
+        NOFALL_ENV
     params:
         basedir=lambda wc: workflow.basedir,
         # the paper reads \nfResultsDir/...: this run's results_dir
@@ -134,8 +136,6 @@ rule paper_pdf:
         build_dir=lambda wc, output: os.path.join(os.path.dirname(output.pdf), "build"),
         # the PDF's dates come from the commit, not the clock (SOURCE_DATE_EPOCH)
         source_date_epoch=GIT["commit_time"] or 0,
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/paper_build.py"
 

@@ -24,7 +24,12 @@ rule periodic_orbits:
     input:
         lib=library_sources("../scripts/periodic_orbits.py"),
     output:
-        orbits=report(f"{PERIODIC}/orbits.csv", caption="../report/periodic_orbits_table.rst", category="Periodic orbits", subcategory="Tables"),
+        orbits=report(
+            f"{PERIODIC}/orbits.csv",
+            caption="../report/periodic_orbits_table.rst",
+            category="Periodic orbits",
+            subcategory="Tables",
+        ),
         orbits_meta=f"{PERIODIC}/orbits.json",
         trajectories=f"{PERIODIC}/orbit_trajectories.csv",
         trajectories_meta=f"{PERIODIC}/orbit_trajectories.json",
@@ -32,12 +37,12 @@ rule periodic_orbits:
         log_path("periodic_orbits"),
     benchmark:
         benchmark_path("periodic_orbits")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["periodic"],
         shoot={k: config["wazewski"][k] for k in ("rtol", "atol", "n_grid", "k", "max_refresh", "refresh_separation")},
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/periodic_orbits.py"
 
@@ -51,15 +56,20 @@ rule periodic_orbits_figure:
         trajectories=f"{PERIODIC}/orbit_trajectories.csv",
     output:
         figure=f"{PERIODIC}/figures/orbits.pdf",
-        figure_png=report(f"{PERIODIC}/figures/orbits.png", caption="../report/periodic_orbits.rst", category="Periodic orbits", subcategory="Figures"),
+        figure_png=report(
+            f"{PERIODIC}/figures/orbits.png",
+            caption="../report/periodic_orbits.rst",
+            category="Periodic orbits",
+            subcategory="Figures",
+        ),
     log:
         log_path("periodic_orbits_figure"),
     benchmark:
         benchmark_path("periodic_orbits_figure")
-    params:
-        section=config["periodic"],
     conda:
         NOFALL_ENV
+    params:
+        section=config["periodic"],
     script:
         "../scripts/periodic_orbits_figure.py"
 
@@ -70,19 +80,27 @@ rule periodic_horizon:
     input:
         lib=library_sources("../scripts/periodic_horizon.py"),
     output:
-        table=report(f"{SWEEPS_DIR}/horizon.csv", caption="../report/periodic_horizon_table.rst", category="Periodic orbits", subcategory="Tables"),
+        table=report(
+            f"{SWEEPS_DIR}/horizon.csv",
+            caption="../report/periodic_horizon_table.rst",
+            category="Periodic orbits",
+            subcategory="Tables",
+        ),
         meta=f"{SWEEPS_DIR}/horizon.json",
     log:
         log_path("periodic_horizon"),
     benchmark:
         benchmark_path("periodic_horizon")
-    params:
-        pendulum=config["pendulum"],
-        sweeps={name: sweeps_lib.section_for(config["sweeps"], name) for name in config["periodic"]["horizon_study"]["sweeps"]},
-        study=config["periodic"]["horizon_study"],
-        seed=config["periodic"]["seed"],
     conda:
         NOFALL_ENV
+    params:
+        pendulum=config["pendulum"],
+        sweeps={
+            name: sweeps_lib.section_for(config["sweeps"], name)
+            for name in config["periodic"]["horizon_study"]["sweeps"]
+        },
+        study=config["periodic"]["horizon_study"],
+        seed=config["periodic"]["seed"],
     script:
         "../scripts/periodic_horizon.py"
 
@@ -95,9 +113,19 @@ rule periodic_figures:
         horizon=f"{SWEEPS_DIR}/horizon.csv",
     output:
         classes=f"{PERIODIC}/figures/classes.pdf",
-        classes_png=report(f"{PERIODIC}/figures/classes.png", caption="../report/periodic_classes.rst", category="Periodic orbits", subcategory="Figures"),
+        classes_png=report(
+            f"{PERIODIC}/figures/classes.png",
+            caption="../report/periodic_classes.rst",
+            category="Periodic orbits",
+            subcategory="Figures",
+        ),
         horizon=f"{PERIODIC}/figures/horizon.pdf",
-        horizon_png=report(f"{PERIODIC}/figures/horizon.png", caption="../report/periodic_horizon.rst", category="Periodic orbits", subcategory="Figures"),
+        horizon_png=report(
+            f"{PERIODIC}/figures/horizon.png",
+            caption="../report/periodic_horizon.rst",
+            category="Periodic orbits",
+            subcategory="Figures",
+        ),
     log:
         log_path("periodic_figures"),
     benchmark:
@@ -115,16 +143,21 @@ rule periodic_numbers:
         orbits=f"{PERIODIC}/orbits.csv",
         horizon=f"{SWEEPS_DIR}/horizon.csv",
     output:
-        numbers=report(f"{PERIODIC}/numbers.json", caption="../report/periodic_numbers.rst", category="Periodic orbits", subcategory="Tables"),
+        numbers=report(
+            f"{PERIODIC}/numbers.json",
+            caption="../report/periodic_numbers.rst",
+            category="Periodic orbits",
+            subcategory="Tables",
+        ),
     log:
         log_path("periodic_numbers"),
     benchmark:
         benchmark_path("periodic_numbers")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["periodic"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/periodic_numbers.py"
 

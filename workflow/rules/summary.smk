@@ -21,12 +21,12 @@ rule summary:
         log_path("summary"),
     benchmark:
         benchmark_path("summary")
+    conda:
+        NOFALL_ENV
     params:
         numbers={f: NUMBERS[f] for f in PAPER_FAMILIES},
         figures={f: list(PAPER_FIGURES.get(f, [])) for f in PAPER_FAMILIES},
         animations=ANIMATION_ENTRIES,
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/summary_write.py"
 

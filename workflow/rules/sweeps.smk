@@ -35,13 +35,13 @@ rule sweeps_chunk:
         log_path("sweeps_chunk_{sweep}_mu{i_mu}"),
     benchmark:
         benchmark_path("sweeps_chunk_{sweep}_mu{i_mu}")
+    conda:
+        NOFALL_ENV
+    # the shooting is sequential (bisection); parallelism comes from running chunks side by side
+    threads: 1
     params:
         section=lambda wildcards: canonical(sweeps_lib.section_for(config["sweeps"], wildcards.sweep)),
         pendulum=canonical(config["pendulum"]),
-    # the shooting is sequential (bisection); parallelism comes from running chunks side by side
-    threads: 1
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/sweeps_chunk.py"
 
@@ -66,11 +66,11 @@ rule sweeps_merge:
         log_path("sweeps_merge_{sweep}"),
     benchmark:
         benchmark_path("sweeps_merge_{sweep}")
+    conda:
+        NOFALL_ENV
     params:
         section=lambda wildcards: canonical(sweeps_lib.section_for(config["sweeps"], wildcards.sweep)),
         pendulum=canonical(config["pendulum"]),
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/sweeps_merge.py"
 
@@ -91,12 +91,12 @@ rule sweeps_scaling:
         log_path("sweeps_scaling"),
     benchmark:
         benchmark_path("sweeps_scaling")
+    conda:
+        NOFALL_ENV
+    threads: 1
     params:
         section=canonical(config["sweeps"]),
         pendulum=canonical(config["pendulum"]),
-    threads: 1
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/sweeps_scaling.py"
 
@@ -160,12 +160,12 @@ rule sweeps_numbers:
         log_path("sweeps_numbers"),
     benchmark:
         benchmark_path("sweeps_numbers")
+    conda:
+        NOFALL_ENV
     params:
         section=canonical(config["sweeps"]),
         pendulum=canonical(config["pendulum"]),
         paper_sweep=sweeps_layout.PAPER_SWEEP,
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/sweeps_numbers.py"
 

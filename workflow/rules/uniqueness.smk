@@ -13,11 +13,22 @@ from nofall.checks import uniqueness as uniqueness_lib
 uniqueness_lib.check_section(config["uniqueness"])
 
 UNIQUENESS = f"{RESULTS}/uniqueness"
-UNIQUENESS_FIGURES = ('rho', 'convergence', 'backward')
+UNIQUENESS_FIGURES = ("rho", "convergence", "backward")
 #: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
 UNIQUENESS_OUTPUTS = [f"{UNIQUENESS}/figures/{f}.{ext}" for f in UNIQUENESS_FIGURES for ext in ("pdf", "png")] + [
-    f"{UNIQUENESS}/{n}" for n in ('rho.csv', 'rho_summary.csv', 'transversality.csv', 'solvers.csv', 'rates.csv', 'backward.csv', 'backward_trajectories.csv', 'numbers.json')
+    f"{UNIQUENESS}/{n}"
+    for n in (
+        "rho.csv",
+        "rho_summary.csv",
+        "transversality.csv",
+        "solvers.csv",
+        "rates.csv",
+        "backward.csv",
+        "backward_trajectories.csv",
+        "numbers.json",
+    )
 ]
+
 
 rule uniqueness_rho:
     "Right-uniqueness inequality (4) sampled with its explicit bound L, and an anti-friction control that violates it."
@@ -37,12 +48,12 @@ rule uniqueness_rho:
         log_path("uniqueness_rho"),
     benchmark:
         benchmark_path("uniqueness_rho")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["uniqueness"]["rho"],
         seed=config["uniqueness"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/uniqueness_rho.py"
 
@@ -63,13 +74,13 @@ rule uniqueness_transversality:
         log_path("uniqueness_transversality"),
     benchmark:
         benchmark_path("uniqueness_transversality")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         rho=config["uniqueness"]["rho"],
         section=config["uniqueness"]["transversality"],
         seed=config["uniqueness"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/uniqueness_transversality.py"
 
@@ -92,12 +103,12 @@ rule uniqueness_solvers:
         log_path("uniqueness_solvers"),
     benchmark:
         benchmark_path("uniqueness_solvers")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["uniqueness"]["solvers"],
         seed=config["uniqueness"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/uniqueness_solvers.py"
 
@@ -115,12 +126,12 @@ rule uniqueness_backward:
         log_path("uniqueness_backward"),
     benchmark:
         benchmark_path("uniqueness_backward")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["uniqueness"]["backward"],
         seed=config["uniqueness"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/uniqueness_backward.py"
 
@@ -165,10 +176,10 @@ rule uniqueness_figure_convergence:
         log_path("uniqueness_figure_convergence"),
     benchmark:
         benchmark_path("uniqueness_figure_convergence")
-    params:
-        fit_floor=config["uniqueness"]["solvers"]["fit_floor"],
     conda:
         NOFALL_ENV
+    params:
+        fit_floor=config["uniqueness"]["solvers"]["fit_floor"],
     script:
         "../scripts/uniqueness_figure_convergence.py"
 
@@ -191,11 +202,11 @@ rule uniqueness_figure_backward:
         log_path("uniqueness_figure_backward"),
     benchmark:
         benchmark_path("uniqueness_figure_backward")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["uniqueness"]["backward"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/uniqueness_figure_backward.py"
 
@@ -220,12 +231,12 @@ rule uniqueness_numbers:
         log_path("uniqueness_numbers"),
     benchmark:
         benchmark_path("uniqueness_numbers")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["uniqueness"],
         seed=config["uniqueness"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/uniqueness_numbers.py"
 

@@ -23,12 +23,12 @@ rule validation_orbits:
         log_path("validation_orbits"),
     benchmark:
         benchmark_path("validation_orbits")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["validation"]["orbit"],
         seed=config["validation"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_orbits.py"
 
@@ -46,12 +46,12 @@ rule validation_work_precision:
         log_path("validation_work_precision_{wp_case}"),
     benchmark:
         benchmark_path("validation_work_precision_{wp_case}")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["validation"]["work_precision"],
         seed=config["validation"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_work_precision.py"
 
@@ -73,11 +73,11 @@ rule validation_orders:
         log_path("validation_orders"),
     benchmark:
         benchmark_path("validation_orders")
+    conda:
+        NOFALL_ENV
     params:
         section=config["validation"]["work_precision"],
         seed=config["validation"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_orders.py"
 
@@ -98,12 +98,12 @@ rule validation_energy:
         log_path("validation_energy"),
     benchmark:
         benchmark_path("validation_energy")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["validation"]["energy"],
         seed=config["validation"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_energy.py"
 
@@ -126,12 +126,12 @@ rule validation_apriori:
         log_path("validation_apriori"),
     benchmark:
         benchmark_path("validation_apriori")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["validation"]["apriori"],
         seed=config["validation"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_apriori.py"
 
@@ -251,12 +251,12 @@ rule validation_numbers:
         log_path("validation_numbers"),
     benchmark:
         benchmark_path("validation_numbers")
+    conda:
+        NOFALL_ENV
     params:
         seed=config["validation"]["seed"],
         validation=config["validation"],
         pendulum=config["pendulum"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_numbers.py"
 
@@ -268,9 +268,13 @@ rule validation_numbers:
 
 from nofall import siconos_compare as _siconos
 
-# (the section itself is validated, with its defaults, in common.smk); cross-key checks (every h divides output_dt and each t1, known case names) before any job
+# (the section itself is validated, with its defaults, in common.smk); cross-key checks (every h
+# divides output_dt and each t1, known case names) before any job
 SICONOS_SPEC = _siconos.siconos_spec(
-    config["validation"]["siconos"], config["validation"]["orbit"]["cases"], config["pendulum"]["l"], config["pendulum"]["g"]
+    config["validation"]["siconos"],
+    config["validation"]["orbit"]["cases"],
+    config["pendulum"]["l"],
+    config["pendulum"]["g"],
 )
 SICONOS_CASES = [c["name"] for c in SICONOS_SPEC["cases"]]
 #: Directory of the per-case Siconos outputs.
@@ -283,6 +287,7 @@ wildcard_constraints:
 
 rule validation_siconos_toolchain:
     "Check Siconos first and record its version (fails at once with the apt-get line)."
+
     # a job without inputs, first in line: a machine without Siconos fails at once, with the apt-get line
     output:
         versions=f"{SICONOS_DIR}/toolchain.json",
@@ -291,10 +296,10 @@ rule validation_siconos_toolchain:
     benchmark:
         benchmark_path("validation_siconos_toolchain")
     priority: 100
-    params:
-        python=_siconos.siconos_python(),
     conda:
         NOFALL_ENV
+    params:
+        python=_siconos.siconos_python(),
     script:
         "../scripts/validation_siconos_toolchain.py"
 
@@ -309,10 +314,10 @@ rule validation_siconos_cases:
         log_path("validation_siconos_cases"),
     benchmark:
         benchmark_path("validation_siconos_cases")
-    params:
-        spec=SICONOS_SPEC,
     conda:
         NOFALL_ENV
+    params:
+        spec=SICONOS_SPEC,
     script:
         "../scripts/validation_siconos_cases.py"
 
@@ -334,12 +339,12 @@ rule validation_siconos_run:
         log_path("validation_siconos_run_{siconos_case}"),
     benchmark:
         benchmark_path("validation_siconos_run_{siconos_case}")
-    params:
-        python=_siconos.siconos_python(),
     # the nofall environment documents the rest; Siconos itself is the Debian package python3-siconos
     # under the system python (outside any conda env, like TeX for the paper)
     conda:
         NOFALL_ENV
+    params:
+        python=_siconos.siconos_python(),
     shell:
         "{params.python} {input.script} {input.cases} {wildcards.siconos_case} {output.runs} {output.samples}"
         " {output.timing} > {log} 2>&1"
@@ -365,12 +370,12 @@ rule validation_siconos_compare:
         log_path("validation_siconos_compare"),
     benchmark:
         benchmark_path("validation_siconos_compare")
+    conda:
+        NOFALL_ENV
     params:
         section=config["validation"]["siconos"],
         pendulum=config["pendulum"],
         seed=config["validation"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_siconos_compare.py"
 

@@ -19,7 +19,10 @@ WAZEWSKI_FIGURES = ("exit_maps", "survivors", "family")
 #: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
 WAZEWSKI_OUTPUTS = (
     [f"{WAZEWSKI}/figures/{f}.{ext}" for f in WAZEWSKI_FIGURES for ext in ("pdf", "png")]
-    + [f"{WAZEWSKI}/{n}.csv" for n in ("survivors", "exit_maps", "trajectories", "family", "family_trajectories", "shoot_timing")]
+    + [
+        f"{WAZEWSKI}/{n}.csv"
+        for n in ("survivors", "exit_maps", "trajectories", "family", "family_trajectories", "shoot_timing")
+    ]
     + [f"{WAZEWSKI}/numbers.json"]
 )
 
@@ -31,23 +34,41 @@ rule wazewski_shoot:
     input:
         lib=library_sources("../scripts/wazewski_shoot.py"),
     output:
-        survivors=report(f"{WAZEWSKI}/survivors.csv", caption="../report/wazewski_survivors_table.rst", category="Wazewski shooting", subcategory="Tables"),
-        exit_maps=report(f"{WAZEWSKI}/exit_maps.csv", caption="../report/wazewski_exit_maps_table.rst", category="Wazewski shooting", subcategory="Tables"),
+        survivors=report(
+            f"{WAZEWSKI}/survivors.csv",
+            caption="../report/wazewski_survivors_table.rst",
+            category="Wazewski shooting",
+            subcategory="Tables",
+        ),
+        exit_maps=report(
+            f"{WAZEWSKI}/exit_maps.csv",
+            caption="../report/wazewski_exit_maps_table.rst",
+            category="Wazewski shooting",
+            subcategory="Tables",
+        ),
         trajectories=f"{WAZEWSKI}/trajectories.csv",
-        family=report(f"{WAZEWSKI}/family.csv", caption="../report/wazewski_family_table.rst", category="Wazewski shooting", subcategory="Tables"),
+        family=report(
+            f"{WAZEWSKI}/family.csv",
+            caption="../report/wazewski_family_table.rst",
+            category="Wazewski shooting",
+            subcategory="Tables",
+        ),
         family_trajectories=f"{WAZEWSKI}/family_trajectories.csv",
         timing=f"{WAZEWSKI}/shoot_timing.csv",
-        metas=[f"{WAZEWSKI}/{n}.json" for n in ("survivors", "exit_maps", "trajectories", "family", "family_trajectories", "shoot_timing")],
+        metas=[
+            f"{WAZEWSKI}/{n}.json"
+            for n in ("survivors", "exit_maps", "trajectories", "family", "family_trajectories", "shoot_timing")
+        ],
     log:
         log_path("wazewski_shoot"),
     benchmark:
         benchmark_path("wazewski_shoot")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["wazewski"],
         seed=config["wazewski"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/wazewski_shoot.py"
 
@@ -63,19 +84,34 @@ rule wazewski_figures:
         family_trajectories=f"{WAZEWSKI}/family_trajectories.csv",
     output:
         exit_maps=f"{WAZEWSKI}/figures/exit_maps.pdf",
-        exit_maps_png=report(f"{WAZEWSKI}/figures/exit_maps.png", caption="../report/wazewski_exit_maps.rst", category="Wazewski shooting", subcategory="Figures"),
+        exit_maps_png=report(
+            f"{WAZEWSKI}/figures/exit_maps.png",
+            caption="../report/wazewski_exit_maps.rst",
+            category="Wazewski shooting",
+            subcategory="Figures",
+        ),
         survivors=f"{WAZEWSKI}/figures/survivors.pdf",
-        survivors_png=report(f"{WAZEWSKI}/figures/survivors.png", caption="../report/wazewski_survivors.rst", category="Wazewski shooting", subcategory="Figures"),
+        survivors_png=report(
+            f"{WAZEWSKI}/figures/survivors.png",
+            caption="../report/wazewski_survivors.rst",
+            category="Wazewski shooting",
+            subcategory="Figures",
+        ),
         family=f"{WAZEWSKI}/figures/family.pdf",
-        family_png=report(f"{WAZEWSKI}/figures/family.png", caption="../report/wazewski_family.rst", category="Wazewski shooting", subcategory="Figures"),
+        family_png=report(
+            f"{WAZEWSKI}/figures/family.png",
+            caption="../report/wazewski_family.rst",
+            category="Wazewski shooting",
+            subcategory="Figures",
+        ),
     log:
         log_path("wazewski_figures"),
     benchmark:
         benchmark_path("wazewski_figures")
-    params:
-        labels={c["name"]: c.get("label") or c["name"] for c in config["wazewski"]["cases"]},
     conda:
         NOFALL_ENV
+    params:
+        labels={c["name"]: c.get("label") or c["name"] for c in config["wazewski"]["cases"]},
     script:
         "../scripts/wazewski_figures.py"
 
@@ -87,17 +123,22 @@ rule wazewski_numbers:
         survivors=f"{WAZEWSKI}/survivors.csv",
         family=f"{WAZEWSKI}/family.csv",
     output:
-        numbers=report(f"{WAZEWSKI}/numbers.json", caption="../report/wazewski_numbers.rst", category="Wazewski shooting", subcategory="Tables"),
+        numbers=report(
+            f"{WAZEWSKI}/numbers.json",
+            caption="../report/wazewski_numbers.rst",
+            category="Wazewski shooting",
+            subcategory="Tables",
+        ),
     log:
         log_path("wazewski_numbers"),
     benchmark:
         benchmark_path("wazewski_numbers")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["wazewski"],
         seed=config["wazewski"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/wazewski_numbers.py"
 
