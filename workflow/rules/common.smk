@@ -220,7 +220,8 @@ def validation_targets():
 
 
 # -- registries filled by the family .smk files (read by paper.smk, notebooks.smk, archive.smk) -----
-#: family -> function returning every output of that family (the default target is their union).
+#: family -> every output of that family, a list or a function returning one (the default target is their
+#: union; read them with family_targets).
 TARGETS = {"validation": validation_targets}
 #: family -> path of its headline numbers, {"numbers": {key: value}, "metadata": {...}}; keys match
 #: [a-z][a-z0-9_]*; the paper turns family/key into a TeX macro (see workflow/rules/paper.smk).
@@ -254,9 +255,22 @@ def rule_scripts():
     return out
 
 
+def family_targets(family):
+    """The outputs registered in TARGETS[family]: a list (from the family's rules.X.output, its rules being
+    defined by then), or a function returning one (read once every rule file is in)."""
+    entry = TARGETS[family]
+    return list(entry() if callable(entry) else entry)
+
+
+def outputs_except(output, excluded):
+    """The paths of a rule's ``output`` (rules.X.output) in order, without those in ``excluded``."""
+    drop = {excluded} if isinstance(excluded, str) else set(excluded)
+    return [path for path in output if path not in drop]
+
+
 def all_targets():
     """The default target: every output of every family registered in TARGETS."""
-    return [path for family in TARGETS for path in TARGETS[family]()]
+    return [path for family in TARGETS for path in family_targets(family)]
 
 
 # -- one run per directory (issue 13) --------------------------------------------------------------

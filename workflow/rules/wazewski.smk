@@ -13,18 +13,8 @@ from nofall import wazewski as wazewski_lib
 wazewski_lib.check_section(config["wazewski"])
 
 WAZEWSKI = f"{RESULTS}/wazewski"
+#: The figures of the family (each one PDF and one PNG; the PDFs are in the paper).
 WAZEWSKI_FIGURES = ("exit_maps", "survivors", "family")
-
-
-#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
-WAZEWSKI_OUTPUTS = (
-    [f"{WAZEWSKI}/figures/{f}.{ext}" for f in WAZEWSKI_FIGURES for ext in ("pdf", "png")]
-    + [
-        f"{WAZEWSKI}/{n}.csv"
-        for n in ("survivors", "exit_maps", "trajectories", "family", "family_trajectories", "shoot_timing")
-    ]
-    + [f"{WAZEWSKI}/numbers.json"]
-)
 
 
 # One job for every case and family: each shoot takes ~0.1-1 s, less than a job's start-up (Python,
@@ -77,11 +67,11 @@ rule wazewski_figures:
     "Figures of the Wazewski shooting: exit maps and survivors (PDF and PNG)."
     input:
         lib=library_sources("../scripts/wazewski_figures.py"),
-        survivors=f"{WAZEWSKI}/survivors.csv",
-        exit_maps=f"{WAZEWSKI}/exit_maps.csv",
-        trajectories=f"{WAZEWSKI}/trajectories.csv",
-        family=f"{WAZEWSKI}/family.csv",
-        family_trajectories=f"{WAZEWSKI}/family_trajectories.csv",
+        survivors=rules.wazewski_shoot.output.survivors,
+        exit_maps=rules.wazewski_shoot.output.exit_maps,
+        trajectories=rules.wazewski_shoot.output.trajectories,
+        family=rules.wazewski_shoot.output.family,
+        family_trajectories=rules.wazewski_shoot.output.family_trajectories,
     output:
         exit_maps=f"{WAZEWSKI}/figures/exit_maps.pdf",
         exit_maps_png=report(
@@ -120,8 +110,8 @@ rule wazewski_numbers:
     "Headline numbers of the Wazewski family (numbers.json for the paper)."
     input:
         lib=library_sources("../scripts/wazewski_numbers.py"),
-        survivors=f"{WAZEWSKI}/survivors.csv",
-        family=f"{WAZEWSKI}/family.csv",
+        survivors=rules.wazewski_shoot.output.survivors,
+        family=rules.wazewski_shoot.output.family,
     output:
         numbers=report(
             f"{WAZEWSKI}/numbers.json",
@@ -143,11 +133,17 @@ rule wazewski_numbers:
         "../scripts/wazewski_numbers.py"
 
 
-TARGETS["wazewski"] = lambda: list(WAZEWSKI_OUTPUTS)
-NUMBERS["wazewski"] = f"{WAZEWSKI}/numbers.json"
-PAPER_FIGURES["wazewski"] = [f"{WAZEWSKI}/figures/{f}.pdf" for f in WAZEWSKI_FIGURES]
+# Every output of the family, from the rules (the shoot's JSON sidecars come along with their tables).
+TARGETS["wazewski"] = [
+    *rules.wazewski_figures.output,
+    *outputs_except(rules.wazewski_shoot.output, rules.wazewski_shoot.output.metas),
+    *rules.wazewski_numbers.output,
+]
+# plain paths (str) where a path becomes a parameter: report() annotates the rules' output strings
+NUMBERS["wazewski"] = str(rules.wazewski_numbers.output.numbers)
+PAPER_FIGURES["wazewski"] = [str(getattr(rules.wazewski_figures.output, f)) for f in WAZEWSKI_FIGURES]
 NOTEBOOK_INPUTS["wazewski"] = {
-    "numbers": f"{WAZEWSKI}/numbers.json",
-    "survivors": f"{WAZEWSKI}/survivors.csv",
-    "exit_maps": f"{WAZEWSKI}/exit_maps.csv",
+    "numbers": str(rules.wazewski_numbers.output.numbers),
+    "survivors": str(rules.wazewski_shoot.output.survivors),
+    "exit_maps": str(rules.wazewski_shoot.output.exit_maps),
 }
