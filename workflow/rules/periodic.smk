@@ -109,7 +109,7 @@ rule periodic_figures:
     "Figures of the survivor classes and of the horizon study (PDF and PNG)."
     input:
         lib=library_sources("../scripts/periodic_figures.py"),
-        sweeps=[f"{SWEEPS_DIR}/{name}.csv" for name in SWEEPS],
+        sweeps=expand(rules.sweeps_merge.output.table, sweep=list(SWEEPS)),
         horizon=f"{SWEEPS_DIR}/horizon.csv",
     output:
         classes=f"{PERIODIC}/figures/classes.pdf",

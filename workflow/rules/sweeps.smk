@@ -106,7 +106,7 @@ rule sweeps_figures:
     "Phase diagrams of every sweep and the scaling figure (PDF and PNG)."
     input:
         lib=library_sources("../scripts/sweeps_figures.py"),
-        tables=expand(f"{SWEEPS_DIR}/{{sweep}}.csv", sweep=list(SWEEPS)),
+        tables=expand(rules.sweeps_merge.output.table, sweep=list(SWEEPS)),
         scaling=rules.sweeps_scaling.output.table,
     output:
         # named per sweep (phase_<name>_pdf, phase_<name>_png): the script looks each one up by name
@@ -148,7 +148,7 @@ rule sweeps_numbers:
     "Headline numbers of the sweeps family (numbers.json for the paper)."
     input:
         lib=library_sources("../scripts/sweeps_numbers.py"),
-        tables=expand(f"{SWEEPS_DIR}/{{sweep}}.csv", sweep=list(SWEEPS)),
+        tables=expand(rules.sweeps_merge.output.table, sweep=list(SWEEPS)),
     output:
         numbers=report(
             f"{SWEEPS_DIR}/numbers.json",
@@ -170,13 +170,17 @@ rule sweeps_numbers:
         "../scripts/sweeps_numbers.py"
 
 
-TARGETS["sweeps"] = lambda: sweeps_layout.target_paths(SWEEPS.values(), SWEEPS_DIR)
-NUMBERS["sweeps"] = f"{SWEEPS_DIR}/numbers.json"
+TARGETS["sweeps"] = sweeps_layout.target_paths(SWEEPS.values(), SWEEPS_DIR)
+# plain paths (str) where a path becomes a parameter: report() annotates the rules' output strings
+NUMBERS["sweeps"] = str(rules.sweeps_numbers.output.numbers)
 # paper/sections/sweeps.tex shows the phase diagram of sweeps_layout.PAPER_SWEEP (in both configs)
-PAPER_FIGURES["sweeps"] = [f"{SWEEPS_DIR}/figures/overview.pdf", f"{SWEEPS_DIR}/figures/scaling.pdf"] + [
-    f"{SWEEPS_DIR}/figures/phase_{name}.pdf" for name in SWEEPS if name == sweeps_layout.PAPER_SWEEP
+PAPER_FIGURES["sweeps"] = [str(rules.sweeps_figures.output.overview_pdf), str(rules.sweeps_figures.output.scaling_pdf)]
+PAPER_FIGURES["sweeps"] += [
+    str(getattr(rules.sweeps_figures.output, f"phase_{name}_pdf"))
+    for name in SWEEPS
+    if name == sweeps_layout.PAPER_SWEEP
 ]
 NOTEBOOK_INPUTS["sweeps"] = {
-    "numbers": f"{SWEEPS_DIR}/numbers.json",
-    "table": f"{SWEEPS_DIR}/{next(iter(SWEEPS))}.csv",
+    "numbers": str(rules.sweeps_numbers.output.numbers),
+    "table": expand(rules.sweeps_merge.output.table, sweep=next(iter(SWEEPS)))[0],
 }
