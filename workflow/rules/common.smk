@@ -70,7 +70,6 @@ _reject_non_finite(config)
 #: Directory of every output (config key results_dir: results for the full config, results-quick for the
 #: quick one), relative to the working directory; the schema allows only a relative path of plain names.
 RESULTS = config["results_dir"]
-VALIDATION = f"{RESULTS}/validation"
 LOGS = f"{RESULTS}/logs"
 BENCHMARKS = f"{RESULTS}/benchmarks"
 
@@ -178,23 +177,13 @@ def library_sources(*scripts):
     return sorted(files)
 
 
+#: Where the notebooks are executed; NOTEBOOK_CONFIG is the run's merged, default-filled config as JSON:
+#: a notebook that re-runs a case reads its parameters there (any family's notebook may take it as an input).
+NOTEBOOKS = f"{RESULTS}/notebooks"
+NOTEBOOK_CONFIG = f"{NOTEBOOKS}/config.json"
+
 #: The software environment of every rule (relative to the rule files in workflow/rules/).
 NOFALL_ENV = "../envs/nofall.yaml"
-
-#: Work-precision cases: (a) constant a against the closed form, (b) harmonic forcing with stick-slip.
-WP_CASES = ("constant", "forced")
-#: Figures of the validation family (each one PDF and one PNG).
-VALIDATION_FIGURES = ("orbit_errors", "work_precision", "energy", "apriori")
-
-
-def validation_path(name):
-    """Path of a validation output, e.g. validation_path("orbit_errors.csv")."""
-    return f"{VALIDATION}/{name}"
-
-
-def figure_path(name, ext):
-    """Path of a validation figure ``name`` in format ``ext`` ("pdf" or "png")."""
-    return f"{VALIDATION}/figures/{name}.{ext}"
 
 
 def log_path(rule_name):
@@ -207,27 +196,15 @@ def benchmark_path(rule_name):
     return f"{BENCHMARKS}/{rule_name}.tsv"
 
 
-def validation_targets():
-    """Every output of the validation family (the tables come in through the figures and numbers)."""
-    figures = [figure_path(f, ext) for f in VALIDATION_FIGURES for ext in ("pdf", "png")]
-    tables = [
-        validation_path(n)
-        for n in ("orbit_errors.csv", "orders.csv", "energy.csv", "apriori.csv", "apriori_samples.csv")
-    ]
-    tables += [validation_path(f"work_precision_{c}.csv") for c in WP_CASES]
-    tables += [validation_path(f"work_precision_{c}_timing.csv") for c in WP_CASES]
-    return figures + tables + [validation_path("numbers.json")]
-
-
 # -- registries filled by the family .smk files (read by paper.smk, notebooks.smk, archive.smk) -----
 #: family -> every output of that family, a list or a function returning one (the default target is their
 #: union; read them with family_targets).
-TARGETS = {"validation": validation_targets}
+TARGETS = {}
 #: family -> path of its headline numbers, {"numbers": {key: value}, "metadata": {...}}; keys match
 #: [a-z][a-z0-9_]*; the paper turns family/key into a TeX macro (see workflow/rules/paper.smk).
-NUMBERS = {"validation": validation_path("numbers.json")}
+NUMBERS = {}
 #: family -> the figure PDFs its paper section includes (the end-to-end test checks each is referenced).
-PAPER_FIGURES = {"validation": [figure_path(f, "pdf") for f in VALIDATION_FIGURES]}
+PAPER_FIGURES = {}
 #: family -> {papermill parameter name: input path} of notebooks/<family>.ipynb.
 NOTEBOOK_INPUTS = {}
 

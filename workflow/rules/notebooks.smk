@@ -5,21 +5,6 @@
 
 from nofall import notebook_params as _notebook_params
 
-NOTEBOOKS = f"{RESULTS}/notebooks"
-#: The run's merged, default-filled config as JSON: a notebook that re-runs a case reads its parameters
-#: here (any notebook may take it as an input).
-NOTEBOOK_CONFIG = f"{NOTEBOOKS}/config.json"
-
-# The validation family's notebook (registered here: validation.smk defines no notebook inputs).
-NOTEBOOK_INPUTS["validation"] = {
-    "numbers": NUMBERS["validation"],
-    "orbit_errors": validation_path("orbit_errors.csv"),
-    "config": NOTEBOOK_CONFIG,
-}
-# the Siconos cross-check (issue 19), redrawn and its numbers recomputed in the same notebook
-NOTEBOOK_INPUTS["validation"]["siconos"] = validation_path("siconos.csv")
-
-
 NOTEBOOK_SOURCE = os.path.join(workflow.basedir, "notebooks")
 
 for _name, _inputs in NOTEBOOK_INPUTS.items():

@@ -3,6 +3,19 @@
 # results/validation/. Wall-clock times go only to *_timing.csv tables and results/benchmarks/.
 
 
+import functools
+
+import validation_layout
+
+VALIDATION = f"{RESULTS}/validation"
+#: Work-precision cases and the family's figures (validation_layout.py).
+WP_CASES = validation_layout.WP_CASES
+VALIDATION_FIGURES = validation_layout.FIGURES
+#: validation_path("orbit_errors.csv"), figure_path("energy", "pdf"): paths under VALIDATION
+validation_path = functools.partial(validation_layout.output_path, VALIDATION)
+figure_path = functools.partial(validation_layout.figure_path, VALIDATION)
+
+
 wildcard_constraints:
     wp_case="|".join(WP_CASES),
 
@@ -403,11 +416,18 @@ rule validation_figure_siconos:
         "../scripts/validation_figure_siconos.py"
 
 
-# Register the cross-check with the validation family (its table, figure and, through the figure, the paper).
-_validation_targets_without_siconos = TARGETS["validation"]
-TARGETS["validation"] = lambda: _validation_targets_without_siconos() + [
+# The registries (the Siconos cross-check is part of the family: its table, its figure in the paper).
+TARGETS["validation"] = validation_layout.target_paths(VALIDATION) + [
     validation_path("siconos.csv"),
     figure_path("siconos", "pdf"),
     figure_path("siconos", "png"),
 ]
-PAPER_FIGURES["validation"] = PAPER_FIGURES["validation"] + [figure_path("siconos", "pdf")]
+NUMBERS["validation"] = validation_path("numbers.json")
+PAPER_FIGURES["validation"] = [figure_path(f, "pdf") for f in VALIDATION_FIGURES] + [figure_path("siconos", "pdf")]
+NOTEBOOK_INPUTS["validation"] = {
+    "numbers": NUMBERS["validation"],
+    "orbit_errors": validation_path("orbit_errors.csv"),
+    "config": NOTEBOOK_CONFIG,
+    # the Siconos cross-check (issue 19), redrawn and its numbers recomputed in the same notebook
+    "siconos": validation_path("siconos.csv"),
+}
