@@ -7,6 +7,9 @@ import functools
 
 import validation_layout
 
+config.setdefault("validation", {})
+validate(config["validation"], "../schemas/validation.schema.yaml")
+
 VALIDATION = f"{RESULTS}/validation"
 #: Work-precision cases and the family's figures (validation_layout.py).
 WP_CASES = validation_layout.WP_CASES
@@ -281,7 +284,7 @@ rule validation_numbers:
 
 from nofall import siconos_compare as _siconos
 
-# (the section itself is validated, with its defaults, in common.smk); cross-key checks (every h
+# (the section is validated, with its defaults, at the top of this file); cross-key checks (every h
 # divides output_dt and each t1, known case names) before any job
 SICONOS_SPEC = _siconos.siconos_spec(
     config["validation"]["siconos"],
