@@ -144,4 +144,4 @@ rule animations_exit_map:
         "../scripts/animations_exit_map.py"
 
 
-TARGETS["animations"] = lambda: list(ANIMATION_TARGETS)
+TARGETS["animations"] = list(ANIMATION_TARGETS)

@@ -58,4 +58,4 @@ rule archive:
         "../scripts/archive_build.py"
 
 
-TARGETS["archive"] = lambda: [ARCHIVE]
+TARGETS["archive"] = [ARCHIVE]

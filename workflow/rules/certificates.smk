@@ -72,8 +72,8 @@ rule certificates_summary:
         "../scripts/certificates_summary.py"
 
 
-TARGETS["certificates"] = lambda: list(CERTIFICATES_OUTPUTS)
-NUMBERS["certificates"] = f"{CERTIFICATES}/numbers.json"
+TARGETS["certificates"] = list(CERTIFICATES_OUTPUTS)
+NUMBERS["certificates"] = str(rules.certificates_summary.output.numbers)
 if "stick_slip" in CERTIFICATE_CASES:  # the notebook re-proves this case's certificate live
     NOTEBOOK_INPUTS["certificates"] = {
         "numbers": f"{CERTIFICATES}/numbers.json",

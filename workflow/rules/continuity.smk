@@ -156,8 +156,8 @@ rule continuity_numbers:
         "../scripts/continuity_numbers.py"
 
 
-TARGETS["continuity"] = lambda: list(CONTINUITY_OUTPUTS)
-NUMBERS["continuity"] = f"{CONTINUITY}/numbers.json"
+TARGETS["continuity"] = list(CONTINUITY_OUTPUTS)
+NUMBERS["continuity"] = str(rules.continuity_numbers.output.numbers)
 PAPER_FIGURES["continuity"] = [f"{CONTINUITY}/figures/{f}.pdf" for f in CONTINUITY_FIGURES]
 NOTEBOOK_INPUTS["continuity"] = {
     "numbers": f"{CONTINUITY}/numbers.json",

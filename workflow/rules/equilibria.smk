@@ -255,8 +255,8 @@ rule equilibria_numbers:
         "../scripts/equilibria_numbers.py"
 
 
-TARGETS["equilibria"] = lambda: list(EQUILIBRIA_OUTPUTS)
-NUMBERS["equilibria"] = f"{EQUILIBRIA}/numbers.json"
+TARGETS["equilibria"] = list(EQUILIBRIA_OUTPUTS)
+NUMBERS["equilibria"] = str(rules.equilibria_numbers.output.numbers)
 PAPER_FIGURES["equilibria"] = [f"{EQUILIBRIA}/figures/{f}.pdf" for f in EQUILIBRIA_FIGURES]
 NOTEBOOK_INPUTS["equilibria"] = {
     "numbers": f"{EQUILIBRIA}/numbers.json",

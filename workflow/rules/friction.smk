@@ -186,8 +186,8 @@ rule friction_numbers:
         "../scripts/friction_numbers.py"
 
 
-TARGETS["friction"] = lambda: list(FRICTION_OUTPUTS)
-NUMBERS["friction"] = f"{FRICTION}/numbers.json"
+TARGETS["friction"] = list(FRICTION_OUTPUTS)
+NUMBERS["friction"] = str(rules.friction_numbers.output.numbers)
 PAPER_FIGURES["friction"] = [f"{FRICTION}/figures/{f}.pdf" for f in FRICTION_FIGURES]
 NOTEBOOK_INPUTS["friction"] = {
     "numbers": f"{FRICTION}/numbers.json",

@@ -83,4 +83,4 @@ rule notebook_html:
         "../scripts/notebook_html.py"
 
 
-TARGETS["notebooks"] = lambda: list(NOTEBOOK_TARGETS)
+TARGETS["notebooks"] = list(NOTEBOOK_TARGETS)

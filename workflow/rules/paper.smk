@@ -140,4 +140,4 @@ rule paper_pdf:
         "../scripts/paper_build.py"
 
 
-TARGETS["paper"] = lambda: list(PAPER_TARGETS)
+TARGETS["paper"] = list(PAPER_TARGETS)

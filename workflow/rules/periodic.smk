@@ -162,8 +162,8 @@ rule periodic_numbers:
         "../scripts/periodic_numbers.py"
 
 
-TARGETS["periodic"] = lambda: list(PERIODIC_OUTPUTS)
-NUMBERS["periodic"] = f"{PERIODIC}/numbers.json"
+TARGETS["periodic"] = list(PERIODIC_OUTPUTS)
+NUMBERS["periodic"] = str(rules.periodic_numbers.output.numbers)
 PAPER_FIGURES["periodic"] = [f"{PERIODIC}/figures/{f}.pdf" for f in PERIODIC_FIGURES]
 NOTEBOOK_INPUTS["periodic"] = {
     "numbers": f"{PERIODIC}/numbers.json",

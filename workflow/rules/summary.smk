@@ -31,4 +31,4 @@ rule summary:
         "../scripts/summary_write.py"
 
 
-TARGETS["summary"] = lambda: [SUMMARY]
+TARGETS["summary"] = [SUMMARY]

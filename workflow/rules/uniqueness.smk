@@ -241,8 +241,8 @@ rule uniqueness_numbers:
         "../scripts/uniqueness_numbers.py"
 
 
-TARGETS["uniqueness"] = lambda: list(UNIQUENESS_OUTPUTS)
-NUMBERS["uniqueness"] = f"{UNIQUENESS}/numbers.json"
+TARGETS["uniqueness"] = list(UNIQUENESS_OUTPUTS)
+NUMBERS["uniqueness"] = str(rules.uniqueness_numbers.output.numbers)
 PAPER_FIGURES["uniqueness"] = [f"{UNIQUENESS}/figures/{f}.pdf" for f in UNIQUENESS_FIGURES]
 NOTEBOOK_INPUTS["uniqueness"] = {
     "numbers": f"{UNIQUENESS}/numbers.json",

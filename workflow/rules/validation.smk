@@ -425,7 +425,7 @@ TARGETS["validation"] = validation_layout.target_paths(VALIDATION) + [
     figure_path("siconos", "pdf"),
     figure_path("siconos", "png"),
 ]
-NUMBERS["validation"] = validation_path("numbers.json")
+NUMBERS["validation"] = str(rules.validation_numbers.output.numbers)
 PAPER_FIGURES["validation"] = [figure_path(f, "pdf") for f in VALIDATION_FIGURES] + [figure_path("siconos", "pdf")]
 NOTEBOOK_INPUTS["validation"] = {
     "numbers": NUMBERS["validation"],
