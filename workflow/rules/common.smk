@@ -239,10 +239,12 @@ def family_targets(family):
     return list(entry() if callable(entry) else entry)
 
 
-def outputs_except(output, excluded):
-    """The paths of a rule's ``output`` (rules.X.output) in order, without those in ``excluded``."""
-    drop = {excluded} if isinstance(excluded, str) else set(excluded)
-    return [path for path in output if path not in drop]
+def without_sidecars(*outputs):
+    """The paths of rules' outputs (rules.X.output), in order, without each table's JSON metadata
+    sidecar (x.json beside x.csv): what a family lists in TARGETS."""
+    paths = [path for output in outputs for path in output]
+    tables = {path.removesuffix(".csv") for path in paths if path.endswith(".csv")}
+    return [path for path in paths if not (path.endswith(".json") and path.removesuffix(".json") in tables)]
 
 
 def all_targets():

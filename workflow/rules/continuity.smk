@@ -13,11 +13,6 @@ continuity_lib.check_section(config["continuity"])
 
 CONTINUITY = f"{RESULTS}/continuity"
 CONTINUITY_FIGURES = ("eps_delta", "exit_map")
-#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
-CONTINUITY_OUTPUTS = [f"{CONTINUITY}/figures/{f}.{ext}" for f in CONTINUITY_FIGURES for ext in ("pdf", "png")] + [
-    f"{CONTINUITY}/{n}"
-    for n in ("eps_delta.csv", "slopes.csv", "exit_map.csv", "exit_jumps.csv", "exit_summary.csv", "numbers.json")
-]
 
 
 rule continuity_eps_delta:
@@ -156,6 +151,14 @@ rule continuity_numbers:
         "../scripts/continuity_numbers.py"
 
 
+#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers), from its rules.
+CONTINUITY_OUTPUTS = without_sidecars(
+    rules.continuity_figure_eps_delta.output,
+    rules.continuity_figure_exit_map.output,
+    rules.continuity_eps_delta.output,
+    rules.continuity_exit_map.output,
+    rules.continuity_numbers.output,
+)
 TARGETS["continuity"] = list(CONTINUITY_OUTPUTS)
 NUMBERS["continuity"] = str(rules.continuity_numbers.output.numbers)
 PAPER_FIGURES["continuity"] = [f"{CONTINUITY}/figures/{f}.pdf" for f in CONTINUITY_FIGURES]

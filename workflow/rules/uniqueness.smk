@@ -14,20 +14,6 @@ uniqueness_lib.check_section(config["uniqueness"])
 
 UNIQUENESS = f"{RESULTS}/uniqueness"
 UNIQUENESS_FIGURES = ("rho", "convergence", "backward")
-#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
-UNIQUENESS_OUTPUTS = [f"{UNIQUENESS}/figures/{f}.{ext}" for f in UNIQUENESS_FIGURES for ext in ("pdf", "png")] + [
-    f"{UNIQUENESS}/{n}"
-    for n in (
-        "rho.csv",
-        "rho_summary.csv",
-        "transversality.csv",
-        "solvers.csv",
-        "rates.csv",
-        "backward.csv",
-        "backward_trajectories.csv",
-        "numbers.json",
-    )
-]
 
 
 rule uniqueness_rho:
@@ -241,6 +227,17 @@ rule uniqueness_numbers:
         "../scripts/uniqueness_numbers.py"
 
 
+#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers), from its rules.
+UNIQUENESS_OUTPUTS = without_sidecars(
+    rules.uniqueness_figure_rho.output,
+    rules.uniqueness_figure_convergence.output,
+    rules.uniqueness_figure_backward.output,
+    rules.uniqueness_rho.output,
+    rules.uniqueness_transversality.output,
+    rules.uniqueness_solvers.output,
+    rules.uniqueness_backward.output,
+    rules.uniqueness_numbers.output,
+)
 TARGETS["uniqueness"] = list(UNIQUENESS_OUTPUTS)
 NUMBERS["uniqueness"] = str(rules.uniqueness_numbers.output.numbers)
 PAPER_FIGURES["uniqueness"] = [f"{UNIQUENESS}/figures/{f}.pdf" for f in UNIQUENESS_FIGURES]

@@ -133,12 +133,10 @@ rule wazewski_numbers:
         "../scripts/wazewski_numbers.py"
 
 
-# Every output of the family, from the rules (the shoot's JSON sidecars come along with their tables).
-TARGETS["wazewski"] = [
-    *rules.wazewski_figures.output,
-    *outputs_except(rules.wazewski_shoot.output, rules.wazewski_shoot.output.metas),
-    *rules.wazewski_numbers.output,
-]
+# Every output of the family, from the rules (the JSON sidecars come along with their tables).
+TARGETS["wazewski"] = without_sidecars(
+    rules.wazewski_figures.output, rules.wazewski_shoot.output, rules.wazewski_numbers.output
+)
 # plain paths (str) where a path becomes a parameter: report() annotates the rules' output strings
 NUMBERS["wazewski"] = str(rules.wazewski_numbers.output.numbers)
 PAPER_FIGURES["wazewski"] = [str(getattr(rules.wazewski_figures.output, f)) for f in WAZEWSKI_FIGURES]
