@@ -213,25 +213,6 @@ class Sweep:
                 "flat_permanent": bool(mu * inf >= 1.0)}
 
 
-# -- output paths (the workflow's layout, pure functions of the parsed sweeps) -----------------------
-def chunk_paths(sweep: Sweep, directory: str, timing: bool = False) -> list[str]:
-    """Chunk tables of ``sweep`` under ``directory``, one per mu row, in row order."""
-    suffix = "_timing.csv" if timing else ".csv"
-    return [f"{directory}/chunks/{sweep.name}/mu{i}{suffix}" for i in range(sweep.n_chunks)]
-
-
-#: Figures of the family besides one phase diagram per sweep (``phase_<name>``).
-FIGURES = ("overview", "scaling")
-
-
-def target_paths(sweeps: Iterable[Sweep], directory: str) -> list[str]:
-    """Every output of the sweeps family under ``directory`` (tables, timing tables, figures, numbers)."""
-    out: list[str] = []
-    for sw in sweeps:
-        out += [f"{directory}/{sw.name}.csv", f"{directory}/{sw.name}_timing.csv"]
-        out += [f"{directory}/figures/phase_{sw.name}.{ext}" for ext in ("pdf", "png")]
-    out += [f"{directory}/figures/{f}.{ext}" for f in FIGURES for ext in ("pdf", "png")]
-    return out + [f"{directory}/scaling_timing.csv", f"{directory}/numbers.json"]
 
 
 # -- one grid point ----------------------------------------------------------------------------------
@@ -418,9 +399,6 @@ def row_differences(a: Mapping[str, Any], b: Mapping[str, Any], rtol: float = 0.
     return out
 
 
-# -- the paper's sweep ----------------------------------------------------------------------------------
-#: The sweep whose phase diagram the paper shows (its section quotes this sweep's omega as phase_omega).
-PAPER_SWEEP = "harmonic_w1"
 
 
 # -- cost scaling ---------------------------------------------------------------------------------------

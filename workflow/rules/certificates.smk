@@ -1,17 +1,12 @@
-# Computer-assisted proofs in ball arithmetic (issue 12): each configured case is attempted and written
+# Computer-assisted proofs in ball arithmetic: each configured case is attempted and written
 # to results/certificates/<name>.json (the certificate, or the reason it failed); a summary re-checks
 # every certificate from its file alone. Wall times go only to *_timing.csv.
 
-import sys
 
 config.setdefault("certificates", {})
 validate(config["certificates"], "../schemas/certificates.schema.yaml")
 
-try:
-    from nofall.rigorous import family as certificates_lib
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall.rigorous import family as certificates_lib
+from nofall.rigorous import family as certificates_lib
 
 certificates_lib.check_section(config["certificates"])
 
@@ -25,25 +20,25 @@ CERTIFICATES_OUTPUTS = (
 
 
 rule certificates_case:
-    "Computer-assisted proof in ball arithmetic (python-flint) of one configured case: the certificate or why it failed."
+    "Computer-assisted proof in ball arithmetic (python-flint) of one configured case: a certificate or why it failed."
     input:
         lib=library_sources("../scripts/certificates_case.py"),
     output:
         record=f"{CERTIFICATES}/{{name}}.json",
         timing=f"{CERTIFICATES}/timing/{{name}}_timing.csv",
-    wildcard_constraints:
-        name="|".join(CERTIFICATE_CASES) or "no-case",
     log:
         log_path("certificates_case_{name}"),
     benchmark:
         benchmark_path("certificates_case_{name}")
+    wildcard_constraints:
+        name="|".join(CERTIFICATE_CASES) or "no-case",
+    conda:
+        NOFALL_ENV
     params:
         case=lambda wc: CERTIFICATE_CASES[wc.name],
         pendulum=config["pendulum"],
         precision_bits=config["certificates"]["precision_bits"],
         radius=config["certificates"]["radius"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/certificates_case.py"
 
@@ -68,17 +63,17 @@ rule certificates_summary:
         log_path("certificates_summary"),
     benchmark:
         benchmark_path("certificates_summary")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["certificates"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/certificates_summary.py"
 
 
-TARGETS["certificates"] = lambda: list(CERTIFICATES_OUTPUTS)
-NUMBERS["certificates"] = f"{CERTIFICATES}/numbers.json"
+TARGETS["certificates"] = list(CERTIFICATES_OUTPUTS)
+NUMBERS["certificates"] = str(rules.certificates_summary.output.numbers)
 if "stick_slip" in CERTIFICATE_CASES:  # the notebook re-proves this case's certificate live
     NOTEBOOK_INPUTS["certificates"] = {
         "numbers": f"{CERTIFICATES}/numbers.json",

@@ -1,8 +1,17 @@
 # Helpers shared by all the .smk files: config validation (before any job) and output paths.
 import functools
+import sys
 from pathlib import Path
 
 from snakemake.utils import validate as _snakemake_validate
+
+# Once for all the .smk files here: the library from the source tree when snakemake runs outside the
+# project venv, and this folder's plain-Python helpers (a family's output layout, e.g. sweeps_layout.py).
+try:
+    import nofall as _nofall_library
+except ImportError:
+    sys.path.insert(0, str(Path(workflow.basedir, "src")))
+sys.path.append(str(Path(workflow.basedir, "workflow", "rules")))
 
 
 def validate(data, schema, set_default=True):
@@ -22,8 +31,9 @@ def validate(data, schema, set_default=True):
 
         # the family sections validate config[family]: find which one for the key path
         prefix = "" if data is config else next((k for k, v in config.items() if v is data), "")
-        raise WorkflowError("Error validating config file.",
-                            describe(cause, prefix, list(workflow.overwrite_configfiles or []))) from None
+        raise WorkflowError(
+            "Error validating config file.", describe(cause, prefix, list(workflow.overwrite_configfiles or []))
+        ) from None
 
 
 # Fills in the schema's defaults and rejects unknown keys and out-of-range values before the DAG is
@@ -60,7 +70,6 @@ _reject_non_finite(config)
 #: Directory of every output (config key results_dir: results for the full config, results-quick for the
 #: quick one), relative to the working directory; the schema allows only a relative path of plain names.
 RESULTS = config["results_dir"]
-VALIDATION = f"{RESULTS}/validation"
 LOGS = f"{RESULTS}/logs"
 BENCHMARKS = f"{RESULTS}/benchmarks"
 
@@ -104,7 +113,7 @@ def _imported_names(tree, module, is_package=False):
                 base = ".".join(pkg + ([base] if base else []))
             names.add(base)
             names.update(f"{base}.{a.name}" for a in node.names)
-        elif (isinstance(node, ast.Call) and getattr(node.func, "attr", None) == "import_module" and node.args):
+        elif isinstance(node, ast.Call) and getattr(node.func, "attr", None) == "import_module" and node.args:
             arg = node.args[0]
             if isinstance(arg, ast.Constant):
                 names.add(arg.value)
@@ -167,23 +176,14 @@ def library_sources(*scripts):
         files.update(_closure(str(path)))
     return sorted(files)
 
+
+#: Where the notebooks are executed; NOTEBOOK_CONFIG is the run's merged, default-filled config as JSON:
+#: a notebook that re-runs a case reads its parameters there (any family's notebook may take it as an input).
+NOTEBOOKS = f"{RESULTS}/notebooks"
+NOTEBOOK_CONFIG = f"{NOTEBOOKS}/config.json"
+
 #: The software environment of every rule (relative to the rule files in workflow/rules/).
 NOFALL_ENV = "../envs/nofall.yaml"
-
-#: Work-precision cases: (a) constant a against the closed form, (b) harmonic forcing with stick-slip.
-WP_CASES = ("constant", "forced")
-#: Figures of the validation family (each one PDF and one PNG).
-VALIDATION_FIGURES = ("orbit_errors", "work_precision", "energy", "apriori")
-
-
-def validation_path(name):
-    """Path of a validation output, e.g. validation_path("orbit_errors.csv")."""
-    return f"{VALIDATION}/{name}"
-
-
-def figure_path(name, ext):
-    """Path of a validation figure ``name`` in format ``ext`` ("pdf" or "png")."""
-    return f"{VALIDATION}/figures/{name}.{ext}"
 
 
 def log_path(rule_name):
@@ -196,26 +196,15 @@ def benchmark_path(rule_name):
     return f"{BENCHMARKS}/{rule_name}.tsv"
 
 
-def validation_targets():
-    """Every output of the validation family (the tables come in through the figures and numbers)."""
-    figures = [figure_path(f, ext) for f in VALIDATION_FIGURES for ext in ("pdf", "png")]
-    tables = [
-        validation_path(n)
-        for n in ("orbit_errors.csv", "orders.csv", "energy.csv", "apriori.csv", "apriori_samples.csv")
-    ]
-    tables += [validation_path(f"work_precision_{c}.csv") for c in WP_CASES]
-    tables += [validation_path(f"work_precision_{c}_timing.csv") for c in WP_CASES]
-    return figures + tables + [validation_path("numbers.json")]
-
-
 # -- registries filled by the family .smk files (read by paper.smk, notebooks.smk, archive.smk) -----
-#: family -> function returning every output of that family (the default target is their union).
-TARGETS = {"validation": validation_targets}
+#: family -> every output of that family, a list or a function returning one (the default target is their
+#: union; read them with family_targets).
+TARGETS = {}
 #: family -> path of its headline numbers, {"numbers": {key: value}, "metadata": {...}}; keys match
 #: [a-z][a-z0-9_]*; the paper turns family/key into a TeX macro (see workflow/rules/paper.smk).
-NUMBERS = {"validation": validation_path("numbers.json")}
+NUMBERS = {}
 #: family -> the figure PDFs its paper section includes (the end-to-end test checks each is referenced).
-PAPER_FIGURES = {"validation": [figure_path(f, "pdf") for f in VALIDATION_FIGURES]}
+PAPER_FIGURES = {}
 #: family -> {papermill parameter name: input path} of notebooks/<family>.ipynb.
 NOTEBOOK_INPUTS = {}
 
@@ -243,12 +232,27 @@ def rule_scripts():
     return out
 
 
+def family_targets(family):
+    """The outputs registered in TARGETS[family]: a list (from the family's rules.X.output, its rules being
+    defined by then), or a function returning one (read once every rule file is in)."""
+    entry = TARGETS[family]
+    return list(entry() if callable(entry) else entry)
+
+
+def without_sidecars(*outputs):
+    """The paths of rules' outputs (rules.X.output), in order, without each table's JSON metadata
+    sidecar (x.json beside x.csv): what a family lists in TARGETS."""
+    paths = [path for output in outputs for path in output]
+    tables = {path.removesuffix(".csv") for path in paths if path.endswith(".csv")}
+    return [path for path in paths if not (path.endswith(".json") and path.removesuffix(".json") in tables)]
+
+
 def all_targets():
     """The default target: every output of every family registered in TARGETS."""
-    return [path for family in TARGETS for path in TARGETS[family]()]
+    return [path for family in TARGETS for path in family_targets(family)]
 
 
-# -- one run per directory (issue 13) --------------------------------------------------------------
+# -- one run per directory --------------------------------------------------------------
 # The default profile sets nolock, so two runs here would delete each other's outputs. Our own lock
 # (nofall.runlock: an flock, dropped by the kernel when the process dies, so a killed run never blocks
 # the rerun) is taken by the main process when it starts executing jobs: not in dry runs, --lint or

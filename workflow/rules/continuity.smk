@@ -2,26 +2,18 @@
 # in each regime (smooth slip, stick-slip, exit) and the exit map along p = c (q - pi/2) with its
 # jumps located and classified. Tables, figures and numbers.json under results/continuity/.
 
-import sys
 
 config.setdefault("continuity", {})
 validate(config["continuity"], "../schemas/continuity.schema.yaml")
 
-try:
-    from nofall.families import continuity as continuity_lib
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall.families import continuity as continuity_lib
+from nofall.families import continuity as continuity_lib
 
 # Cross-key checks the schema cannot express (min < max, unique names, ...), before any job.
 continuity_lib.check_section(config["continuity"])
 
 CONTINUITY = f"{RESULTS}/continuity"
-CONTINUITY_FIGURES = ('eps_delta', 'exit_map')
-#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
-CONTINUITY_OUTPUTS = [f"{CONTINUITY}/figures/{f}.{ext}" for f in CONTINUITY_FIGURES for ext in ("pdf", "png")] + [
-    f"{CONTINUITY}/{n}" for n in ('eps_delta.csv', 'slopes.csv', 'exit_map.csv', 'exit_jumps.csv', 'exit_summary.csv', 'numbers.json')
-]
+CONTINUITY_FIGURES = ("eps_delta", "exit_map")
+
 
 rule continuity_eps_delta:
     "Continuous dependence on initial data: eps(delta) curves for smooth-slip, stick-slip and exit states."
@@ -41,12 +33,12 @@ rule continuity_eps_delta:
         log_path("continuity_eps_delta"),
     benchmark:
         benchmark_path("continuity_eps_delta")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["continuity"]["eps_delta"],
         seed=config["continuity"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/continuity_eps_delta.py"
 
@@ -71,12 +63,12 @@ rule continuity_exit_map:
         log_path("continuity_exit_map"),
     benchmark:
         benchmark_path("continuity_exit_map")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["continuity"]["exit_map"],
         seed=config["continuity"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/continuity_exit_map.py"
 
@@ -98,10 +90,10 @@ rule continuity_figure_eps_delta:
         log_path("continuity_figure_eps_delta"),
     benchmark:
         benchmark_path("continuity_figure_eps_delta")
-    params:
-        fit_floor=config["continuity"]["eps_delta"]["fit_floor"],
     conda:
         NOFALL_ENV
+    params:
+        fit_floor=config["continuity"]["eps_delta"]["fit_floor"],
     script:
         "../scripts/continuity_figure_eps_delta.py"
 
@@ -149,18 +141,26 @@ rule continuity_numbers:
         log_path("continuity_numbers"),
     benchmark:
         benchmark_path("continuity_numbers")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["continuity"],
         seed=config["continuity"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/continuity_numbers.py"
 
 
-TARGETS["continuity"] = lambda: list(CONTINUITY_OUTPUTS)
-NUMBERS["continuity"] = f"{CONTINUITY}/numbers.json"
+#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers), from its rules.
+CONTINUITY_OUTPUTS = without_sidecars(
+    rules.continuity_figure_eps_delta.output,
+    rules.continuity_figure_exit_map.output,
+    rules.continuity_eps_delta.output,
+    rules.continuity_exit_map.output,
+    rules.continuity_numbers.output,
+)
+TARGETS["continuity"] = list(CONTINUITY_OUTPUTS)
+NUMBERS["continuity"] = str(rules.continuity_numbers.output.numbers)
 PAPER_FIGURES["continuity"] = [f"{CONTINUITY}/figures/{f}.pdf" for f in CONTINUITY_FIGURES]
 NOTEBOOK_INPUTS["continuity"] = {
     "numbers": f"{CONTINUITY}/numbers.json",

@@ -5,21 +5,6 @@
 
 from nofall import notebook_params as _notebook_params
 
-NOTEBOOKS = f"{RESULTS}/notebooks"
-#: The run's merged, default-filled config as JSON: a notebook that re-runs a case reads its parameters
-#: here (any notebook may take it as an input).
-NOTEBOOK_CONFIG = f"{NOTEBOOKS}/config.json"
-
-# The validation family's notebook (registered here: validation.smk defines no notebook inputs).
-NOTEBOOK_INPUTS["validation"] = {
-    "numbers": NUMBERS["validation"],
-    "orbit_errors": validation_path("orbit_errors.csv"),
-    "config": NOTEBOOK_CONFIG,
-}
-# the Siconos cross-check (issue 19), redrawn and its numbers recomputed in the same notebook
-NOTEBOOK_INPUTS["validation"]["siconos"] = validation_path("siconos.csv")
-
-
 NOTEBOOK_SOURCE = os.path.join(workflow.basedir, "notebooks")
 
 for _name, _inputs in NOTEBOOK_INPUTS.items():
@@ -46,10 +31,10 @@ rule notebook_config:
         log_path("notebook_config"),
     benchmark:
         benchmark_path("notebook_config")
-    params:
-        config=config,
     conda:
         NOFALL_ENV
+    params:
+        config=config,
     script:
         "../scripts/notebook_config.py"
 
@@ -66,13 +51,13 @@ rule notebook_run:
         log_path("notebook_run_{notebook}"),
     benchmark:
         benchmark_path("notebook_run_{notebook}")
+    conda:
+        NOFALL_ENV
     params:
         parameters=lambda wc: dict(NOTEBOOK_INPUTS[wc.notebook]),
         kernel=config["paper"]["kernel"],
         timeout=config["paper"]["notebook_timeout"],
         failed=lambda wc: f"{LOGS}/notebook_run_{wc.notebook}.failed.ipynb",
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/notebook_run.py"
 
@@ -98,4 +83,4 @@ rule notebook_html:
         "../scripts/notebook_html.py"
 
 
-TARGETS["notebooks"] = lambda: list(NOTEBOOK_TARGETS)
+TARGETS["notebooks"] = list(NOTEBOOK_TARGETS)

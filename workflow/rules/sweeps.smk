@@ -3,16 +3,12 @@
 # drawn as phase diagrams and summarised in results/sweeps/numbers.json. Wall times only go to
 # *_timing.csv tables and results/benchmarks/; every other table is byte-identical for any -j and
 # for any chunking.
-import sys
 
 config.setdefault("sweeps", {})
 validate(config["sweeps"], "../schemas/sweeps.schema.yaml")
 
-try:
-    from nofall import sweeps as sweeps_lib
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall import sweeps as sweeps_lib
+from nofall.families import sweeps as sweeps_lib
+import sweeps_layout
 
 # Cross-key checks the schema cannot express (empty ranges, unique names, list lengths, scaling
 # indices), before any job: ValueError naming the key.
@@ -39,13 +35,13 @@ rule sweeps_chunk:
         log_path("sweeps_chunk_{sweep}_mu{i_mu}"),
     benchmark:
         benchmark_path("sweeps_chunk_{sweep}_mu{i_mu}")
+    conda:
+        NOFALL_ENV
+    # the shooting is sequential (bisection); parallelism comes from running chunks side by side
+    threads: 1
     params:
         section=lambda wildcards: canonical(sweeps_lib.section_for(config["sweeps"], wildcards.sweep)),
         pendulum=canonical(config["pendulum"]),
-    # the shooting is sequential (bisection); parallelism comes from running chunks side by side
-    threads: 1
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/sweeps_chunk.py"
 
@@ -54,8 +50,8 @@ rule sweeps_merge:
     "Merge the mu rows of one sweep into results/sweeps/<sweep>.csv (byte-identical for any chunking)."
     input:
         lib=library_sources("../scripts/sweeps_merge.py"),
-        chunks=lambda wildcards: sweeps_lib.chunk_paths(SWEEPS[wildcards.sweep], SWEEPS_DIR),
-        timings=lambda wildcards: sweeps_lib.chunk_paths(SWEEPS[wildcards.sweep], SWEEPS_DIR, timing=True),
+        chunks=lambda wildcards: sweeps_layout.chunk_paths(SWEEPS[wildcards.sweep], SWEEPS_DIR),
+        timings=lambda wildcards: sweeps_layout.chunk_paths(SWEEPS[wildcards.sweep], SWEEPS_DIR, timing=True),
     output:
         table=report(
             f"{SWEEPS_DIR}/{{sweep}}.csv",
@@ -70,11 +66,11 @@ rule sweeps_merge:
         log_path("sweeps_merge_{sweep}"),
     benchmark:
         benchmark_path("sweeps_merge_{sweep}")
+    conda:
+        NOFALL_ENV
     params:
         section=lambda wildcards: canonical(sweeps_lib.section_for(config["sweeps"], wildcards.sweep)),
         pendulum=canonical(config["pendulum"]),
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/sweeps_merge.py"
 
@@ -95,12 +91,12 @@ rule sweeps_scaling:
         log_path("sweeps_scaling"),
     benchmark:
         benchmark_path("sweeps_scaling")
+    conda:
+        NOFALL_ENV
+    threads: 1
     params:
         section=canonical(config["sweeps"]),
         pendulum=canonical(config["pendulum"]),
-    threads: 1
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/sweeps_scaling.py"
 
@@ -110,7 +106,7 @@ rule sweeps_figures:
     "Phase diagrams of every sweep and the scaling figure (PDF and PNG)."
     input:
         lib=library_sources("../scripts/sweeps_figures.py"),
-        tables=expand(f"{SWEEPS_DIR}/{{sweep}}.csv", sweep=list(SWEEPS)),
+        tables=expand(rules.sweeps_merge.output.table, sweep=list(SWEEPS)),
         scaling=rules.sweeps_scaling.output.table,
     output:
         # named per sweep (phase_<name>_pdf, phase_<name>_png): the script looks each one up by name
@@ -152,7 +148,7 @@ rule sweeps_numbers:
     "Headline numbers of the sweeps family (numbers.json for the paper)."
     input:
         lib=library_sources("../scripts/sweeps_numbers.py"),
-        tables=expand(f"{SWEEPS_DIR}/{{sweep}}.csv", sweep=list(SWEEPS)),
+        tables=expand(rules.sweeps_merge.output.table, sweep=list(SWEEPS)),
     output:
         numbers=report(
             f"{SWEEPS_DIR}/numbers.json",
@@ -164,22 +160,27 @@ rule sweeps_numbers:
         log_path("sweeps_numbers"),
     benchmark:
         benchmark_path("sweeps_numbers")
+    conda:
+        NOFALL_ENV
     params:
         section=canonical(config["sweeps"]),
         pendulum=canonical(config["pendulum"]),
-    conda:
-        NOFALL_ENV
+        paper_sweep=sweeps_layout.PAPER_SWEEP,
     script:
         "../scripts/sweeps_numbers.py"
 
 
-TARGETS["sweeps"] = lambda: sweeps_lib.target_paths(SWEEPS.values(), SWEEPS_DIR)
-NUMBERS["sweeps"] = f"{SWEEPS_DIR}/numbers.json"
-# paper/sections/sweeps.tex shows the phase diagram of sweeps_lib.PAPER_SWEEP (in both configs)
-PAPER_FIGURES["sweeps"] = [f"{SWEEPS_DIR}/figures/overview.pdf", f"{SWEEPS_DIR}/figures/scaling.pdf"] + [
-    f"{SWEEPS_DIR}/figures/phase_{name}.pdf" for name in SWEEPS if name == sweeps_lib.PAPER_SWEEP
+TARGETS["sweeps"] = sweeps_layout.target_paths(SWEEPS.values(), SWEEPS_DIR)
+# plain paths (str) where a path becomes a parameter: report() annotates the rules' output strings
+NUMBERS["sweeps"] = str(rules.sweeps_numbers.output.numbers)
+# paper/sections/sweeps.tex shows the phase diagram of sweeps_layout.PAPER_SWEEP (in both configs)
+PAPER_FIGURES["sweeps"] = [str(rules.sweeps_figures.output.overview_pdf), str(rules.sweeps_figures.output.scaling_pdf)]
+PAPER_FIGURES["sweeps"] += [
+    str(getattr(rules.sweeps_figures.output, f"phase_{name}_pdf"))
+    for name in SWEEPS
+    if name == sweeps_layout.PAPER_SWEEP
 ]
 NOTEBOOK_INPUTS["sweeps"] = {
-    "numbers": f"{SWEEPS_DIR}/numbers.json",
-    "table": f"{SWEEPS_DIR}/{next(iter(SWEEPS))}.csv",
+    "numbers": str(rules.sweeps_numbers.output.numbers),
+    "table": expand(rules.sweeps_merge.output.table, sweep=next(iter(SWEEPS)))[0],
 }

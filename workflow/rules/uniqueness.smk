@@ -3,26 +3,18 @@
 # three solvers at decreasing tolerance, and a pair of starts that merge in a stick (backward
 # non-uniqueness). Tables, figures and numbers.json under results/uniqueness/.
 
-import sys
 
 config.setdefault("uniqueness", {})
 validate(config["uniqueness"], "../schemas/uniqueness.schema.yaml")
 
-try:
-    from nofall.families import uniqueness as uniqueness_lib
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall.families import uniqueness as uniqueness_lib
+from nofall.families import uniqueness as uniqueness_lib
 
 # Cross-key checks the schema cannot express (min < max, unique names, ...), before any job.
 uniqueness_lib.check_section(config["uniqueness"])
 
 UNIQUENESS = f"{RESULTS}/uniqueness"
-UNIQUENESS_FIGURES = ('rho', 'convergence', 'backward')
-#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
-UNIQUENESS_OUTPUTS = [f"{UNIQUENESS}/figures/{f}.{ext}" for f in UNIQUENESS_FIGURES for ext in ("pdf", "png")] + [
-    f"{UNIQUENESS}/{n}" for n in ('rho.csv', 'rho_summary.csv', 'transversality.csv', 'solvers.csv', 'rates.csv', 'backward.csv', 'backward_trajectories.csv', 'numbers.json')
-]
+UNIQUENESS_FIGURES = ("rho", "convergence", "backward")
+
 
 rule uniqueness_rho:
     "Right-uniqueness inequality (4) sampled with its explicit bound L, and an anti-friction control that violates it."
@@ -42,12 +34,12 @@ rule uniqueness_rho:
         log_path("uniqueness_rho"),
     benchmark:
         benchmark_path("uniqueness_rho")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["uniqueness"]["rho"],
         seed=config["uniqueness"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/uniqueness_rho.py"
 
@@ -68,13 +60,13 @@ rule uniqueness_transversality:
         log_path("uniqueness_transversality"),
     benchmark:
         benchmark_path("uniqueness_transversality")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         rho=config["uniqueness"]["rho"],
         section=config["uniqueness"]["transversality"],
         seed=config["uniqueness"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/uniqueness_transversality.py"
 
@@ -97,12 +89,12 @@ rule uniqueness_solvers:
         log_path("uniqueness_solvers"),
     benchmark:
         benchmark_path("uniqueness_solvers")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["uniqueness"]["solvers"],
         seed=config["uniqueness"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/uniqueness_solvers.py"
 
@@ -120,12 +112,12 @@ rule uniqueness_backward:
         log_path("uniqueness_backward"),
     benchmark:
         benchmark_path("uniqueness_backward")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["uniqueness"]["backward"],
         seed=config["uniqueness"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/uniqueness_backward.py"
 
@@ -170,10 +162,10 @@ rule uniqueness_figure_convergence:
         log_path("uniqueness_figure_convergence"),
     benchmark:
         benchmark_path("uniqueness_figure_convergence")
-    params:
-        fit_floor=config["uniqueness"]["solvers"]["fit_floor"],
     conda:
         NOFALL_ENV
+    params:
+        fit_floor=config["uniqueness"]["solvers"]["fit_floor"],
     script:
         "../scripts/uniqueness_figure_convergence.py"
 
@@ -196,11 +188,11 @@ rule uniqueness_figure_backward:
         log_path("uniqueness_figure_backward"),
     benchmark:
         benchmark_path("uniqueness_figure_backward")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["uniqueness"]["backward"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/uniqueness_figure_backward.py"
 
@@ -225,18 +217,29 @@ rule uniqueness_numbers:
         log_path("uniqueness_numbers"),
     benchmark:
         benchmark_path("uniqueness_numbers")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["uniqueness"],
         seed=config["uniqueness"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/uniqueness_numbers.py"
 
 
-TARGETS["uniqueness"] = lambda: list(UNIQUENESS_OUTPUTS)
-NUMBERS["uniqueness"] = f"{UNIQUENESS}/numbers.json"
+#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers), from its rules.
+UNIQUENESS_OUTPUTS = without_sidecars(
+    rules.uniqueness_figure_rho.output,
+    rules.uniqueness_figure_convergence.output,
+    rules.uniqueness_figure_backward.output,
+    rules.uniqueness_rho.output,
+    rules.uniqueness_transversality.output,
+    rules.uniqueness_solvers.output,
+    rules.uniqueness_backward.output,
+    rules.uniqueness_numbers.output,
+)
+TARGETS["uniqueness"] = list(UNIQUENESS_OUTPUTS)
+NUMBERS["uniqueness"] = str(rules.uniqueness_numbers.output.numbers)
 PAPER_FIGURES["uniqueness"] = [f"{UNIQUENESS}/figures/{f}.pdf" for f in UNIQUENESS_FIGURES]
 NOTEBOOK_INPUTS["uniqueness"] = {
     "numbers": f"{UNIQUENESS}/numbers.json",

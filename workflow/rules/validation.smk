@@ -3,6 +3,22 @@
 # results/validation/. Wall-clock times go only to *_timing.csv tables and results/benchmarks/.
 
 
+import functools
+
+import validation_layout
+
+config.setdefault("validation", {})
+validate(config["validation"], "../schemas/validation.schema.yaml")
+
+VALIDATION = f"{RESULTS}/validation"
+#: Work-precision cases and the family's figures (validation_layout.py).
+WP_CASES = validation_layout.WP_CASES
+VALIDATION_FIGURES = validation_layout.FIGURES
+#: validation_path("orbit_errors.csv"), figure_path("energy", "pdf"): paths under VALIDATION
+validation_path = functools.partial(validation_layout.output_path, VALIDATION)
+figure_path = functools.partial(validation_layout.figure_path, VALIDATION)
+
+
 wildcard_constraints:
     wp_case="|".join(WP_CASES),
 
@@ -23,12 +39,12 @@ rule validation_orbits:
         log_path("validation_orbits"),
     benchmark:
         benchmark_path("validation_orbits")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["validation"]["orbit"],
         seed=config["validation"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_orbits.py"
 
@@ -46,12 +62,12 @@ rule validation_work_precision:
         log_path("validation_work_precision_{wp_case}"),
     benchmark:
         benchmark_path("validation_work_precision_{wp_case}")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["validation"]["work_precision"],
         seed=config["validation"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_work_precision.py"
 
@@ -73,11 +89,11 @@ rule validation_orders:
         log_path("validation_orders"),
     benchmark:
         benchmark_path("validation_orders")
+    conda:
+        NOFALL_ENV
     params:
         section=config["validation"]["work_precision"],
         seed=config["validation"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_orders.py"
 
@@ -98,12 +114,12 @@ rule validation_energy:
         log_path("validation_energy"),
     benchmark:
         benchmark_path("validation_energy")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["validation"]["energy"],
         seed=config["validation"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_energy.py"
 
@@ -126,12 +142,12 @@ rule validation_apriori:
         log_path("validation_apriori"),
     benchmark:
         benchmark_path("validation_apriori")
+    conda:
+        NOFALL_ENV
     params:
         pendulum=config["pendulum"],
         section=config["validation"]["apriori"],
         seed=config["validation"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_apriori.py"
 
@@ -251,31 +267,30 @@ rule validation_numbers:
         log_path("validation_numbers"),
     benchmark:
         benchmark_path("validation_numbers")
+    conda:
+        NOFALL_ENV
     params:
         seed=config["validation"]["seed"],
         validation=config["validation"],
         pendulum=config["pendulum"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_numbers.py"
 
 
-# -- Siconos cross-check (issue 19) ------------------------------------------------------------------
+# -- Siconos cross-check ------------------------------------------------------------------
 # Siconos (INRIA) integrates the orbit arcs and a few forced stick-slip cases by Moreau-Jean with a
 # relay, in two forms of the friction bound, under /usr/bin/python3 (a separate process that imports
 # nothing of nofall); nofall.siconos_compare compares its runs with the event solver.
-import sys as _sys
 
-try:
-    from nofall import siconos_compare as _siconos
-except ImportError:  # snakemake run outside the project venv: use the source tree
-    _sys.path.insert(0, str(Path(workflow.basedir, "src")))
-    from nofall import siconos_compare as _siconos
+from nofall import siconos_compare as _siconos
 
-# (the section itself is validated, with its defaults, in common.smk); cross-key checks (every h divides output_dt and each t1, known case names) before any job
+# (the section is validated, with its defaults, at the top of this file); cross-key checks (every h
+# divides output_dt and each t1, known case names) before any job
 SICONOS_SPEC = _siconos.siconos_spec(
-    config["validation"]["siconos"], config["validation"]["orbit"]["cases"], config["pendulum"]["l"], config["pendulum"]["g"]
+    config["validation"]["siconos"],
+    config["validation"]["orbit"]["cases"],
+    config["pendulum"]["l"],
+    config["pendulum"]["g"],
 )
 SICONOS_CASES = [c["name"] for c in SICONOS_SPEC["cases"]]
 #: Directory of the per-case Siconos outputs.
@@ -288,6 +303,7 @@ wildcard_constraints:
 
 rule validation_siconos_toolchain:
     "Check Siconos first and record its version (fails at once with the apt-get line)."
+
     # a job without inputs, first in line: a machine without Siconos fails at once, with the apt-get line
     output:
         versions=f"{SICONOS_DIR}/toolchain.json",
@@ -296,10 +312,10 @@ rule validation_siconos_toolchain:
     benchmark:
         benchmark_path("validation_siconos_toolchain")
     priority: 100
-    params:
-        python=_siconos.siconos_python(),
     conda:
         NOFALL_ENV
+    params:
+        python=_siconos.siconos_python(),
     script:
         "../scripts/validation_siconos_toolchain.py"
 
@@ -314,10 +330,10 @@ rule validation_siconos_cases:
         log_path("validation_siconos_cases"),
     benchmark:
         benchmark_path("validation_siconos_cases")
-    params:
-        spec=SICONOS_SPEC,
     conda:
         NOFALL_ENV
+    params:
+        spec=SICONOS_SPEC,
     script:
         "../scripts/validation_siconos_cases.py"
 
@@ -339,12 +355,12 @@ rule validation_siconos_run:
         log_path("validation_siconos_run_{siconos_case}"),
     benchmark:
         benchmark_path("validation_siconos_run_{siconos_case}")
-    params:
-        python=_siconos.siconos_python(),
     # the nofall environment documents the rest; Siconos itself is the Debian package python3-siconos
     # under the system python (outside any conda env, like TeX for the paper)
     conda:
         NOFALL_ENV
+    params:
+        python=_siconos.siconos_python(),
     shell:
         "{params.python} {input.script} {input.cases} {wildcards.siconos_case} {output.runs} {output.samples}"
         " {output.timing} > {log} 2>&1"
@@ -370,12 +386,12 @@ rule validation_siconos_compare:
         log_path("validation_siconos_compare"),
     benchmark:
         benchmark_path("validation_siconos_compare")
+    conda:
+        NOFALL_ENV
     params:
         section=config["validation"]["siconos"],
         pendulum=config["pendulum"],
         seed=config["validation"]["seed"],
-    conda:
-        NOFALL_ENV
     script:
         "../scripts/validation_siconos_compare.py"
 
@@ -403,11 +419,18 @@ rule validation_figure_siconos:
         "../scripts/validation_figure_siconos.py"
 
 
-# Register the cross-check with the validation family (its table, figure and, through the figure, the paper).
-_validation_targets_without_siconos = TARGETS["validation"]
-TARGETS["validation"] = lambda: _validation_targets_without_siconos() + [
+# The registries (the Siconos cross-check is part of the family: its table, its figure in the paper).
+TARGETS["validation"] = validation_layout.target_paths(VALIDATION) + [
     validation_path("siconos.csv"),
     figure_path("siconos", "pdf"),
     figure_path("siconos", "png"),
 ]
-PAPER_FIGURES["validation"] = PAPER_FIGURES["validation"] + [figure_path("siconos", "pdf")]
+NUMBERS["validation"] = str(rules.validation_numbers.output.numbers)
+PAPER_FIGURES["validation"] = [figure_path(f, "pdf") for f in VALIDATION_FIGURES] + [figure_path("siconos", "pdf")]
+NOTEBOOK_INPUTS["validation"] = {
+    "numbers": NUMBERS["validation"],
+    "orbit_errors": validation_path("orbit_errors.csv"),
+    "config": NOTEBOOK_CONFIG,
+    # the Siconos cross-check, redrawn and its numbers recomputed in the same notebook
+    "siconos": validation_path("siconos.csv"),
+}

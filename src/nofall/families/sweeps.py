@@ -15,7 +15,7 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 
 from nofall import _validate
-from nofall.sweeps import KINDS, PAPER_SWEEP, Sweep
+from nofall.sweeps import KINDS, Sweep
 
 
 def _axis(key: str, spec: Any, lower: float = 0.0) -> tuple[float, ...]:
@@ -124,10 +124,14 @@ def _fmt_list(values: Iterable[float]) -> str:
     return ", ".join(f"{v:g}" for v in values)
 
 
-def setup_numbers(sweeps: Sequence[Sweep]) -> dict[str, Any]:
-    """Numbers describing the sweeps' set-up (grid ranges, tolerance, curve, frequencies) for the paper."""
+def setup_numbers(sweeps: Sequence[Sweep], *, paper_sweep: str) -> dict[str, Any]:
+    """Numbers describing the sweeps' set-up (grid ranges, tolerance, curve, frequencies) for the paper.
+
+    ``paper_sweep`` names the sweep whose phase diagram the paper shows (the workflow's choice): its
+    omega is ``phase_omega``, NaN if no harmonic sweep has that name.
+    """
     harm = sorted({float(s.forcing["omega"]) for s in sweeps if s.family == "harmonic"})
-    paper = [s for s in sweeps if s.name == PAPER_SWEEP and s.family == "harmonic"]
+    paper = [s for s in sweeps if s.name == paper_sweep and s.family == "harmonic"]
     return {
         "mu_max": max(max(s.mu) for s in sweeps),
         "amp_max": max(max(s.amp_over_g) for s in sweeps),
