@@ -140,8 +140,12 @@ def test_after_restore_snakemake_plans_nothing_and_an_edit_reruns_only_its_depen
     fresh = _clone(tmp_path / "fresh")
     assert main(["restore", str(out), "--results", str(fresh / "results"), "--repo", str(fresh)]) == 0
     assert "Nothing to be done" in _planned(_smk(fresh, "-n"))
-    time.sleep(0.05)
-    (fresh / "scripts" / "b.py").write_text("# b, edited\n")  # a reviewer edits one script
+    edited = fresh / "scripts" / "b.py"
+    edited.write_text("# b, edited\n")  # a reviewer edits one script, after the restore:
+    # restore may date the results up to 1 s ahead of now (1 s after the newest source file, here the
+    # fresh clone's), so the edit is dated past the restored files rather than left to the clock
+    later = max(f.stat().st_mtime for f in (fresh / "results").rglob("*") if f.is_file()) + 1.0
+    os.utime(edited, (later, later))
     plan = _planned(_smk(fresh, "-n"))
     assert "rule b:" in plan and "rule a:" not in plan
 
