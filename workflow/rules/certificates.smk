@@ -12,11 +12,6 @@ certificates_lib.check_section(config["certificates"])
 
 CERTIFICATES = f"{RESULTS}/certificates"
 CERTIFICATE_CASES = {c["name"]: c for c in config["certificates"]["cases"]}
-CERTIFICATES_OUTPUTS = (
-    [f"{CERTIFICATES}/{n}.json" for n in CERTIFICATE_CASES]
-    + [f"{CERTIFICATES}/timing/{n}_timing.csv" for n in CERTIFICATE_CASES]
-    + [f"{CERTIFICATES}/{n}" for n in ("summary.csv", "check_timing.csv", "numbers.json")]
-)
 
 
 rule certificates_case:
@@ -47,7 +42,7 @@ rule certificates_summary:
     "Re-check every certificate from its file alone; summary table, check timings and numbers.json."
     input:
         lib=library_sources("../scripts/certificates_summary.py"),
-        records=[f"{CERTIFICATES}/{n}.json" for n in CERTIFICATE_CASES],
+        records=expand(rules.certificates_case.output.record, name=list(CERTIFICATE_CASES)),
     output:
         summary=report(
             f"{CERTIFICATES}/summary.csv",
@@ -72,11 +67,16 @@ rule certificates_summary:
         "../scripts/certificates_summary.py"
 
 
-TARGETS["certificates"] = list(CERTIFICATES_OUTPUTS)
+#: Every output of the family (one certificate and its timing per case, the summary, the numbers), from its rules.
+TARGETS["certificates"] = (
+    expand(rules.certificates_case.output.record, name=list(CERTIFICATE_CASES))
+    + expand(rules.certificates_case.output.timing, name=list(CERTIFICATE_CASES))
+    + without_sidecars(rules.certificates_summary.output)
+)
 NUMBERS["certificates"] = str(rules.certificates_summary.output.numbers)
 if "stick_slip" in CERTIFICATE_CASES:  # the notebook re-proves this case's certificate live
     NOTEBOOK_INPUTS["certificates"] = {
-        "numbers": f"{CERTIFICATES}/numbers.json",
-        "summary": f"{CERTIFICATES}/summary.csv",
-        "certificate": f"{CERTIFICATES}/stick_slip.json",
+        "numbers": str(rules.certificates_summary.output.numbers),
+        "summary": str(rules.certificates_summary.output.summary),
+        "certificate": expand(rules.certificates_case.output.record, name="stick_slip")[0],
     }

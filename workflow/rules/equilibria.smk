@@ -15,20 +15,6 @@ equilibria_lib.check_section(config["equilibria"])
 
 EQUILIBRIA = f"{RESULTS}/equilibria"
 EQUILIBRIA_FIGURES = ("stick_sets", "sweep", "trajectories")
-#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers).
-EQUILIBRIA_OUTPUTS = [f"{EQUILIBRIA}/figures/{f}.{ext}" for f in EQUILIBRIA_FIGURES for ext in ("pdf", "png")] + [
-    f"{EQUILIBRIA}/{n}"
-    for n in (
-        "stick_sets.csv",
-        "sweep.csv",
-        "sweep_timing.csv",
-        "default_intervals.csv",
-        "fan.csv",
-        "trajectories.csv",
-        "trajectory_summary.csv",
-        "numbers.json",
-    )
-]
 
 
 rule equilibria_stick_sets:
@@ -255,7 +241,17 @@ rule equilibria_numbers:
         "../scripts/equilibria_numbers.py"
 
 
-TARGETS["equilibria"] = list(EQUILIBRIA_OUTPUTS)
+#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers), from its rules.
+TARGETS["equilibria"] = without_sidecars(
+    rules.equilibria_figure_stick_sets.output,
+    rules.equilibria_figure_sweep.output,
+    rules.equilibria_figure_trajectories.output,
+    rules.equilibria_stick_sets.output,
+    rules.equilibria_sweep.output,
+    rules.equilibria_default.output,
+    rules.equilibria_survivors.output,
+    rules.equilibria_numbers.output,
+)
 NUMBERS["equilibria"] = str(rules.equilibria_numbers.output.numbers)
 PAPER_FIGURES["equilibria"] = [f"{EQUILIBRIA}/figures/{f}.pdf" for f in EQUILIBRIA_FIGURES]
 NOTEBOOK_INPUTS["equilibria"] = {

@@ -13,12 +13,6 @@ friction_lib.check_section(config["friction"])
 
 FRICTION = f"{RESULTS}/friction"
 FRICTION_FIGURES = ("agreement", "uniqueness", "sweep")
-FRICTION_TABLES = ("coulomb_limit", "agreement", "uniqueness", "uniqueness_bins", "shooting", "sweep")
-FRICTION_OUTPUTS = (
-    [f"{FRICTION}/figures/{f}.{ext}" for f in FRICTION_FIGURES for ext in ("pdf", "png")]
-    + [f"{FRICTION}/{t}.csv" for t in FRICTION_TABLES]
-    + [f"{FRICTION}/numbers.json"]
-)
 #: The shooting options shared by the case and the sweep (nofall.wazewski.shoot).
 FRICTION_SHOOT = {k: config["friction"][k] for k in ("rtol", "atol", "n_grid")}
 
@@ -186,7 +180,14 @@ rule friction_numbers:
         "../scripts/friction_numbers.py"
 
 
-TARGETS["friction"] = list(FRICTION_OUTPUTS)
+#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers), from its rules.
+TARGETS["friction"] = without_sidecars(
+    rules.friction_figures.output,
+    rules.friction_validation.output,
+    rules.friction_uniqueness.output,
+    rules.friction_shooting.output,
+    rules.friction_numbers.output,
+)
 NUMBERS["friction"] = str(rules.friction_numbers.output.numbers)
 PAPER_FIGURES["friction"] = [f"{FRICTION}/figures/{f}.pdf" for f in FRICTION_FIGURES]
 NOTEBOOK_INPUTS["friction"] = {

@@ -12,11 +12,6 @@ periodic_lib.check_section(config["periodic"], list(SWEEPS))
 
 PERIODIC = f"{RESULTS}/periodic"
 PERIODIC_FIGURES = ("orbits", "classes", "horizon")
-PERIODIC_OUTPUTS = (
-    [f"{PERIODIC}/figures/{f}.{ext}" for f in PERIODIC_FIGURES for ext in ("pdf", "png")]
-    + [f"{PERIODIC}/{n}" for n in ("orbits.csv", "orbit_trajectories.csv", "numbers.json")]
-    + [f"{SWEEPS_DIR}/horizon.csv"]
-)
 
 
 rule periodic_orbits:
@@ -52,8 +47,8 @@ rule periodic_orbits_figure:
     "Figure of each periodic orbit over the survivor that shadows it (PDF and PNG), from the tables."
     input:
         lib=library_sources("../scripts/periodic_orbits_figure.py"),
-        orbits=f"{PERIODIC}/orbits.csv",
-        trajectories=f"{PERIODIC}/orbit_trajectories.csv",
+        orbits=rules.periodic_orbits.output.orbits,
+        trajectories=rules.periodic_orbits.output.trajectories,
     output:
         figure=f"{PERIODIC}/figures/orbits.pdf",
         figure_png=report(
@@ -110,7 +105,7 @@ rule periodic_figures:
     input:
         lib=library_sources("../scripts/periodic_figures.py"),
         sweeps=expand(rules.sweeps_merge.output.table, sweep=list(SWEEPS)),
-        horizon=f"{SWEEPS_DIR}/horizon.csv",
+        horizon=rules.periodic_horizon.output.table,
     output:
         classes=f"{PERIODIC}/figures/classes.pdf",
         classes_png=report(
@@ -140,8 +135,8 @@ rule periodic_numbers:
     "Headline numbers of the periodic-orbit family (numbers.json for the paper)."
     input:
         lib=library_sources("../scripts/periodic_numbers.py"),
-        orbits=f"{PERIODIC}/orbits.csv",
-        horizon=f"{SWEEPS_DIR}/horizon.csv",
+        orbits=rules.periodic_orbits.output.orbits,
+        horizon=rules.periodic_horizon.output.table,
     output:
         numbers=report(
             f"{PERIODIC}/numbers.json",
@@ -162,7 +157,14 @@ rule periodic_numbers:
         "../scripts/periodic_numbers.py"
 
 
-TARGETS["periodic"] = list(PERIODIC_OUTPUTS)
+#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers), from its rules.
+TARGETS["periodic"] = without_sidecars(
+    rules.periodic_orbits_figure.output,
+    rules.periodic_figures.output,
+    rules.periodic_orbits.output,
+    rules.periodic_numbers.output,
+    rules.periodic_horizon.output,
+)
 NUMBERS["periodic"] = str(rules.periodic_numbers.output.numbers)
 PAPER_FIGURES["periodic"] = [f"{PERIODIC}/figures/{f}.pdf" for f in PERIODIC_FIGURES]
 NOTEBOOK_INPUTS["periodic"] = {
