@@ -5,14 +5,12 @@ from __future__ import annotations
 
 import importlib.util
 import json
-import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-C_SOURCE = ROOT.parent / "shared" / "perf" / "pend.c"
 
 
 def _bench():
@@ -34,9 +32,9 @@ def test_small_run_writes_every_field(tmp_path, capsys):
     if bench.numba.config.NUMBA_NUM_THREADS < 2:
         pytest.skip("needs 2 numba threads")
     out = tmp_path / "bench.json"
-    src = C_SOURCE if (C_SOURCE.is_file() and shutil.which("cc")) else tmp_path / "absent.c"
+    # the C yardstick's default source, used when it and cc are there (the benchmark skips it otherwise)
     rc = bench.main(["--n", "40", "--rounds", "1", "--reps", "2", "--ref-sample", "3", "--fresh-runs", "0",
-                     "--c-source", str(src), "--json", str(out)])
+                     "--json", str(out)])
     assert rc == 0
     data = json.loads(out.read_text())
     for row in data["regimes"]:
@@ -44,7 +42,7 @@ def test_small_run_writes_every_field(tmp_path, capsys):
         # one thread and two threads compute the same trajectories
         assert row["nofall_1"]["statuses"] == row["nofall_2"]["statuses"]
         assert sum(row["nofall_1"]["statuses"].values()) == 40
-        if src == C_SOURCE:  # the yardstick integrates the same batch: same statuses
+        if "C" in row:  # the yardstick integrates the same batch: same statuses
             assert row["C"]["statuses"] == row["nofall_1"]["statuses"]
             assert row["machine_2_core_scaling"] > 0.0 and len(row["C_pair_wall_s_all"]) == 1
     assert all(r["agreement"]["ok"] for r in data["reference"])

@@ -197,8 +197,7 @@ def benchmark_path(rule_name):
 
 
 # -- registries filled by the family .smk files (read by paper.smk, notebooks.smk, archive.smk) -----
-#: family -> every output of that family, a list or a function returning one (the default target is their
-#: union; read them with family_targets).
+#: family -> every output of that family, a list (the default target is their union).
 TARGETS = {}
 #: family -> path of its headline numbers, {"numbers": {key: value}, "metadata": {...}}; keys match
 #: [a-z][a-z0-9_]*; the paper turns family/key into a TeX macro (see workflow/rules/paper.smk).
@@ -232,13 +231,6 @@ def rule_scripts():
     return out
 
 
-def family_targets(family):
-    """The outputs registered in TARGETS[family]: a list (from the family's rules.X.output, its rules being
-    defined by then), or a function returning one (read once every rule file is in)."""
-    entry = TARGETS[family]
-    return list(entry() if callable(entry) else entry)
-
-
 def without_sidecars(*outputs):
     """The paths of rules' outputs (rules.X.output), in order, without each table's JSON metadata
     sidecar (x.json beside x.csv): what a family lists in TARGETS."""
@@ -249,7 +241,7 @@ def without_sidecars(*outputs):
 
 def all_targets():
     """The default target: every output of every family registered in TARGETS."""
-    return [path for family in TARGETS for path in family_targets(family)]
+    return [path for paths in TARGETS.values() for path in paths]
 
 
 # -- one run per directory --------------------------------------------------------------

@@ -152,14 +152,13 @@ rule continuity_numbers:
 
 
 #: Every output of the family (figures as PDF and PNG, the tables, the headline numbers), from its rules.
-CONTINUITY_OUTPUTS = without_sidecars(
+TARGETS["continuity"] = without_sidecars(
     rules.continuity_figure_eps_delta.output,
     rules.continuity_figure_exit_map.output,
     rules.continuity_eps_delta.output,
     rules.continuity_exit_map.output,
     rules.continuity_numbers.output,
 )
-TARGETS["continuity"] = list(CONTINUITY_OUTPUTS)
 NUMBERS["continuity"] = str(rules.continuity_numbers.output.numbers)
 PAPER_FIGURES["continuity"] = [f"{CONTINUITY}/figures/{f}.pdf" for f in CONTINUITY_FIGURES]
 NOTEBOOK_INPUTS["continuity"] = {

@@ -21,7 +21,7 @@ GIT = _archive.git_info(workflow.basedir)
 # Registries are complete here (this file is included after every family), so plain lists will do.
 PAPER_FAMILIES = _papernumbers.family_order(NUMBERS)
 #: Every output of every result family (not of the paper, notebooks or archive).
-FAMILY_TARGETS = [p for f in TARGETS if f not in ARTIFACT_KEYS for p in family_targets(f)]
+FAMILY_TARGETS = [p for f in TARGETS if f not in ARTIFACT_KEYS for p in TARGETS[f]]
 PAPER_FIGURE_FILES = [p for f in PAPER_FAMILIES for p in PAPER_FIGURES.get(f, [])]
 #: The paper's sources, absolute: a run with --directory elsewhere reads the repository's files.
 PAPER_SOURCE = os.path.join(workflow.basedir, "paper")

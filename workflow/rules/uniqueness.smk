@@ -228,7 +228,7 @@ rule uniqueness_numbers:
 
 
 #: Every output of the family (figures as PDF and PNG, the tables, the headline numbers), from its rules.
-UNIQUENESS_OUTPUTS = without_sidecars(
+TARGETS["uniqueness"] = without_sidecars(
     rules.uniqueness_figure_rho.output,
     rules.uniqueness_figure_convergence.output,
     rules.uniqueness_figure_backward.output,
@@ -238,7 +238,6 @@ UNIQUENESS_OUTPUTS = without_sidecars(
     rules.uniqueness_backward.output,
     rules.uniqueness_numbers.output,
 )
-TARGETS["uniqueness"] = list(UNIQUENESS_OUTPUTS)
 NUMBERS["uniqueness"] = str(rules.uniqueness_numbers.output.numbers)
 PAPER_FIGURES["uniqueness"] = [f"{UNIQUENESS}/figures/{f}.pdf" for f in UNIQUENESS_FIGURES]
 NOTEBOOK_INPUTS["uniqueness"] = {
