@@ -19,6 +19,7 @@ import pytest
 import yaml
 from hypothesis import settings
 
+from nofall import runcompare
 from nofall.archive import NONDETERMINISTIC, is_nondeterministic  # noqa: F401 (re-exported to the tests)
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -55,10 +56,14 @@ def run_snakemake(workdir: Path, *args: str, timeout: float = DAG_TIMEOUT) -> su
     return subprocess.run(snakemake_cmd(workdir, *args), cwd=workdir, capture_output=True, text=True, timeout=timeout)
 
 
+def _local(rel: str) -> str:
+    """The quick-run path ``QUICK_RESULTS/...`` of an archive name ``results/...`` (nofall.runcompare's keys)."""
+    return f"{QUICK_RESULTS}/{rel[len('results/'):]}"
+
+
 def result_files(workdir: Path) -> dict[str, Path]:
     """Every file under workdir/QUICK_RESULTS, by its path relative to workdir (posix)."""
-    base = workdir / QUICK_RESULTS
-    return {p.relative_to(workdir).as_posix(): p for p in sorted(base.rglob("*")) if p.is_file()}
+    return {_local(rel): p for rel, p in runcompare.result_files(workdir, QUICK_RESULTS).items()}
 
 
 def member(rel: str) -> str:
@@ -70,16 +75,11 @@ def member(rel: str) -> str:
 
 
 def compare_results(a: Path, b: Path) -> tuple[list[str], list[str], list[str]]:
-    """(files only in one run, deterministic files that differ, non-deterministic files skipped)."""
-    fa, fb = result_files(a), result_files(b)
-    missing = sorted(set(fa) ^ set(fb))
-    differ, skipped = [], []
-    for rel in sorted(set(fa) & set(fb)):
-        if is_nondeterministic(member(rel)):
-            skipped.append(rel)
-        elif fa[rel].read_bytes() != fb[rel].read_bytes():
-            differ.append(rel)
-    return missing, differ, skipped
+    """(files only in one run, deterministic files that differ, non-deterministic files skipped), as
+    quick-run paths; the comparison is nofall.runcompare's, the one ``make slurm-test`` prints."""
+    cmp = runcompare.compare_runs(a, b, results=QUICK_RESULTS)
+    return (sorted(map(_local, cmp.only_a + cmp.only_b)), [_local(r) for r in cmp.differ],
+            [_local(r) for r in cmp.skipped])
 
 
 @pytest.fixture(scope="session")
@@ -125,8 +125,12 @@ def pytest_collection_modifyitems(config, items):
         if item.get_closest_marker("slow") and not item.get_closest_marker("timeout"):
             item.add_marker(pytest.mark.timeout(SLOW_TIMEOUT))
     # The slow tests last (stable, so each group keeps file order): the fast ones then run while the
-    # shared DAG runs go on in the background, instead of waiting behind the first slow test.
-    items.sort(key=lambda item: item.get_closest_marker("slow") is not None)
+    # shared DAG runs go on in the background, instead of waiting behind the first slow test. The
+    # SLURM test after every other: once it has installed SLURM and stopped the cluster, each
+    # snakemake process would wait ~9 s at start-up for the executor plugin's `scontrol show config`
+    # to time out (MessageTimeout) against the stopped controller.
+    items.sort(key=lambda item: (item.get_closest_marker("slow") is not None,
+                                 item.get_closest_marker("slurm") is not None))
 
 
 # ------------------------------------------------------------------ the shared runs, in the background

@@ -243,33 +243,14 @@ def _forked_cli(argv: list[str], log: Path, cwd: Path) -> int:
 
 
 def _cache_schema_loads() -> None:
-    """Parse each schema file once in this process (the forked children inherit the cache).
+    """Parse each schema file once in this process, so the forked children inherit the parses
+    (workflow/rules/schema_cache.py, which common.smk also applies in every snakemake process)."""
+    import importlib.util
 
-    ``snakemake.utils.validate`` re-reads and re-parses config.schema.yaml (pure-Python YAML) for
-    every ``$ref: "config.schema.yaml#/..."`` a family schema makes: seconds per family and per
-    snakemake process. Caching the parse changes nothing but the time (the files do not change
-    during the test); results are deep-copied, since validate fills in defaults.
-    """
-    import copy
-    import functools
-
-    import snakemake.utils as su
-
-    original = su._load_configfile
-    if getattr(original, "_nofall_cached", False):
-        return
-
-    @functools.lru_cache(maxsize=None)
-    def parsed(path: str, mtime: int, filetype: str):
-        return original(path, filetype=filetype)
-
-    def load(source, filetype="Config"):
-        if isinstance(source, (str, Path)) and filetype == "Schema":
-            return copy.deepcopy(parsed(str(source), os.stat(source).st_mtime_ns, filetype))
-        return original(source, filetype=filetype)
-
-    load._nofall_cached = True
-    su._load_configfile = load
+    spec = importlib.util.spec_from_file_location("schema_cache", ROOT / "workflow" / "rules" / "schema_cache.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    module.cache_schema_loads()
 
 
 @pytest.fixture(scope="module")

@@ -13,6 +13,10 @@ except ImportError:
     sys.path.insert(0, str(Path(workflow.basedir, "src")))
 sys.path.append(str(Path(workflow.basedir, "workflow", "rules")))
 
+from schema_cache import cache_schema_loads
+
+cache_schema_loads()
+
 
 def validate(data, schema, set_default=True):
     """snakemake.utils.validate with one short message (key path, value, allowed, closest name)
@@ -147,6 +151,15 @@ def _module_name(f):
 
 
 @functools.cache
+def _module_imports(f):
+    """Modules library file ``f`` imports (parsed once per snakemake process: some 70 rules share
+    most of the library, and parsing it again for each was most of the Snakefile's parse time)."""
+    import ast
+
+    return tuple(sorted(_imported_names(ast.parse(f.read_text()), _module_name(f), f.name == "__init__.py")))
+
+
+@functools.cache
 def _closure(path):
     import ast
 
@@ -156,7 +169,7 @@ def _closure(path):
         for f in _module_files(todo.pop()):
             if f not in seen:
                 seen.add(f)
-                todo += sorted(_imported_names(ast.parse(f.read_text()), _module_name(f), f.name == "__init__.py"))
+                todo += _module_imports(f)
     return tuple(sorted(str(f) for f in seen))
 
 
