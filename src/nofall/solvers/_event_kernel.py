@@ -52,6 +52,12 @@ N_SAMPLES = 8  # dense-output samples per step for the sign and minimum tests of
 EPS = 2.220446049250313e-16  # double machine epsilon
 BISECT_ITERS = 60  # bisection on [0, 1] in theta: 2^-60 < machine epsilon
 STICK_SAMPLES_PER_PERIOD = 64.0  # minima between samples are found from dm/dt sign changes
+# The closed-form stick exit for one harmonic (``harmonic_stick_exit``) decides only where round-off
+# cannot change the answer: a(t) kept HARMONIC_BAND_REL (of the forcing scale, see there) inside the
+# stick interval, and a phase omega t + phase of at most HARMONIC_THETA_MAX rad (its rounding, ~eps
+# THETA_MAX = 2e-11 rad, far below the band's 1e-9 rad); elsewhere the plain scan runs.
+HARMONIC_BAND_REL = 1e-9
+HARMONIC_THETA_MAX = 1e5
 
 # Pitfall guards (docs/solvers.md §3), all on by default. Tests switch one off at a time to show that each
 # is load-bearing: the same run then fails, loops into the event cap, or loses accuracy.
@@ -418,6 +424,65 @@ def dip_minimum(tc, tn, sq, cq, g, mu, off, amp, om, ph):
 
 
 @njit(cache=True, error_model="numpy")
+def harmonic_band(g, off, amp):
+    """The band eps_a [m/s^2] by which ``harmonic_stick_exit`` keeps a(t) inside the stick interval.
+
+    It bounds the rounding of the interval's ends -beta/alpha (~4 eps (g + R) max(1, R/g) for an end
+    within the forcing range R = |off| + A; |alpha| >= 0.7 min(1, g/R) there) by a factor 2.5e5.
+    """
+    r = abs(off) + abs(amp[0])
+    return HARMONIC_BAND_REL * (g + r) * max(1.0, r / g)
+
+
+@njit(cache=True, error_model="numpy")
+def harmonic_ok(t, t1, mu, amp, om, ph):
+    """Whether a stick from t to t1 may use ``harmonic_stick_exit``: one harmonic with A > 0, omega > 0,
+    mu > 0, and a phase omega t + phase that stays below HARMONIC_THETA_MAX in magnitude."""
+    if amp.shape[0] != 1 or not (amp[0] > 0.0 and om[0] > 0.0 and mu > 0.0):
+        return False
+    return om[0] * max(abs(t), abs(t1)) + abs(ph[0]) <= HARMONIC_THETA_MAX
+
+
+@njit(cache=True, error_model="numpy")
+def harmonic_stick_exit(tc, sq, cq, g, mu, off, amp_, om_, ph_, band):
+    """First t > tc at which a(t) = off + A sin(omega t + phase) leaves the stick interval shrunk by
+    ``band`` [s]; inf if it never does, NaN if undecidable (a(tc) within 2 band of an end or outside).
+
+    At frozen q, F = a sin q - g cos q and N = a cos q + g sin q are linear in a, so the stick set
+    {a : mu |N| >= |F|} = {a : (F - mu N)(F + mu N) <= 0} is bounded by the roots of the two factors
+    (distinct for g > 0): the component holding a(tc) runs between the nearest root on either side
+    (or to +-inf). Up to the returned time m >= 0, so no release can happen (callers need mu > 0).
+    """
+    th_c = om_ * tc + ph_
+    a_c = off + amp_ * math.sin(th_c)
+    lo, hi = -math.inf, math.inf
+    al1, be1 = sq - mu * cq, -g * (cq + mu * sq)  # F - mu N = al1 a + be1
+    al2, be2 = sq + mu * cq, g * (mu * sq - cq)  # F + mu N = al2 a + be2
+    for al, be in ((al1, be1), (al2, be2)):
+        if al != 0.0:
+            r = -be / al
+            if r > a_c:
+                hi = min(hi, r)
+            else:
+                lo = max(lo, r)
+    if not ((al1 * a_c + be1) * (al2 * a_c + be2) < 0.0 and lo + 2.0 * band < a_c < hi - 2.0 * band):
+        return math.nan
+    lo += band
+    hi -= band
+    if off - amp_ > lo and off + amp_ < hi:
+        return math.inf  # the whole range of a stays inside
+    two_pi = 2.0 * math.pi
+    d = math.inf
+    if off + amp_ >= hi:  # first upward crossing of hi: theta = asin(s) + 2 pi k
+        th = math.asin(min(1.0, max(-1.0, (hi - off) / amp_)))
+        d = (th - th_c) - two_pi * math.floor((th - th_c) / two_pi)
+    if off - amp_ <= lo:  # first downward crossing of lo: theta = pi - asin(s) + 2 pi k
+        th = math.pi - math.asin(min(1.0, max(-1.0, (lo - off) / amp_)))
+        d = min(d, (th - th_c) - two_pi * math.floor((th - th_c) / two_pi))
+    return tc + d / om_
+
+
+@njit(cache=True, error_model="numpy")
 def stick_scan(t, t1, q, eta, lip_a, omega_max, g, mu, off, amp, om, ph, guards, budget):
     """Scan a stick at frozen q from t for its release, the first time with m < -eta.
 
@@ -433,12 +498,30 @@ def stick_scan(t, t1, q, eta, lip_a, omega_max, g, mu, off, amp, om, ph, guards,
     tc = t
     mc, dc = frozen_margin(tc, sq, cq, g, mu, off, amp, om, ph)
     n = 0
+    # One harmonic: jump by the closed form to a quarter sample before a(t) can leave the stick
+    # interval (tried again only once past that exit); the scan then finds the release as before.
+    t_try = tc if harmonic_ok(t, t1, mu, amp, om, ph) else math.inf
+    band = harmonic_band(g, off, amp) if t_try < math.inf else 0.0
     while tc < t1:
         if n >= budget:
             return tc, False, FAIL_MAX_STEPS, n
         # Rigorous skip: m cannot fall below 0 within mc/lm. Otherwise sample on dt_s and look
         # inside each sample interval for a minimum (a sign change of dm/dt from - to +).
         dt = max(mc / lm if lm > 0.0 else math.inf, dt_s) if mc > 0.0 else dt_s
+        if tc >= t_try:
+            te = harmonic_stick_exit(tc, sq, cq, g, mu, off, amp[0], om[0], ph[0], band)
+            if te == te:  # decided (not NaN)
+                t_try = te
+                ta = te - 0.25 * dt_s
+                if ta >= t1:
+                    return t1, False, FAIL_NONE, n + 1
+                if ta > tc + dt:
+                    n += 1
+                    ma, da = frozen_margin(ta, sq, cq, g, mu, off, amp, om, ph)
+                    if ma >= 0.0:
+                        tc, mc, dc = ta, ma, da
+                        continue
+                    t_try = math.inf  # a safety net that should never fire: plain scan from tc
         tn = min(tc + dt, t1)
         if tn <= tc:
             return tc, False, FAIL_STEP_UNDERFLOW, n
