@@ -489,7 +489,8 @@ def stick_scan(t, t1, q, eta, lip_a, omega_max, g, mu, off, amp, om, ph, guards,
     Returns (t_r, released, fail, n_scan): the release time (t1 if the stick lasts to t1; the time
     reached if the scan fails), whether it released, FAIL_NONE / FAIL_MAX_STEPS (more than ``budget``
     scan intervals) / FAIL_STEP_UNDERFLOW (an interval that no longer advances time: tc + dt == tc,
-    e.g. at t ~ 1e17), and the number of scan intervals used (they count against max_steps).
+    e.g. at t ~ 1e17), and the number of scan intervals used (they count against max_steps; a
+    closed-form jump under one harmonic, ``harmonic_stick_exit``, counts as one).
     """
     lm = (abs(mu) * abs(math.cos(q)) + abs(math.sin(q))) * lip_a  # |dm/dt| <= lm
     dt_s = 2.0 * math.pi / (omega_max * STICK_SAMPLES_PER_PERIOD)
