@@ -27,7 +27,7 @@ from nofall.solvers import _event_kernel as K
 
 G = 9.81
 EPS = np.finfo(float).eps
-SETTINGS = settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(max_examples=500, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 #: Brute-force grid: points per forcing period. A dip of m below 0 shorter than one spacing needs the
 #: peak of a to pass the stick set's end by < A (2 pi / GRID)^2 / 8 ~ 5e-10 A, inside the band.
 GRID = 200_000
@@ -45,15 +45,24 @@ def margin(t, q, mu, off, A, w, ph):
     return mu * np.abs(a * cq + G * sq) - np.abs(a * sq - G * cq)
 
 
+def stick_start(q, mu, off, A, w, ph, tc, where):
+    """A time in the first period from tc with m > 0 (chosen by where in [0, 1]), else tc."""
+    t = tc + 2 * math.pi / w * np.arange(4096) / 4096
+    ok = np.flatnonzero(margin(t, q, mu, off, A, w, ph) > 0.0)
+    return float(t[ok[int(where * (ok.size - 1))]]) if ok.size else tc
+
+
 def exit_time(q, mu, off, A, w, ph, tc):
     band = K.harmonic_band(G, off, np.array([A]))
     return K.harmonic_stick_exit(tc, math.sin(q), math.cos(q), G, mu, off, A, w, ph, band), band
 
 
 @SETTINGS
-@given(p=params)
-def test_closed_form_exit_agrees_with_a_dense_grid(p):
+@given(p=params, where=st.floats(0.0, 1.0), anywhere=st.booleans())
+def test_closed_form_exit_agrees_with_a_dense_grid(p, where, anywhere):
     q, mu, off, A, w, ph, tc = (p[k] for k in ("q", "mu", "off", "A", "w", "ph", "tc"))
+    if not anywhere:  # mostly starts inside the stick set, where the closed form has work to do
+        tc = stick_start(q, mu, off, A, w, ph, tc, where)
     te, band = exit_time(q, mu, off, A, w, ph, tc)
     period = 2 * math.pi / w
     h = period / GRID
@@ -83,9 +92,11 @@ def test_closed_form_exit_agrees_with_a_dense_grid(p):
 
 
 @SETTINGS
-@given(p=params)
-def test_closed_form_for_ever_agrees_with_the_minimum_over_a_period(p):
+@given(p=params, where=st.floats(0.0, 1.0), anywhere=st.booleans())
+def test_closed_form_for_ever_agrees_with_the_minimum_over_a_period(p, where, anywhere):
     q, mu, off, A, w, ph, tc = (p[k] for k in ("q", "mu", "off", "A", "w", "ph", "tc"))
+    if not anywhere:  # mostly starts inside the stick set, where the closed form has work to do
+        tc = stick_start(q, mu, off, A, w, ph, tc, where)
     te, band = exit_time(q, mu, off, A, w, ph, tc)
     period = 2 * math.pi / w
     t = tc + period * np.arange(GRID + 1) / GRID
