@@ -68,9 +68,18 @@ def test_interleaved_strands_balance_the_standard_batch():
 def _long_functions(path: Path, limit: int) -> list[str]:
     tree = ast.parse(path.read_text())
     return [f"{node.name}: {node.end_lineno - node.lineno + 1} lines" for node in ast.walk(tree)
-            if isinstance(node, ast.FunctionDef) and node.end_lineno - node.lineno + 1 > limit]
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and node.end_lineno - node.lineno + 1 > limit]
 
 
-@pytest.mark.parametrize("module", ["_event_kernel.py", "event.py", "reference.py", "timestep.py", "regularized.py"])
-def test_solver_functions_are_short(module):
-    assert _long_functions(SOLVERS / module, 100) == []
+LIBRARY_MODULES = sorted(SOLVERS.parent.rglob("*.py"))
+
+
+@pytest.mark.parametrize("module", LIBRARY_MODULES, ids=lambda p: p.relative_to(SOLVERS.parent).as_posix())
+def test_library_functions_are_short(module):
+    # every function of src/ (the solvers' kernels included) stays within 100 lines
+    assert _long_functions(module, 100) == []
+
+
+def test_the_length_check_covers_the_library():
+    names = {p.relative_to(SOLVERS.parent).as_posix() for p in LIBRARY_MODULES}
+    assert {"solvers/_event_kernel.py", "solvers/timestep.py", "wazewski.py", "families/sweeps.py"} <= names
