@@ -1,17 +1,26 @@
 # Helpers shared by all the .smk files: config validation (before any job) and output paths.
 import functools
+import os
 import sys
 from pathlib import Path
 
 from snakemake.utils import validate as _snakemake_validate
+
+
+def source_path(*parts):
+    """Path (a str) of a file or folder of the repository from its parts, e.g. ``source_path("paper",
+    "nofall.tex")``: how every rule names a tracked source. Outputs are f"{RESULTS}/..." instead,
+    relative to the working directory."""
+    return os.path.join(workflow.basedir, *parts)
+
 
 # Once for all the .smk files here: the library from the source tree when snakemake runs outside the
 # project venv, and this folder's plain-Python helpers (a family's output layout, e.g. sweeps_layout.py).
 try:
     import nofall as _nofall_library
 except ImportError:
-    sys.path.insert(0, str(Path(workflow.basedir, "src")))
-sys.path.append(str(Path(workflow.basedir, "workflow", "rules")))
+    sys.path.insert(0, source_path("src"))
+sys.path.append(source_path("workflow", "rules"))
 
 from schema_cache import cache_schema_loads
 
@@ -80,7 +89,7 @@ BENCHMARKS = f"{RESULTS}/benchmarks"
 #: The library's modules. Snakemake tracks a rule's own script and parameters, not the modules the
 #: script imports, so every rule lists ``library_sources(<its script>)`` as its input ``lib``, the
 #: modules its script imports, directly or not (editing a figure module reruns no numerics).
-LIBRARY = Path(workflow.basedir, "src", "nofall")
+LIBRARY = Path(source_path("src", "nofall"))
 #: Every library module (for code this helper cannot read).
 LIBRARY_SOURCES = sorted(str(p) for p in LIBRARY.rglob("*.py"))
 
@@ -181,9 +190,9 @@ def library_sources(*scripts):
     """
     files = set()
     for s in scripts:
-        path = Path(workflow.basedir, "workflow", "rules", s).resolve()
+        path = Path(source_path("workflow", "rules", s)).resolve()
         if not path.is_file():
-            path = Path(workflow.basedir, s)
+            path = Path(source_path(s))
         if not path.is_file():
             raise ValueError(f"library_sources: no script {s!r} (relative to workflow/rules/ or the repository)")
         files.update(_closure(str(path)))

@@ -5,7 +5,7 @@
 
 from nofall import notebook_params as _notebook_params
 
-NOTEBOOK_SOURCE = os.path.join(workflow.basedir, "notebooks")
+NOTEBOOK_SOURCE = source_path("notebooks")
 
 for _name, _inputs in NOTEBOOK_INPUTS.items():
     # before any job: a parameter the notebook does not declare would be silently ignored by papermill

@@ -24,7 +24,7 @@ PAPER_FAMILIES = _papernumbers.family_order(NUMBERS)
 FAMILY_TARGETS = [p for f in TARGETS if f not in ARTIFACT_KEYS for p in TARGETS[f]]
 PAPER_FIGURE_FILES = [p for f in PAPER_FAMILIES for p in PAPER_FIGURES.get(f, [])]
 #: The paper's sources, absolute: a run with --directory elsewhere reads the repository's files.
-PAPER_SOURCE = os.path.join(workflow.basedir, "paper")
+PAPER_SOURCE = source_path("paper")
 PAPER_SECTIONS = [os.path.join(PAPER_SOURCE, "sections", f"{f}.tex") for f in PAPER_FAMILIES]
 PAPER_TARGETS = [f"{PAPER}/{n}" for n in ("nofall.pdf", "numbers.tex", "registry.json")]
 

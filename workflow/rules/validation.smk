@@ -343,7 +343,7 @@ rule validation_siconos_run:
     input:
         cases=rules.validation_siconos_cases.output.cases,
         toolchain=rules.validation_siconos_toolchain.output.versions,
-        script=os.path.join(workflow.basedir, "workflow", "scripts", "siconos_run.py"),
+        script=source_path("workflow", "scripts", "siconos_run.py"),
     output:
         runs=f"{SICONOS_DIR}/runs_{{siconos_case}}.csv",
         runs_meta=f"{SICONOS_DIR}/runs_{{siconos_case}}.json",
