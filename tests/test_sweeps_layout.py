@@ -1,4 +1,4 @@
-"""Tests of workflow/rules/sweeps_layout.py: the sweeps family's output paths, and the paper's sweep."""
+"""Tests of workflow/rules/sweeps_layout.py: the sweeps family's chunk paths, and the paper's sweep."""
 
 from __future__ import annotations
 
@@ -31,17 +31,6 @@ def test_chunk_paths_one_per_mu_row_in_order():
     harm = sweeps.parse_section(SECTION, PEND)[0]
     assert layout.chunk_paths(harm, "out/sweeps") == [f"out/sweeps/chunks/harm/mu{i}.csv" for i in range(3)]
     assert layout.chunk_paths(harm, "d", timing=True) == [f"d/chunks/harm/mu{i}_timing.csv" for i in range(3)]
-
-
-def test_target_paths_list_every_output_once():
-    parsed = sweeps.parse_section(SECTION, PEND)
-    paths = layout.target_paths(parsed, "d")
-    assert len(paths) == len(set(paths))
-    for name in ("harm", "rand"):
-        assert {f"d/{name}.csv", f"d/{name}_timing.csv", f"d/figures/phase_{name}.pdf",
-                f"d/figures/phase_{name}.png"} <= set(paths)
-    assert {"d/figures/overview.pdf", "d/figures/scaling.png", "d/scaling_timing.csv", "d/numbers.json"} <= set(paths)
-    assert not any("chunks" in p for p in paths)  # chunks are intermediate, reached through the merge
 
 
 @pytest.mark.parametrize("configfile", ["config.yaml", "quick.yaml"])

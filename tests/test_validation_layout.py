@@ -1,8 +1,9 @@
-"""Tests of workflow/rules/validation_layout.py: the validation family's output paths."""
+"""Tests of workflow/rules/validation_layout.py: the validation family's output paths and names."""
 
 from __future__ import annotations
 
 import importlib.util
+import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -11,12 +12,17 @@ layout = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(layout)
 
 
-def test_target_paths_every_figure_table_and_the_numbers_once():
-    paths = layout.target_paths("r/validation")
-    assert len(paths) == len(set(paths))
-    for f in layout.FIGURES:
-        assert {f"r/validation/figures/{f}.pdf", f"r/validation/figures/{f}.png"} <= set(paths)
-    for c in layout.WP_CASES:
-        assert {f"r/validation/work_precision_{c}.csv", f"r/validation/work_precision_{c}_timing.csv"} <= set(paths)
-    assert paths[-1] == "r/validation/numbers.json" and all(p.startswith("r/validation/") for p in paths)
+def test_paths_under_the_family_folder():
+    assert layout.output_path("r/validation", "orders.csv") == "r/validation/orders.csv"
+    assert layout.figure_path("r/validation", "energy", "png") == "r/validation/figures/energy.png"
 
+
+def test_every_figure_and_case_has_its_rule():
+    # validation.smk registers each figure's outputs as rules.validation_figure_<name>.output and
+    # expands the work-precision rule over WP_CASES (its wildcard constraint)
+    smk = (ROOT / "workflow" / "rules" / "validation.smk").read_text()
+    assert len(set(layout.FIGURES)) == len(layout.FIGURES) and len(set(layout.WP_CASES)) == len(layout.WP_CASES)
+    for f in layout.FIGURES:
+        assert re.search(rf"^rule validation_figure_{f}:", smk, re.M), f
+    assert re.search(r"^rule validation_work_precision:", smk, re.M)
+    assert 'wp_case="|".join(WP_CASES)' in smk

@@ -170,7 +170,14 @@ rule sweeps_numbers:
         "../scripts/sweeps_numbers.py"
 
 
-TARGETS["sweeps"] = sweeps_layout.target_paths(SWEEPS.values(), SWEEPS_DIR)
+#: Every output of the family (each sweep's table and timing table, the scaling table, the figures, the
+#: headline numbers), from its rules.
+TARGETS["sweeps"] = without_sidecars(
+    *(expand(list(rules.sweeps_merge.output), sweep=name) for name in SWEEPS),
+    rules.sweeps_scaling.output,
+    rules.sweeps_figures.output,
+    rules.sweeps_numbers.output,
+)
 # plain paths (str) where a path becomes a parameter: report() annotates the rules' output strings
 NUMBERS["sweeps"] = str(rules.sweeps_numbers.output.numbers)
 # paper/sections/sweeps.tex shows the phase diagram of sweeps_layout.PAPER_SWEEP (in both configs)

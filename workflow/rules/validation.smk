@@ -420,11 +420,19 @@ rule validation_figure_siconos:
 
 
 # The registries (the Siconos cross-check is part of the family: its table, its figure in the paper).
-TARGETS["validation"] = validation_layout.target_paths(VALIDATION) + [
-    validation_path("siconos.csv"),
-    figure_path("siconos", "pdf"),
-    figure_path("siconos", "png"),
-]
+#: Every output of the family (figures as PDF and PNG, the tables, the headline numbers, the Siconos
+#: cross-check), from its rules.
+TARGETS["validation"] = without_sidecars(
+    *(getattr(rules, f"validation_figure_{f}").output for f in VALIDATION_FIGURES),
+    rules.validation_orbits.output,
+    rules.validation_orders.output,
+    rules.validation_energy.output,
+    rules.validation_apriori.output,
+    expand(list(rules.validation_work_precision.output), wp_case=WP_CASES),
+    rules.validation_numbers.output,
+    rules.validation_siconos_compare.output,
+    rules.validation_figure_siconos.output,
+)
 NUMBERS["validation"] = str(rules.validation_numbers.output.numbers)
 PAPER_FIGURES["validation"] = [figure_path(f, "pdf") for f in VALIDATION_FIGURES] + [figure_path("siconos", "pdf")]
 NOTEBOOK_INPUTS["validation"] = {

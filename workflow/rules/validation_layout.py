@@ -20,12 +20,3 @@ def output_path(directory: str, name: str) -> str:
 def figure_path(directory: str, name: str, ext: str) -> str:
     """Path of a validation figure ``name`` in format ``ext`` ("pdf" or "png")."""
     return f"{directory}/figures/{name}.{ext}"
-
-
-def target_paths(directory: str) -> list[str]:
-    """Every output of the family besides the Siconos cross-check (tables reached through the figures
-    and numbers are listed too)."""
-    figures = [figure_path(directory, f, ext) for f in FIGURES for ext in ("pdf", "png")]
-    names = ["orbit_errors.csv", "orders.csv", "energy.csv", "apriori.csv", "apriori_samples.csv"]
-    names += [f"work_precision_{c}.csv" for c in WP_CASES] + [f"work_precision_{c}_timing.csv" for c in WP_CASES]
-    return figures + [output_path(directory, n) for n in names] + [output_path(directory, "numbers.json")]
