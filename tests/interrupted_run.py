@@ -16,7 +16,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-import conftest  # noqa: E402  (the helpers live there, shared with the tests)
+import conftest  # after the path insert: the helpers live there, shared with the tests
 
 
 def main(argv: list[str]) -> int:

@@ -65,7 +65,7 @@ def test_moved_names_resolve_to_the_family_objects(science):
     for name in hook.moved_names:
         assert getattr(mod, name) is getattr(fam, name), name
     with pytest.raises(AttributeError, match="no_such_name"):
-        mod.no_such_name  # noqa: B018
+        mod.no_such_name  # the lookup alone must raise
 
 
 def _sources():

@@ -414,7 +414,7 @@ def pick_survivors(fan_rows: Sequence[Mapping[str, Any]], n: int) -> list[dict[s
     rest inside the equilibrium interval and one that does not (each group by increasing offset, then q0)."""
     n = _validate.integer("n", n, minimum=0)
     surv = [r for r in fan_rows if io.flag(r["survivor"])]
-    key = lambda r: (float(r["offset"]), float(r["q0"]), float(r["p0"]))  # noqa: E731
+    key = lambda r: (float(r["offset"]), float(r["q0"]), float(r["p0"]))
     groups = [sorted((r for r in surv if io.flag(r["ends_in_set"]) == flag), key=key) for flag in (True, False)]
     out: list[dict[str, Any]] = []
     while len(out) < n and any(groups):

@@ -94,11 +94,12 @@ LIBRARY = Path(source_path("src", "nofall"))
 LIBRARY_SOURCES = sorted(str(p) for p in LIBRARY.rglob("*.py"))
 
 
+@functools.cache
 def _module_files(name):
     """Files executed by ``import name`` for a module of the library (its packages' __init__ first)."""
     parts = name.split(".")
     if parts[0] != "nofall":
-        return []
+        return ()
     files = []
     for i in range(1, len(parts) + 1):
         base = LIBRARY.joinpath(*parts[1:i])
@@ -106,7 +107,7 @@ def _module_files(name):
             if f.is_file():
                 files.append(f)
                 break
-    return files
+    return tuple(files)
 
 
 def _imported_names(tree, module, is_package=False):

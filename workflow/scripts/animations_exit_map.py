@@ -6,8 +6,8 @@ import numpy as np
 from nofall import io
 from nofall.figures import animation_exit_map as aem
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, out, p = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, out, p = snakemake.input, snakemake.output, snakemake.params
 sec, waz = p.section, p.wazewski
 em = io.read_table(inp.exit_maps)
 names = np.asarray(em["name"]).astype(str)

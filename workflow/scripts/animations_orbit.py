@@ -7,8 +7,8 @@ from nofall import io
 from nofall.figures import animation
 from nofall.forcing import Forcing
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, out, p, wc = snakemake.input, snakemake.output, snakemake.params, snakemake.wildcards  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, out, p, wc = snakemake.input, snakemake.output, snakemake.params, snakemake.wildcards
 case, sec = p.case, p.section
 tr = io.read_table(inp.trajectories)
 sel = (np.asarray(tr["name"]).astype(str) == case["name"]) & (np.asarray(tr["what"]).astype(str) == "orbit")

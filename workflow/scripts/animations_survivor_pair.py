@@ -8,8 +8,8 @@ from nofall import io
 from nofall.families import wazewski
 from nofall.figures import animation_pair
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, out, p = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, out, p = snakemake.input, snakemake.output, snakemake.params
 sec, waz, case = p.section, p.wazewski, p.case
 rows = [r for r in io.read_rows(inp.survivors) if r["name"] == case["name"]]
 if len(rows) != 1:

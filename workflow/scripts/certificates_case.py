@@ -4,9 +4,9 @@ import sys
 from nofall import io
 from nofall.rigorous import family
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 rec, seconds = family.run_case(p.case, p.pendulum, p.precision_bits, p.radius)
-family.write_record(rec, snakemake.output.record)  # noqa: F821
-io.write_table(snakemake.output.timing, [{"name": p.case["name"], "kind": p.case["kind"], "seconds": seconds}])  # noqa: F821
+family.write_record(rec, snakemake.output.record)
+io.write_table(snakemake.output.timing, [{"name": p.case["name"], "kind": p.case["kind"], "seconds": seconds}])
 print(rec.get("statement", rec.get("reason")), f"{seconds:.3f} s")

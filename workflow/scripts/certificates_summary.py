@@ -8,17 +8,17 @@ from nofall.io import provenance
 from nofall.rigorous import family
 from nofall.rigorous.enclose import ORDER
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-p = snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+p = snakemake.params
 rows, timing, records = [], [], {}
-for case, path in zip(p.section["cases"], snakemake.input.records):  # noqa: F821
+for case, path in zip(p.section["cases"], snakemake.input.records):
     records[case["name"]] = rec = family.read_record(path)
     t = time.perf_counter()
     rows.append(family.summary_row(case["name"], rec, path))
     timing.append({"name": case["name"], "check_seconds": time.perf_counter() - t})
 meta = provenance({"pendulum": p.pendulum, "certificates": p.section}, 0)
-io.write_table(snakemake.output.summary, rows, meta)  # noqa: F821
-io.write_table(snakemake.output.timing, timing)  # noqa: F821
+io.write_table(snakemake.output.summary, rows, meta)
+io.write_table(snakemake.output.timing, timing)
 numbers = family.headline_numbers(rows, records, p.section["cases"], p.section["precision_bits"], ORDER, p.pendulum)
-io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": {**meta, "nofall_version": nofall.__version__}})  # noqa: F821
+io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": {**meta, "nofall_version": nofall.__version__}})
 print(rows, numbers)

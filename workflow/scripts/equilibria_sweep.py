@@ -14,7 +14,7 @@ sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 p = snakemake.params
 sec = p.section
 numba.set_num_threads(min(int(snakemake.threads), numba.config.NUMBA_NUM_THREADS))
-axis = lambda ax: np.linspace(ax["min"], ax["max"], ax["n"])  # noqa: E731
+axis = lambda ax: np.linspace(ax["min"], ax["max"], ax["n"])
 kw = dict(omega=sec["omega"], t0=sec["t0"], t1=sec["t1"], n_grid=sec["n_grid"], phase=sec["phase"],
           rtol=p.rtol, atol=p.atol)
 eq.sweep_harmonic(p.pendulum["l"], p.pendulum["g"], [1.0], [0.1], **{**kw, "n_grid": 3})  # warm-up (numba)

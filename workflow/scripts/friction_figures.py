@@ -4,8 +4,8 @@ import sys
 from nofall import io
 from nofall.figures import friction as fig
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, out = snakemake.input, snakemake.output  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, out = snakemake.input, snakemake.output
 fig.agreement_figure(io.read_rows(inp.agreement), [out.agreement, out.agreement_png])
 fig.uniqueness_figure(io.read_rows(inp.bins), io.read_rows(inp.uniqueness), [out.uniqueness, out.uniqueness_png])
 fig.sweep_figure(io.read_rows(inp.sweep), [out.sweep, out.sweep_png])

@@ -6,10 +6,10 @@ from nofall import friction_family as ff
 from nofall import io
 from nofall.io import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, p = snakemake.input, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, p = snakemake.input, snakemake.params
 numbers = ff.headline_numbers(*(io.read_rows(path) for path in (inp.limit, inp.agreement, inp.uniqueness,
                                                                 inp.case, inp.sweep)))
 meta = provenance({"friction": p.section, "pendulum": p.pendulum}, p.section["seed"], nofall_version=nofall.__version__)
-io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})  # noqa: F821
+io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})
 print(numbers)

@@ -8,9 +8,9 @@ from nofall import friction_family as ff
 from nofall import io
 from nofall.io import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-out, p = snakemake.output, snakemake.params  # noqa: F821
-numba.set_num_threads(min(int(snakemake.threads), numba.config.NUMBA_NUM_THREADS))  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+out, p = snakemake.output, snakemake.params
+numba.set_num_threads(min(int(snakemake.threads), numba.config.NUMBA_NUM_THREADS))
 case, sweep, shoot = p.shooting, p.sweep, dict(p.shoot)
 meta = provenance({"friction.shooting": case, "friction.shoot": shoot, "pendulum": p.pendulum}, p.seed,
                   nofall_version=nofall.__version__, what="survival in [0, pi] up to t_resolved [s]; classes of "

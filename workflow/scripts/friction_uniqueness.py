@@ -6,8 +6,8 @@ from nofall import friction_family as ff
 from nofall import io
 from nofall.io import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-out, p = snakemake.output, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+out, p = snakemake.output, snakemake.params
 sec = {**p.section, "seed": p.seed}
 meta = provenance({"friction.uniqueness": p.section, "friction.seed": p.seed, "pendulum": p.pendulum}, p.seed,
                   nofall_version=nofall.__version__, bound="nofall.checks.stribeck_uniqueness.lipschitz_bound",

@@ -6,8 +6,8 @@ from nofall import friction_family as ff
 from nofall import io
 from nofall.io import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-out, p = snakemake.output, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+out, p = snakemake.output, snakemake.params
 lim, agr = p.limit, p.agreement
 tol = lim["event_tol"]
 solvers = {"event": {"rtol": tol, "atol": tol}, "timestep": {"h": lim["timestep"]},

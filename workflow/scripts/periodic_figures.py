@@ -5,8 +5,8 @@ from pathlib import Path
 from nofall import periodic_study, sweeps
 from nofall.figures import classes
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, out = snakemake.input, snakemake.output  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, out = snakemake.input, snakemake.output
 by_sweep = {Path(path).stem: sweeps.read_rows(path) for path in inp.sweeps}
 classes.class_phase_figure(by_sweep, [out.classes, out.classes_png])
 horizon_types = {c: (float if c not in ("sweep", "survivor_class", "kind", "reached_horizon") else str)

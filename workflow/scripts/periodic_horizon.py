@@ -6,8 +6,8 @@ from nofall import io, periodic_study
 from nofall.families import sweeps as sweeps_family
 from nofall.io import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-out, p = snakemake.output, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+out, p = snakemake.output, snakemake.params
 study = p.study
 rows = []
 for name, section in p.sweeps.items():

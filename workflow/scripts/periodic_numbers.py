@@ -5,11 +5,11 @@ import nofall
 from nofall import io, periodic_study
 from nofall.io import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, p = snakemake.input, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, p = snakemake.input, snakemake.params
 orbits = io.read_rows(inp.orbits)
 horizon = io.read_rows(inp.horizon)
 numbers = periodic_study.headline_numbers(orbits, horizon)
 meta = provenance({"periodic": p.section, "pendulum": p.pendulum}, p.section["seed"], nofall_version=nofall.__version__)
-io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})  # noqa: F821
+io.write_json(snakemake.output.numbers, {"numbers": numbers, "metadata": meta})
 print(numbers)

@@ -5,8 +5,8 @@ import nofall
 from nofall import io, periodic_study
 from nofall.io import provenance
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-out, p = snakemake.output, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+out, p = snakemake.output, snakemake.params
 sec = p.section
 meta = provenance({"periodic": sec, "pendulum": p.pendulum}, sec["seed"], nofall_version=nofall.__version__,
                   pendulum=p.pendulum, shoot_settings=dict(p.shoot))

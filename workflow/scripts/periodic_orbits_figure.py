@@ -4,8 +4,8 @@ import sys
 from nofall import io, periodic_study
 from nofall.figures import periodic as fig
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, out, p = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, out, p = snakemake.input, snakemake.output, snakemake.params
 panels = periodic_study.panels_from_tables(io.read_rows(inp.orbits), io.read_table(inp.trajectories),
                                            p.section["cases"], p.section["departure_threshold"])
 fig.plot_periodic_orbits(panels, [out.figure, out.figure_png])

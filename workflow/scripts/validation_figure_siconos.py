@@ -4,6 +4,6 @@ import sys
 from nofall import io
 from nofall.figures import validation as fv
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-rows = io.read_rows(snakemake.input.table)  # noqa: F821
-fv.plot_siconos(rows, [snakemake.output.pdf, snakemake.output.png])  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+rows = io.read_rows(snakemake.input.table)
+fv.plot_siconos(rows, [snakemake.output.pdf, snakemake.output.png])

@@ -3,7 +3,7 @@ import sys
 
 from nofall import io
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-spec = snakemake.params.spec  # noqa: F821 (built and checked by nofall.siconos_compare.siconos_spec)
-io.write_json(snakemake.output.cases, spec)  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+spec = snakemake.params.spec  # built and checked by nofall.siconos_compare.siconos_spec
+io.write_json(snakemake.output.cases, spec)
 print(f"{len(spec['cases'])} cases, h = {spec['h']}, forms = {spec['forms']}")

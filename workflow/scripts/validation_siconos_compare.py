@@ -5,8 +5,8 @@ import nofall
 from nofall import io
 from nofall import siconos_compare as sc
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
-inp, p = snakemake.input, snakemake.params  # noqa: F821
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
+inp, p = snakemake.input, snakemake.params
 spec = io.read_json(inp.cases)
 runs = [r for path in inp.runs for r in io.read_rows(path)]
 samples = [r for path in inp.samples for r in io.read_rows(path)]
@@ -31,6 +31,6 @@ meta = io.provenance({"pendulum": p.pendulum, "validation.siconos": p.section, "
                     err="max(|q - q*|, |p - p*|) at t_compare [rad, rad/s]",
                     order="log(err(h_c)/err(h))/log(h_c/h), h_c the next coarser step",
                     extrapolated_diff="max-norm distance of (h_c x(h) - h x(h_c))/(h_c - h) from the reference")
-io.write_table(snakemake.output.table, rows, meta)  # noqa: F821
+io.write_table(snakemake.output.table, rows, meta)
 for r in rows:
     print({k: r[k] for k in ("case", "form", "h", "status", "n_stick", "err", "order", "extrapolated_diff")})

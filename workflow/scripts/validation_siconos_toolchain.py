@@ -4,11 +4,11 @@ import sys
 from nofall import io
 from nofall import siconos_compare as sc
 
-sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake global)
+sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)
 try:
-    versions = sc.check_siconos(snakemake.params.python)  # noqa: F821
+    versions = sc.check_siconos(snakemake.params.python)
 except RuntimeError as exc:
     print(exc)
     raise SystemExit(str(exc)) from None
 print(versions)
-io.write_json(snakemake.output.versions, versions)  # noqa: F821
+io.write_json(snakemake.output.versions, versions)

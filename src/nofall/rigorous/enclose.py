@@ -163,7 +163,7 @@ def _release(m: ArbModel, q: arb, t_stick: arb, t_end: arb) -> tuple[arb, int, i
     """The proved release of a stick at frozen q from t_stick: (time ball, s, sigma), or None if the
     margin is proved positive up to t_end (stuck throughout)."""
     a, b = lower(t_stick), upper(t_end)
-    marg = lambda t: m.margin(q, t)  # noqa: E731
+    marg = lambda t: m.margin(q, t)
     r = roots.float_first_root(_float_margin(m, float(q.mid())), float(t_stick.mid()), b, n=max(64, int((b - a) / 0.005)))
     if r is None:
         if roots.positive(marg, a, b):
@@ -177,8 +177,8 @@ def _release(m: ArbModel, q: arb, t_stick: arb, t_end: arb) -> tuple[arb, int, i
     if sigma == 0 or s_f == 0:
         raise CertificationFailed(f"release near t = {r:.17g}: sign of N or F undecided at q = {q}")
     # Near the release |N0| = sigma N0 and |F| = s_f F are analytic, hence so is the margin.
-    ma = lambda t: (m.mu * sigma * m.n0(q, t) - m.l * s_f * m.ftan(q, t)) / m.l  # noqa: E731
-    dma = lambda t: m.a_dot(t) * (m.mu * sigma * q.cos() - s_f * q.sin()) / m.l  # noqa: E731
+    ma = lambda t: (m.mu * sigma * m.n0(q, t) - m.l * s_f * m.ftan(q, t)) / m.l
+    dma = lambda t: m.a_dot(t) * (m.mu * sigma * q.cos() - s_f * q.sin()) / m.l
     try:
         br = roots.first_root(ma, dma, r - w, r + w, r)
     except roots.RootNearEnd:

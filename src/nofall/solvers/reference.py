@@ -237,7 +237,7 @@ def _slip_arc(m: _Model, t_s: float, q_s: float, p_s: float, s: int, sigma: int,
         mu_d, dmu, v_s, delta, cv = law.mu_d, law.mu_s - law.mu_d, law.v_s, law.delta, law.viscous
         ks = sigma * s / m.l
 
-        def rhs(t, y):  # noqa: F811 (the Stribeck field replaces the Coulomb one)
+        def rhs(t, y):  # the Stribeck field replaces the Coulomb one
             q, p = y
             if not (math.isfinite(q) and math.isfinite(p)):
                 raise _Failed(f"non-finite state q={q!r}, p={p!r} at t={t!r}")
