@@ -20,9 +20,9 @@ def cache_schema_loads() -> None:
     schema files given by path; config files and open file objects go through unchanged. Idempotent."""
     import snakemake.utils as su
 
-    original = su._load_configfile
-    if getattr(original, "_nofall_cached", False):
-        return
+    original = getattr(su, "_load_configfile", None)
+    if original is None or getattr(original, "_nofall_cached", False):
+        return  # already wrapped, or a snakemake without this loader: validation as is, only slower
 
     @functools.lru_cache(maxsize=None)
     def parsed(path: str, mtime_ns: int, filetype: str):
