@@ -57,18 +57,26 @@ def exit_time(q, mu, off, A, w, ph, tc):
     return K.harmonic_stick_exit(tc, math.sin(q), math.cos(q), G, mu, off, A, w, ph, band), band
 
 
+def drawn_case(p, where, anywhere):
+    """(q, mu, off, A, w, ph, tc), the closed-form exit te, its band and lm >= |dm/dt| for one drawn
+    case; unless ``anywhere``, tc moves to a start inside the stick set, where the closed form has
+    work to do."""
+    q, mu, off, A, w, ph, tc = (p[k] for k in ("q", "mu", "off", "A", "w", "ph", "tc"))
+    if not anywhere:
+        tc = stick_start(q, mu, off, A, w, ph, tc, where)
+    te, band = exit_time(q, mu, off, A, w, ph, tc)
+    lm = (mu * abs(math.cos(q)) + abs(math.sin(q))) * A * w
+    return (q, mu, off, A, w, ph, tc), te, band, lm
+
+
 @SETTINGS
 @given(p=params, where=st.floats(0.0, 1.0), anywhere=st.booleans())
 def test_closed_form_exit_agrees_with_a_dense_grid(p, where, anywhere):
-    q, mu, off, A, w, ph, tc = (p[k] for k in ("q", "mu", "off", "A", "w", "ph", "tc"))
-    if not anywhere:  # mostly starts inside the stick set, where the closed form has work to do
-        tc = stick_start(q, mu, off, A, w, ph, tc, where)
-    te, band = exit_time(q, mu, off, A, w, ph, tc)
+    (q, mu, off, A, w, ph, tc), te, band, lm = drawn_case(p, where, anywhere)
     period = 2 * math.pi / w
     h = period / GRID
     t = tc + h * np.arange(2 * GRID + 1)  # two periods from tc
     m = margin(t, q, mu, off, A, w, ph)
-    lm = (mu * abs(math.cos(q)) + abs(math.sin(q))) * A * w  # |dm/dt| <= lm
     # |dm/da| <= 1 + mu: a margin above this keeps a(t) more than 2 band inside the stick set
     decisive = 2.1 * (1.0 + mu) * band
     below = np.flatnonzero(m < 0.0)
@@ -94,14 +102,10 @@ def test_closed_form_exit_agrees_with_a_dense_grid(p, where, anywhere):
 @SETTINGS
 @given(p=params, where=st.floats(0.0, 1.0), anywhere=st.booleans())
 def test_closed_form_for_ever_agrees_with_the_minimum_over_a_period(p, where, anywhere):
-    q, mu, off, A, w, ph, tc = (p[k] for k in ("q", "mu", "off", "A", "w", "ph", "tc"))
-    if not anywhere:  # mostly starts inside the stick set, where the closed form has work to do
-        tc = stick_start(q, mu, off, A, w, ph, tc, where)
-    te, band = exit_time(q, mu, off, A, w, ph, tc)
+    (q, mu, off, A, w, ph, tc), te, band, lm = drawn_case(p, where, anywhere)
     period = 2 * math.pi / w
     t = tc + period * np.arange(GRID + 1) / GRID
     m_min = margin(t, q, mu, off, A, w, ph).min()
-    lm = (mu * abs(math.cos(q)) + abs(math.sin(q))) * A * w
     if te == math.inf:
         assert m_min >= 0.0
     if m_min - lm * period / GRID > 2.1 * (1.0 + mu) * band:
