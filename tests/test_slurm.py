@@ -22,6 +22,7 @@ import re
 import shutil
 import subprocess
 import sys
+import types
 from pathlib import Path
 
 import pytest
@@ -102,15 +103,33 @@ def test_slurm_profile_names_only_existing_rules_and_scales_the_sweep_chunks():
         assert res["runtime"] > 0 and res["mem_mb"] > 0
 
 
+def _submit_host_rules(rules: set[str]) -> set[str]:
+    """The rules localrules.smk marks local, given the workflow's rule names (the file run on a stand-in
+    for Snakemake's ``workflow`` object)."""
+    marked: list[str] = []
+    workflow = types.SimpleNamespace(rules=[types.SimpleNamespace(name=r) for r in sorted(rules)],
+                                     localrules=lambda *names: marked.extend(names))
+    exec((ROOT / "workflow" / "rules" / "localrules.smk").read_text(), {"workflow": workflow})
+    return set(marked)
+
+
 def test_localrules_are_the_tiny_rules_and_exist():
+    rules = _rule_names()
+    local = _submit_host_rules(rules)
     src = (ROOT / "workflow" / "rules" / "localrules.smk").read_text()
     names = set(re.findall(r'"(\w+)"', src.split("SUBMIT_HOST_RULES = ", 1)[1].split(")", 1)[0]))
-    rules = _rule_names()
     assert names <= rules, names - rules
+    assert names <= local
     numbers = {r for r in rules if r.endswith("_numbers")}
-    assert len(numbers) >= 6 and 'endswith("_numbers")' in src
-    # the jobs that scale are never local
-    assert not {"sweeps_chunk", "sweeps_scaling", "equilibria_sweep"} & (names | numbers)
+    figures = {r for r in rules if re.search(r"_figures?(_|$)", r)}
+    assert len(numbers) >= 6 and len(figures) >= 15
+    assert numbers | figures <= local, (numbers | figures) - local
+    # a new family's numbers and figure rules are covered by name, without an edit of the file
+    assert _submit_host_rules({"newfam_numbers", "newfam_figure_x", "newfam_figures", "newfam_run"}) == {
+        "newfam_numbers", "newfam_figure_x", "newfam_figures"}
+    # the jobs that do the numerics, and those that scale, are batch jobs
+    assert not {"sweeps_chunk", "sweeps_scaling", "equilibria_sweep", "validation_siconos_run",
+                "certificates_case", "wazewski_shoot"} & local
     assert 'include: "workflow/rules/localrules.smk"' in (ROOT / "Snakefile").read_text()
 
 

@@ -1,10 +1,11 @@
 # Run the DAG on a SLURM cluster with the Snakemake SLURM executor plugin (pyproject's [slurm] extra):
 #   make setup-slurm                                  # plugin into the project venv, on the login node
 #   .venv/bin/snakemake --workflow-profile workflow/profiles/slurm [--configfile config/quick.yaml]
-# Each job becomes one sbatch job, except the tiny ones (every *_numbers rule, the sweeps' merges, the
-# paper, the notebook config and the archive: workflow/rules/localrules.smk), which run on the
-# submitting host because queueing them would cost more than running them. The jobs that scale are the
-# sweeps' chunks (rule sweeps_chunk, one per mu row): a wider grid means more of them side by side.
+# Each numerics job becomes one sbatch job. The jobs that only read tables (every *_numbers rule, every
+# figure, the notebooks, the sweeps' merges, the paper and the archive: workflow/rules/localrules.smk)
+# run on the submitting host: each takes seconds, less than a batch job costs before it starts. The
+# jobs that scale are the sweeps' chunks (rule sweeps_chunk, one per mu row): a wider grid means more
+# of them side by side.
 # Tables are identical to a local run (`make slurm-test` checks it on a local single-node cluster).
 #
 # ---- For the admin of a real cluster ----------------------------------------------------------------
@@ -13,7 +14,8 @@
 #   as on workflow/slurm/local-cluster.sh); without a partition jobs go to the cluster's default one.
 # * Shared file system: run from a directory that the login and the compute nodes see at the same path.
 #   Each job runs `.venv/bin/python -m snakemake` on the compute node, reading the repository, the venv,
-#   results/ and .snakemake/ from there; the tiny local jobs also need TeX (make setup) on the login node.
+#   results/ and .snakemake/ from there; the local jobs also need TeX and the Jupyter kernel (make setup)
+#   on the login node.
 # * Job states come from squeue (slurm-status-command below): it needs no slurmdbd, and it is reliable
 #   while MinJobAge in slurm.conf is at least 3 x slurm-init-seconds-before-status-checks (default
 #   MinJobAge is 300 s). With accounting you may use sacct instead.
