@@ -43,9 +43,14 @@ def _imported_modules(tree: ast.AST) -> set[str]:
     return out
 
 
+#: Family modules that took no names from a science module: only config checks the workflow runs at
+#: every start, kept apart from the heavy code they check for.
+CHECKS_ONLY = {"nofall.families.certificates"}
+
+
 def test_every_family_module_is_listed():
     found = {f"nofall.families.{p.stem}" for p in (SRC / "families").glob("*.py") if p.stem != "__init__"}
-    assert found == set(MOVED.values())
+    assert found == set(MOVED.values()) | CHECKS_ONLY
 
 
 @pytest.mark.parametrize("science", sorted(MOVED))
@@ -112,3 +117,31 @@ def test_old_path_uses_sees_both_spellings():
     moved = {"nofall.sweeps": frozenset({"parse_section"})}
     tree = ast.parse("from nofall import sweeps as s\nfrom nofall.sweeps import parse_section\ns.parse_section\ns.run_point\n")
     assert _old_path_uses(tree, moved) == ["from nofall.sweeps import parse_section", "s.parse_section"]
+
+
+def test_what_the_workflow_imports_at_every_start_loads_no_heavy_library():
+    """Each snakemake start (a dry run, each test's, both processes of every cluster job) runs the
+    families' config checks: the modules the rule files import must not pull in the compiled kernels,
+    ball arithmetic, scipy or matplotlib (nofall.rigorous alone cost 0.4 s of CPU per start)."""
+    import re
+    import subprocess
+    import sys
+
+    pairs = set()
+    for f in [*sorted((ROOT / "workflow" / "rules").glob("*.smk")), ROOT / "Snakefile"]:
+        text = f.read_text()
+        pairs |= set(re.findall(r"^\s*from (nofall[\w.]*) import (\w+)", text, re.M))
+        pairs |= {(m, "") for m in re.findall(r"^\s*import (nofall[\w.]*)", text, re.M)}
+    assert ("nofall.families", "certificates") in pairs and len(pairs) >= 10
+    code = (
+        "import importlib, sys\n"
+        f"for pkg, name in {sorted(pairs)!r}:\n"
+        "    try:\n"
+        "        importlib.import_module(f'{pkg}.{name}' if name else pkg)\n"
+        "    except ModuleNotFoundError:\n"
+        "        importlib.import_module(pkg)  # a name defined in pkg, not a submodule\n"
+        "print(' '.join(sorted({k.split('.')[0] for k in sys.modules} & {'numba', 'flint', 'scipy', 'matplotlib'})))\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert r.stdout.split() == [], f"the rule files' imports load {r.stdout.split()}"

@@ -89,3 +89,63 @@ def test_touching_the_figure_style_reruns_no_numerics(quick_run, tmp_path):
     assert not numerics, f"touching figures/style.py reruns numerics jobs: {numerics}"
     # not vacuous: the figures themselves, and what includes them, are planned
     assert {"validation_figure_orbit_errors", "paper_pdf", "archive"} <= planned, sorted(planned)
+
+
+# ---------------------------------------------------------------------------- the on-disk import graph
+def _library_imports():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("library_imports", RULES / "library_imports.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _scripts() -> list[Path]:
+    return sorted((ROOT / "workflow" / "scripts").glob("*.py")) + sorted((ROOT / "notebooks").glob("*.ipynb"))
+
+
+def test_the_cached_import_graph_gives_the_closures_of_a_fresh_parse(tmp_path):
+    li = _library_imports()
+    lib = ROOT / "src" / "nofall"
+    fresh = li.LibraryImports(lib)  # no cache directory: everything parsed
+    writer = li.LibraryImports(lib, tmp_path)
+    reader = li.LibraryImports(lib, tmp_path)  # a second process: reads what the first wrote
+    scripts = _scripts()
+    assert len(scripts) >= 50
+    want = {s: fresh.closure(s) for s in scripts}
+    assert {s: writer.closure(s) for s in scripts} == want
+    assert len(list(tmp_path.glob("library-imports-*.json"))) == 1
+    reader._parse_module = None  # a hit must not parse a library module at all
+    assert {s: reader.closure(s) for s in scripts} == want
+    # not vacuous: the closures follow imports through the library (a script's own imports are few)
+    assert max(len(c) for c in want.values()) >= 20
+
+
+def test_an_edited_module_is_parsed_again_and_old_graphs_are_dropped(tmp_path):
+    li = _library_imports()
+    lib = tmp_path / "src" / "nofall"
+    shutil.copytree(ROOT / "src" / "nofall", lib, ignore=shutil.ignore_patterns("__pycache__"))
+    cache = tmp_path / "cache"
+    script = tmp_path / "script.py"
+    script.write_text("from nofall import archive\n")
+    before = li.LibraryImports(lib, cache).closure(script)
+    assert str(lib / "summary.py") not in before
+    (lib / "archive.py").write_text((lib / "archive.py").read_text() + "\nfrom nofall import summary  # noqa\n")
+    after = li.LibraryImports(lib, cache).closure(script)
+    assert str(lib / "summary.py") in after
+    assert len(list(cache.glob("library-imports-*.json"))) == 1  # the first library state's file is gone
+
+
+def test_a_damaged_or_unwritable_cache_only_costs_time(tmp_path):
+    li = _library_imports()
+    lib = ROOT / "src" / "nofall"
+    script = ROOT / "workflow" / "scripts" / "sweeps_chunk.py"
+    want = li.LibraryImports(lib).closure(script)
+    li.LibraryImports(lib, tmp_path).closure(script)
+    (cached,) = tmp_path.glob("library-imports-*.json")
+    cached.write_text("{not json")
+    assert li.LibraryImports(lib, tmp_path).closure(script) == want
+    blocked = tmp_path / "file"
+    blocked.write_text("")  # a cache "directory" that cannot be created
+    assert li.LibraryImports(lib, blocked / "sub").closure(script) == want

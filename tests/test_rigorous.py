@@ -274,7 +274,7 @@ def test_verify_reproves_archived_certificates(tmp_path, monkeypatch):
 
 
 def test_reserved_case_names_are_rejected():
-    from nofall.rigorous.family import check_section
+    from nofall.families.certificates import check_section
 
     with pytest.raises(ValueError, match=r"certificates\.cases\[0\]\.name"):
         check_section({"cases": [{"name": "summary"}]})

@@ -6,9 +6,9 @@
 config.setdefault("certificates", {})
 validate(config["certificates"], "../schemas/certificates.schema.yaml")
 
-from nofall.rigorous import family as certificates_lib
+from nofall.families import certificates as certificates_family
 
-certificates_lib.check_section(config["certificates"])
+certificates_family.check_section(config["certificates"])
 
 CERTIFICATES = f"{RESULTS}/certificates"
 CERTIFICATE_CASES = {c["name"]: c for c in config["certificates"]["cases"]}

@@ -1,5 +1,4 @@
 # Helpers shared by all the .smk files: config validation (before any job) and output paths.
-import functools
 import os
 import sys
 from pathlib import Path
@@ -22,6 +21,7 @@ except ImportError:
     sys.path.insert(0, source_path("src"))
 sys.path.append(source_path("workflow", "rules"))
 
+from library_imports import LibraryImports
 from schema_cache import cache_schema_loads
 
 cache_schema_loads()
@@ -93,94 +93,7 @@ LIBRARY = Path(source_path("src", "nofall"))
 #: Every library module (for code this helper cannot read).
 LIBRARY_SOURCES = sorted(str(p) for p in LIBRARY.rglob("*.py"))
 
-
-@functools.cache
-def _module_files(name):
-    """Files executed by ``import name`` for a module of the library (its packages' __init__ first)."""
-    parts = name.split(".")
-    if parts[0] != "nofall":
-        return ()
-    files = []
-    for i in range(1, len(parts) + 1):
-        base = LIBRARY.joinpath(*parts[1:i])
-        for f in (base / "__init__.py", base.with_suffix(".py")):
-            if f.is_file():
-                files.append(f)
-                break
-    return tuple(files)
-
-
-def _imported_names(tree, module, is_package=False):
-    """Modules a parsed file imports anywhere (function bodies too): ``from a import b`` gives a and
-    a.b (b may be a submodule); ``importlib.import_module(f"pkg.{x}")`` gives every module of pkg."""
-    import ast
-
-    names = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            names.update(a.name for a in node.names)
-        elif isinstance(node, ast.ImportFrom):
-            base = node.module or ""
-            if node.level:  # relative: resolved against the importing module's package
-                parts = module.split(".")  # a package (its __init__) is named by its own path
-                pkg = parts[: len(parts) - node.level + 1] if is_package else parts[: len(parts) - node.level]
-                base = ".".join(pkg + ([base] if base else []))
-            names.add(base)
-            names.update(f"{base}.{a.name}" for a in node.names)
-        elif isinstance(node, ast.Call) and getattr(node.func, "attr", None) == "import_module" and node.args:
-            arg = node.args[0]
-            if isinstance(arg, ast.Constant):
-                names.add(arg.value)
-            elif isinstance(arg, ast.JoinedStr) and arg.values and isinstance(arg.values[0], ast.Constant):
-                # a computed name: all modules of the package its constant prefix names
-                pkg = arg.values[0].value.rstrip(".")
-                names.update(_package_modules(pkg))
-    return names
-
-
-def _package_modules(pkg):
-    """Dotted names of every module under library package ``pkg``."""
-    root = LIBRARY.joinpath(*pkg.split(".")[1:])
-    return [".".join(["nofall", *f.relative_to(LIBRARY).with_suffix("").parts]) for f in root.rglob("*.py")]
-
-
-def _source_text(path):
-    """Python source of a script, or the code cells of a notebook (.ipynb)."""
-    import json
-
-    text = Path(path).read_text()
-    if str(path).endswith(".ipynb"):
-        cells = json.loads(text)["cells"]
-        text = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
-    return text
-
-
-def _module_name(f):
-    rel = f.relative_to(LIBRARY).with_suffix("").parts
-    return ".".join(["nofall", *(rel[:-1] if rel[-1] == "__init__" else rel)])
-
-
-@functools.cache
-def _module_imports(f):
-    """Modules library file ``f`` imports (parsed once per snakemake process: some 70 rules share
-    most of the library, and parsing it again for each was most of the Snakefile's parse time)."""
-    import ast
-
-    return tuple(sorted(_imported_names(ast.parse(f.read_text()), _module_name(f), f.name == "__init__.py")))
-
-
-@functools.cache
-def _closure(path):
-    import ast
-
-    todo = sorted(_imported_names(ast.parse(_source_text(path)), "__main__"))
-    seen = set()
-    while todo:
-        for f in _module_files(todo.pop()):
-            if f not in seen:
-                seen.add(f)
-                todo += _module_imports(f)
-    return tuple(sorted(str(f) for f in seen))
+_LIBRARY_IMPORTS = LibraryImports(LIBRARY, Path(source_path("workflow", "rules", "__pycache__")))
 
 
 def library_sources(*scripts):
@@ -196,7 +109,7 @@ def library_sources(*scripts):
             path = Path(source_path(s))
         if not path.is_file():
             raise ValueError(f"library_sources: no script {s!r} (relative to workflow/rules/ or the repository)")
-        files.update(_closure(str(path)))
+        files.update(_LIBRARY_IMPORTS.closure(path))
     return sorted(files)
 
 

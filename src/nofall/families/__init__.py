@@ -2,5 +2,6 @@
 
 One module per family (``wazewski``, ``sweeps``, ``equilibria``, ``uniqueness``, ``continuity``,
 ``validation``). Each imports the science module of its family (``nofall.wazewski``, ...) and never
-the reverse: the science modules hold the mathematics only.
+the reverse: the science modules hold the mathematics only. ``certificates`` holds only that family's
+config checks, which the workflow runs at every start; its proof runner is ``nofall.rigorous.family``.
 """

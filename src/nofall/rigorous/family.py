@@ -16,6 +16,7 @@ from typing import Any, Mapping, Sequence
 
 from flint import arb
 
+from nofall.families.certificates import KINDS, RESERVED, check_section  # noqa: F401 (the family's API)
 from nofall.forcing import Forcing
 from nofall.io import write_json
 from nofall.model import Pendulum
@@ -23,20 +24,6 @@ from nofall.rigorous.balls import CertificationFailed
 from nofall.rigorous.certify import certify_periodic, check_certificate
 from nofall.rigorous.equilibria import certify_equilibria
 from nofall.rigorous.reversible import certify_symmetric
-
-KINDS = ("periodic", "symmetric", "equilibria")
-#: Names of the family's own files in results/certificates/ (a case may not take them).
-RESERVED = ("summary", "check_timing", "numbers")
-
-
-def check_section(sec: Mapping[str, Any]) -> None:
-    """Cross-key checks the schema cannot express: unique case names. ValueError naming the key."""
-    names = [c["name"] for c in sec.get("cases", [])]
-    for i, n in enumerate(names):
-        if n in RESERVED:
-            raise ValueError(f"certificates.cases[{i}].name must not be one of {RESERVED}, got {n!r}")
-        if names.index(n) != i:
-            raise ValueError(f"certificates.cases[{i}].name must be unique, got {n!r} twice")
 
 
 def run_case(case: Mapping[str, Any], pendulum: Mapping[str, Any], prec: int, radius: float) -> tuple[dict, float]:
