@@ -173,6 +173,10 @@ def _start(name: str, factory) -> Background:
         cmd = snakemake_cmd(work, "-j2")
     else:
         cmd = [sys.executable, str(INTERRUPTED_SCRIPT), str(base)]
+    # Compile the numba kernels once first: on a fresh clone each run's first jobs would otherwise
+    # compile the same kernels side by side (a minute of CPU each). warm takes a lock, so the second
+    # run waits for the first run's warm-up and then loads the cache; exec keeps the run's pid.
+    cmd = ["sh", "-c", '"$0" -m nofall.solvers.warm && exec "$@"', sys.executable, *cmd]
     with open(log, "w") as fh:
         proc = subprocess.Popen(cmd, cwd=work, stdout=fh, stderr=subprocess.STDOUT, start_new_session=True)
     return Background(name, proc, work, log)

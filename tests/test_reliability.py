@@ -472,27 +472,30 @@ def test_damaged_cache_files_are_found_and_only_that_module_purged(tmp_path):
 
 @pytest.mark.slow
 def test_damaged_cache_is_rebuilt_in_a_fresh_process_and_said_once(tmp_path):
-    # before: every later process failed with UnpicklingError / EOFError until the cache was deleted
+    # before: every later process failed with UnpicklingError / EOFError until the cache was deleted.
+    # The time-stepping module's cache is damaged here: the repair is the same for every module, and
+    # it recompiles in seconds where the event kernel takes most of a minute.
     import subprocess
     import sys
 
     src = _copy_package(tmp_path)
     cache = src / "nofall" / "solvers" / "__pycache__"
-    if not list(cache.glob("_event_kernel.*.nbc")):
+    kernel, index = sorted(cache.glob("timestep._kernel-*.nbc")), sorted(cache.glob("timestep.*.nbi"))
+    if not kernel or not index:
         pytest.skip("no numba cache to damage")
-    _damage(cache)
+    kernel[0].write_bytes(kernel[0].read_bytes()[:100])  # truncated data
+    index[-1].write_bytes(b"")  # an empty index
     code = ("import nofall; f = nofall.Forcing.harmonic(1.0, 3.0); p = nofall.Pendulum(mu=0.3); "
-            "print(nofall.simulate(p, f, 1.2, 0.5, 0, 1).status, nofall.simulate_batch(p, f, [1.2], [0.5], 0, 1).status[0])")
+            "t = nofall.simulate(p, f, 1.2, 0.5, 0, 1, solver='timestep', h=1e-3); print(t.status, repr(t.q[-1]))")
     env = {**os.environ, "PYTHONPATH": str(src)}
     runs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd=tmp_path,
                            timeout=1500) for _ in range(2)]
     for r in runs:
         assert r.returncode == 0, r.stderr[-2000:]
-    # the rebuilt kernels give the same answer as the library in this process
-    f, p = Forcing.harmonic(1.0, 3.0), Pendulum(mu=0.3)
-    expected = [simulate(p, f, 1.2, 0.5, 0, 1).status, simulate_batch(p, f, [1.2], [0.5], 0, 1).status[0]]
-    assert runs[0].stdout.split() == runs[1].stdout.split() == expected
-    assert "numba cache" in runs[0].stderr and "damaged" in runs[0].stderr
+    # the rebuilt kernel gives the same answer as the library in this process
+    t = simulate(Pendulum(mu=0.3), Forcing.harmonic(1.0, 3.0), 1.2, 0.5, 0, 1, solver="timestep", h=1e-3)
+    assert runs[0].stdout.split() == runs[1].stdout.split() == [t.status, repr(t.q[-1])]
+    assert "numba cache" in runs[0].stderr and "damaged" in runs[0].stderr and "solvers.timestep" in runs[0].stderr
     assert "numba cache" not in runs[1].stderr
 
 
