@@ -15,7 +15,9 @@ DEB_PACKAGES += python3-siconos
 DEB_PACKAGES += ffmpeg
 
 .PHONY: all setup debs test test-fast lint bench docs clean setup-slurm slurm-test check-config
+# nofall.solvers.warm compiles the numba kernels once (a fresh clone's first jobs would each compile them).
 all: check-config setup
+	$(BIN)/python -m nofall.solvers.warm
 	$(BIN)/snakemake -j$(CORES) --configfile $(CONFIG)
 	$(BIN)/snakemake --configfile $(CONFIG) --report $$($(BIN)/python -m nofall.resultsdir $(CONFIG))/report.html --report-stylesheet workflow/report/style.css
 
@@ -83,8 +85,9 @@ slurm-test: setup setup-slurm
 lint: setup
 	$(BIN)/snakemake --lint
 
+# C_SOURCE: the C yardstick's source (not shipped; the benchmark skips it when unset).
 bench: setup
-	$(BIN)/python benchmarks/bench_solvers.py
+	$(BIN)/python benchmarks/bench_solvers.py $(if $(C_SOURCE),--c-source '$(C_SOURCE)')
 
 # The API reference, generated from the docstrings into docs/api/ (not tracked).
 DOCS_STAMP := $(VENV)/.nofall-docs-installed

@@ -6,8 +6,8 @@ Two batches of N = 10000 starts, q0 = 0.2 + 2.7 i/(N-1) rad, p0 = 0.5 rad/s, l =
 a(t) = A sin(3 t), t in [0, 20] s, rtol 1e-8, atol 1e-10: "standard" (mu = 0.3, A = 5 m/s^2, every start
 falls) and "sticky" (mu = 1.0, A = 2 m/s^2, long stick episodes). Per batch and round, interleaved:
 ``simulate_batch`` on 1 numba thread, on 2 threads, and the C yardstick (one thread) when ``cc`` and its
-source (``--c-source``, default ../shared/perf/pend.c beside the repository) are present. Each timed
-sample is the median of K consecutive batches (``--reps``, the C yardstick's own --reps alike). Medians over
+source (``--c-source PATH``, or the environment's NOFALL_C_YARDSTICK; not part of this repository) are
+given. Each timed sample is the median of K consecutive batches (``--reps``, the C yardstick's own --reps alike). Medians over
 the rounds are reported, of wall time and of CPU time (on a machine shared with other work the CPU time
 of a one-thread run is the steadier per-core measure). Printed: traj/s, accepted steps, RHS
 evaluations per trajectory, statuses, the ratio nofall/C per core, the 2-thread speed-up, the machine's
@@ -131,10 +131,10 @@ def time_batch(name: str, n: int, threads: int, reps: int = 1) -> dict:
             "_batch": batch}
 
 
-def build_c(source: Path) -> Path | None:
+def build_c(source: Path | None) -> Path | None:
     """The C yardstick compiled with cc -O2 -march=native into a temporary directory (None if impossible)."""
     cc = shutil.which("cc")
-    if cc is None or not source.is_file():
+    if cc is None or source is None or not source.is_file():
         return None
     exe = Path(tempfile.mkdtemp(prefix="nofall-bench-")) / "pend"
     proc = subprocess.run([cc, "-O2", "-march=native", "-o", str(exe), str(source), "-lm"], capture_output=True, text=True)
@@ -339,8 +339,10 @@ def main(argv: list[str] | None = None) -> int:
                     help="starts run through the reference solver, evenly spread; 0 skips (default: %(default)s)")
     ap.add_argument("--fresh-runs", type=int, default=3, help="warm fresh processes timed, median reported; 0 skips (default: 3)")
     ap.add_argument("--regime", choices=sorted(REGIMES), action="append", help="run only this batch (repeatable)")
-    ap.add_argument("--c-source", type=Path, default=ROOT.parent / "shared" / "perf" / "pend.c",
-                    help="C yardstick source; skipped if absent (default: ../shared/perf/pend.c beside the repository)")
+    yardstick = os.environ.get("NOFALL_C_YARDSTICK")
+    ap.add_argument("--c-source", type=Path, default=Path(yardstick) if yardstick else None,
+                    help="C source of the yardstick (DOPRI5 + the same events, one thread; not part of this "
+                         "repository); skipped when absent (default: $NOFALL_C_YARDSTICK)")
     ap.add_argument("--json", type=Path, default=None, metavar="PATH", help="also write the results as JSON")
     args = ap.parse_args(argv)
     for name in ("n", "rounds", "reps"):

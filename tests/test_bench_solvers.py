@@ -32,7 +32,7 @@ def test_small_run_writes_every_field(tmp_path, capsys):
     if bench.numba.config.NUMBA_NUM_THREADS < 2:
         pytest.skip("needs 2 numba threads")
     out = tmp_path / "bench.json"
-    # the C yardstick's default source, used when it and cc are there (the benchmark skips it otherwise)
+    # the C yardstick when NOFALL_C_YARDSTICK names its source and cc is there (the benchmark skips it otherwise)
     rc = bench.main(["--n", "40", "--rounds", "1", "--reps", "2", "--ref-sample", "3", "--fresh-runs", "0",
                      "--json", str(out)])
     assert rc == 0
