@@ -15,9 +15,9 @@ DEB_PACKAGES += python3-siconos
 DEB_PACKAGES += ffmpeg
 
 .PHONY: all setup debs test test-fast lint bench docs clean setup-slurm slurm-test check-config
-# nofall.solvers.warm compiles the numba kernels once (a fresh clone's first jobs would each compile them).
+# nofall.warm compiles the numba kernels once (a fresh clone's first jobs would each compile them).
 all: check-config setup
-	$(BIN)/python -m nofall.solvers.warm
+	$(BIN)/python -m nofall.warm
 	$(BIN)/snakemake -j$(CORES) --configfile $(CONFIG)
 	$(BIN)/snakemake --configfile $(CONFIG) --report $$($(BIN)/python -m nofall.resultsdir $(CONFIG))/report.html --report-stylesheet workflow/report/style.css
 

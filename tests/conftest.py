@@ -176,7 +176,7 @@ def _start(name: str, factory) -> Background:
     # Compile the numba kernels once first: on a fresh clone each run's first jobs would otherwise
     # compile the same kernels side by side (a minute of CPU each). warm takes a lock, so the second
     # run waits for the first run's warm-up and then loads the cache; exec keeps the run's pid.
-    cmd = ["sh", "-c", '"$0" -m nofall.solvers.warm && exec "$@"', sys.executable, *cmd]
+    cmd = ["sh", "-c", '"$0" -m nofall.warm && exec "$@"', sys.executable, *cmd]
     with open(log, "w") as fh:
         proc = subprocess.Popen(cmd, cwd=work, stdout=fh, stderr=subprocess.STDOUT, start_new_session=True)
     return Background(name, proc, work, log)

@@ -149,3 +149,12 @@ def test_a_damaged_or_unwritable_cache_only_costs_time(tmp_path):
     blocked = tmp_path / "file"
     blocked.write_text("")  # a cache "directory" that cannot be created
     assert li.LibraryImports(lib, blocked / "sub").closure(script) == want
+
+
+def test_the_kernel_warm_up_is_no_input_of_the_numerics():
+    """nofall.warm is run by make and the tests, never by a job: were it in nofall.solvers, which
+    get_solver imports by name, every simulating rule would count it as an input."""
+    li = _library_imports()
+    closure = li.LibraryImports(ROOT / "src" / "nofall").closure(ROOT / "workflow" / "scripts" / "sweeps_chunk.py")
+    assert str(ROOT / "src" / "nofall" / "solvers" / "timestep.py") in closure  # the by-name imports count
+    assert not [f for f in closure if f.endswith("warm.py")], closure

@@ -7,7 +7,7 @@ two test runs at once) each compile the same kernels. Run before them, this comp
 processes load the cache in under a second. It changes no result: the cached code is what each
 process would have compiled.
 
-    python -m nofall.solvers.warm        # prints the seconds each entry point took
+    python -m nofall.warm        # prints the seconds each entry point took
 
 Started several times at once, the runs take turns (a lock beside the cache): the first compiles,
 the others then find the cache filled.
@@ -48,8 +48,10 @@ def warm() -> dict[str, float]:
     return seconds
 
 
-#: Where numba keeps this package's compiled kernels (cache=True: beside the sources).
-CACHE_DIR = Path(__file__).resolve().parent / "__pycache__"
+#: Where numba keeps the solvers' compiled kernels (cache=True: beside the sources). This module is not
+#: in nofall.solvers: get_solver imports that package's modules by name, so the workflow counts every
+#: module there as an input of every rule that simulates, and an edit here would rerun the numerics.
+CACHE_DIR = Path(__file__).resolve().parent / "solvers" / "__pycache__"
 
 
 def main() -> int:
@@ -61,7 +63,7 @@ def main() -> int:
     if lock is not None:
         fcntl.flock(lock, fcntl.LOCK_EX)  # released when the process ends
     for name, s in warm().items():
-        print(f"nofall.solvers.warm: {name} {s:.1f} s of CPU", file=sys.stderr)
+        print(f"nofall.warm: {name} {s:.1f} s of CPU", file=sys.stderr)
     return 0
 
 
