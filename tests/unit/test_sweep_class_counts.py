@@ -54,3 +54,17 @@ def test_margin_shares_use_the_stated_tolerance():
     assert num["strong_margin_below_tol"] == 3 and num["strong_margin_above_tol_share"] == 0.0
     assert num["strong_positive_margin_share"] == 1.0  # > 0 in doubles: what the tolerance replaces
     assert num["prop_two_margin_below_tol"] == 0 and num["prop_two_margin_above_tol_share"] == 1.0
+
+
+def test_a_bracket_confirmed_at_its_own_width_is_not_counted_as_widened():
+    rows = [_row(0, "finite_horizon", confirm_width=7.1e-13, bracket_width=7.1e-13),
+            _row(1, "finite_horizon", confirm_width=1.45e-7, bracket_width=1.45e-7),  # could not shrink further
+            _row(2, "finite_horizon", confirm_width=1e-10, bracket_width=7.1e-13),
+            _row(3, "finite_horizon", confirm_width=1e-6, bracket_width=1e-6),  # own width on a widening step
+            _row(4, "finite_horizon", confirm_width=1e-6, bracket_width=3e-12)]
+    num = sweeps_family.class_numbers(rows)
+    assert num["brackets_confirmed"] == 5 and num["brackets_confirmed_unwidened"] == 3
+    assert num["brackets_widened_e_ten"] == 1 and num["brackets_widened_e_eight"] == 0
+    assert num["brackets_widened_e_six"] == 1
+    widened = sum(num[f"brackets_widened_{k}"] for k in ("e_ten", "e_eight", "e_six"))
+    assert num["brackets_confirmed_unwidened"] + widened == num["brackets_confirmed"]

@@ -311,13 +311,22 @@ def class_numbers(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     out.update({
         "brackets": len(br), "same_side_brackets": len(br) - len(opp),
         "brackets_confirmed": len(conf),
-        "brackets_confirmed_unwidened": sum(1 for r in conf if r["confirm_width"] < 1e-10 * (1 - 1e-9)),
+        "brackets_confirmed_unwidened": sum(1 for r in conf if not _widened(r)),
         "brackets_unconfirmed_opposite": len(opp) - len(conf),
         "unconfirmed_same_side": sum(1 for r in br if r["bracket_kind"] == "same_side" and not r["confirmed"]),
     })
     for w, key in _WIDENED:
-        out[f"brackets_widened_{key}"] = sum(1 for r in conf if abs(r["confirm_width"] - w) <= 1e-6 * w)
+        out[f"brackets_widened_{key}"] = sum(1 for r in conf if _widened(r) and abs(r["confirm_width"] - w) <= 1e-6 * w)
     return out
+
+
+def _widened(row: Mapping[str, Any]) -> bool:
+    """Whether a confirmed bracket was confirmed only after widening: at a width [rad] above its own.
+
+    A bracket that bisection could not shrink below a widening step (say 1.4e-7 rad) and that the
+    reference solver confirms at that width is confirmed at its own width, not widened.
+    """
+    return bool(row["confirm_width"] > row["bracket_width"] * (1 + 1e-9))
 
 
 @dataclass(frozen=True)
