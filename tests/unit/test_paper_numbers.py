@@ -63,6 +63,10 @@ def test_two_keys_with_one_macro_are_an_error():
         (True, r"\textnormal{yes}"),
         (False, r"\textnormal{no}"),
         ("a_b & c%", r"\textnormal{a\_b \& c\%}"),
+        ("-0.4755259872", r"\ensuremath{-0.4755259872}"),  # a decimal kept as written: minus, not hyphen
+        ("1.4435077345", r"\ensuremath{1.4435077345}"),
+        ("4.4.0+dfsg-2", r"\textnormal{4.4.0+dfsg-2}"),   # a version is text
+        ("6719d4cdf847", r"\textnormal{6719d4cdf847}"),
         ("nan", r"\textnormal{n/a}"),                       # write_json stores NaN as "nan"
         (math.nan, r"\textnormal{n/a}"),
         (math.inf, r"\ensuremath{\infty}"),

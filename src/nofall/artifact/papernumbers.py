@@ -9,7 +9,9 @@ into the macro ``\\nf`` + CamelCase(F) + CamelCase(k) (``uniqueness`` / ``max_rh
 - floats: 3 significant digits; scientific, ``\\ensuremath{1.23\\times10^{-11}}``, when the rounded
   |x| < 1e-3 or >= 1e4; 0 as ``0``; NaN as ``n/a``; +-inf as ``\\ensuremath{\\infty}``;
 - ints (not bool) as they are; booleans as ``yes`` / ``no``;
-- strings TeX-escaped, in ``\\textnormal`` so that every macro also works in math mode
+- strings TeX-escaped, in ``\\textnormal`` so that every macro also works in math mode; a string that
+  is a decimal numeral kept as written ("-0.4755259872", a certificate's digits) is set in math, so its
+  sign is a minus, not a hyphen
   (``write_json`` stores NaN/inf as the strings "nan"/"inf": those read as floats).
 
 Numbers are wrapped in ``\\ensuremath`` so a macro works in text and in math. Two keys that map to
@@ -86,6 +88,10 @@ def format_float(x: float) -> str:
     return rf"\ensuremath{{{float(mantissa + 'e' + exp):.{max(0, 2 - e)}f}}}"
 
 
+#: A decimal numeral written as a string to keep its digits: a point, or a leading minus sign.
+_DECIMAL_STRING = re.compile(r"-?[0-9]*\.[0-9]+|-[0-9]+")
+
+
 def format_value(value: Any) -> str:
     """The TeX text of one number: see the module docstring for the rules."""
     if isinstance(value, bool):
@@ -97,6 +103,8 @@ def format_value(value: Any) -> str:
     if isinstance(value, str):
         if value.strip().lower() in _FLOAT_STRINGS:
             return format_float(_FLOAT_STRINGS[value.strip().lower()])
+        if _DECIMAL_STRING.fullmatch(value):
+            return rf"\ensuremath{{{value}}}"
         return rf"\textnormal{{{tex_escape(value)}}}"
     raise ValueError(f"a number must be a float, int, bool or str, got {type(value).__name__} {value!r}")
 
