@@ -180,10 +180,22 @@ def test_headline_numbers_count_classes_and_have_macro_keys():
     assert out["sweep_n_points"] == 3 and out["sweep_n_periodic"] == 1 and out["sweep_n_all_time"] == 2
     assert out["sweep_n_reached_horizon"] == 2 and out["sweep_n_ratio_above_one_all_time"] == 1
     assert out["moving_class"] == "periodic" and out["gauss_l"] == 50.0
+    assert out["moving_multiplier_source"] == "no computed multiplier"  # words, not the identifier ""
     assert out["sweep_n_static_only"] == 1  # the equilibrium at A/g = 0.5 > mu_d = 0.3
     # the edge slip branch: numbers for the law that has one (delta < 1) only
     assert out["cusp_branch_exponent"] == 1.999 and out["cusp_branch_max_rel_dev"] == 0.016
     assert not any(k.startswith("gauss_branch") for k in out)
+
+
+def test_the_class_and_the_multiplier_source_read_as_words():
+    rows = [{**_shoot("finite_horizon", 1.0), "name": "moving", "multiplier_method": "stick_map"},
+            {**_shoot("periodic", 1.0), "name": "viscous", "multiplier_method": "fd_map"}]
+    limit = [{"arc": 0, "solver": "event", "max_dq": 0.0, "max_dp": 0.0, "same_events": True, "same_status": True}]
+    out = ff.headline_numbers(limit, [], [], rows, rows)
+    assert out["moving_class"] == "finite horizon" and out["viscous_class"] == "periodic"
+    assert out["moving_multiplier_source"] == "the slope of the stick-angle map"
+    assert out["viscous_multiplier_source"] == "central differences of the period map"
+    assert not any("_" in str(out[k]) for k in ("moving_class", "moving_multiplier_source", "viscous_multiplier_source"))
 
 
 # -- the rules are wired ---------------------------------------------------------------------------------

@@ -37,6 +37,9 @@ BRANCH_KEYS = ("a", "exponent", "exponent_predicted", "max_rel_dev", "rel_dev_fi
 UNIQUENESS_COLUMNS = ("name", "mu_s", "mu_d", "v_s", "delta", "viscous", "L", "max_ratio_same",
                       "max_ratio_straddle", "max_ratio_near", "max_rho_near", "violated", "growth_exponent_near",
                       "n_pairs", *(f"branch_{k}" for k in BRANCH_KEYS))
+#: Where a survivor's multiplier comes from (its row's multiplier_method), as the paper's text names it.
+MULTIPLIER_SOURCES = {"stick_map": "the slope of the stick-angle map",
+                      "fd_map": "central differences of the period map", "": "no computed multiplier"}
 #: Columns of results/friction/shooting.csv and sweep.csv.
 SHOOT_COLUMNS = ("name", "ratio", "mu_s", "mu_d", "v_s", "delta", "viscous", "amp_over_g", "amplitude", "omega",
                  "horizon", "survival_fraction", "kind", "q0", "p0", "t_survived", "t_resolved", "survivor_class",
@@ -327,10 +330,13 @@ def headline_numbers(limit: Sequence[Mapping[str, Any]], agree: Sequence[Mapping
             out.update({f"{n}_branch_{k}": float(r[f"branch_{k}"]) for k in BRANCH_KEYS})
     for r in shooting:
         n = r["name"]
-        out.update({f"{n}_class": r["survivor_class"], f"{n}_kind": r["kind"], f"{n}_q0": r["q0"], f"{n}_p0": r["p0"],
+        # the class in words ("finite horizon", not the identifier finite_horizon): it is printed in the text
+        out.update({f"{n}_class": r["survivor_class"].replace("_", " "), f"{n}_kind": r["kind"],
+                    f"{n}_q0": r["q0"], f"{n}_p0": r["p0"],
                     f"{n}_t_resolved": r["t_resolved"], f"{n}_t_survived": r["t_survived"],
                     f"{n}_period_residual": r["period_residual"], f"{n}_max_multiplier": r["max_multiplier"],
                     f"{n}_multiplier_method": r["multiplier_method"] or "none",
+                    f"{n}_multiplier_source": MULTIPLIER_SOURCES[r["multiplier_method"]],
                     **{f"{n}_{k}": r[k] for k in ("mu_s", "mu_d", "v_s", "viscous", "amplitude", "omega", "horizon")}})
     counts = class_counts(sweep)
     out.update({f"sweep_n_{c}": k for c, k in counts.items()})
