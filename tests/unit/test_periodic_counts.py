@@ -19,6 +19,14 @@ def test_stick_count_is_an_integer_and_a_missing_one_stays_nan():
     assert type(out["horizon_class_changes"]) is int
 
 
+def test_case_parameters_come_from_the_row_for_the_text_to_print():
+    rows = [{**_orbit("moving", 2.0), "mu": 0.5, "forcing": "harmonic:amplitude=8.0,omega=3.0"},
+            {**_orbit("saddle", 1.0), "mu": 0.0, "forcing": "constant:a=3.0"}]
+    out = periodic_family.headline_numbers(rows, [])
+    assert out["moving_mu"] == 0.5 and out["moving_forcing_amplitude"] == 8.0 and out["moving_forcing_omega"] == 3.0
+    assert out["saddle_mu"] == 0.0 and out["saddle_forcing_a"] == 3.0 and "saddle_forcing_omega" not in out
+
+
 def test_horizon_rows_shoot_a_point_of_a_parsed_grid():
     from nofall.families.sweeps import parse_section
 

@@ -196,6 +196,7 @@ def headline_numbers(orbit_rows: Sequence[Mapping[str, Any]], horizon: Sequence[
         if math.isfinite(out[f"{key}_n_stick"]):  # a count: "sticks twice per period", not "2.00 times"
             out[f"{key}_n_stick"] = int(out[f"{key}_n_stick"])
         out[f"{key}_class"] = str(r["survivor_class"]).replace("_", " ")
+        out.update(_case_parameters(r))
     hz = sorted({float(r["horizon"]) for r in horizon})
     out["horizon_points"] = len({(r["sweep"], float(r["mu"]), float(r["amp_over_g"])) for r in horizon})
     out["horizon_min"] = hz[0] if hz else math.nan
@@ -206,6 +207,20 @@ def headline_numbers(orbit_rows: Sequence[Mapping[str, Any]], horizon: Sequence[
         out[f"horizon_{label}_reached"] = sum(io.flag(r["reached_horizon"]) for r in at)
         out[f"horizon_{label}_interval_width"] = float(sum(float(r["interval_width"]) for r in at))
     out.update(_class_changes(horizon))
+    return out
+
+
+def _case_parameters(row: Mapping[str, Any]) -> dict[str, float]:
+    """A case's friction coefficient ``<name>_mu`` and the scalar parameters of its forcing spec
+    (``<name>_forcing_<param>``, e.g. amplitude [m/s^2] and omega [rad/s]), for the text to print."""
+    key = row["name"]
+    mu = row.get("mu", "")
+    out = {f"{key}_mu": float(mu) if mu != "" else math.nan}
+    spec = row.get("forcing", "")
+    if isinstance(spec, str) and spec:
+        for name, value in Forcing.from_spec(spec).params.items():
+            if isinstance(value, (int, float)) and not isinstance(value, bool):
+                out[f"{key}_forcing_{name}"] = float(value)
     return out
 
 
