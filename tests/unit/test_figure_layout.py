@@ -12,7 +12,7 @@ import pytest
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.text import Text
 
-from nofall.figures import classes, sweeps, validation
+from nofall.figures import classes, continuity, friction, style, sweeps, validation, wazewski
 
 #: The sweeps of config/config.yaml: the widest overview figure the paper draws.
 SWEEP_NAMES = ("harmonic_w1", "harmonic_w3", "harmonic_w8", "multiharmonic", "random_smooth", "flat_constant",
@@ -112,3 +112,63 @@ def test_the_horizon_study_marks_zero_widths_instead_of_drawing_them_at_a_floor(
     zeros = [ln for ln in ax.get_lines() if ln.get_marker() == "$0$"]
     assert sum(len(ln.get_xdata()) for ln in zeros) == sum(1 for w in widths if w == 0.0)
     assert outside(fig) == [] and not math.isnan(ax.get_ylim()[0])
+
+
+#: The states of config/config.yaml (continuity.eps_delta) with their base runs' events, as eps_delta.csv has them.
+EPS_STATES = (("smooth_slip", "none"), ("stick_slip", "stick=5 release=6"),
+              ("exit", "cross=1 normal_flip=1 exit_left=1"), ("edge_stop", "none"), ("tangential_release", "none"))
+
+
+def test_the_eps_delta_panel_titles_are_words_and_stay_apart():
+    rows = [{"state": st, "base_events": ev, "direction": d, "delta": 10.0 ** -k, "eps": 10.0 ** -k,
+             "exit_time_diff": math.nan} for st, ev in EPS_STATES for d in ("q0", "-q0") for k in range(1, 9)]
+    fig = continuity.plot_eps_delta(rows)
+    assert identifiers(fig) == [] and outside(fig) == []
+    titles = [ax.title.get_window_extent(renderer(fig)) for ax in fig.axes if ax.get_title()]
+    assert len(titles) == len(EPS_STATES) and overlapping(titles) == []
+    assert continuity.panel_title("exit", "normal_flip=1") == "exit\n(normal flip=1)"
+
+
+def test_the_exit_map_titles_and_jump_labels_are_words():
+    rows = [{"case": c, "s": s, "exit_time": 1.0 + s, "side": -1 if s < 1.5 else 1}
+            for c in ("survivors", "strong_forcing", "steep_curve") for s in np.linspace(0.0, 3.0, 7)]
+    jumps = [{"case": "strong_forcing", "s": 1.5, "kind": "side_change"}]
+    fig = continuity.plot_exit_map(rows, jumps)
+    assert identifiers(fig) == []
+    assert [ax.get_title() for ax in fig.axes] == ["survivors: 0 jumps", "strong forcing: 1 jump", "steep curve: 0 jumps"]
+
+
+def test_a_forcing_spec_prints_as_a_formula():
+    assert style.forcing_formula("harmonic:amplitude=8.0,omega=3.0") == r"$a = 8\,\sin(3\,t)$"
+    assert style.forcing_formula("constant:a=3.0") == "$a = 3$"
+    assert style.forcing_formula("random_smooth:amplitude=1.0,max_omega=5.0") == "random smooth"
+
+
+def test_the_family_figure_prints_names_and_forcings_as_words():
+    family, cols = [], {"name": [], "index": [], "t": [], "q": [], "p": []}
+    for name in ("moving_family", "held_family"):
+        for j, b in enumerate((-0.3, 0.0, 0.3)):
+            family.append({"name": name, "mu": 0.5, "forcing": "harmonic:amplitude=8.0,omega=3.0", "slope": 1.0,
+                           "offset": b, "q0": 1.5 + b, "p0": b, "kind": "moving"})
+            t = np.linspace(0.0, 5.0, 20)
+            cols["name"] += [name] * 20
+            cols["index"] += [j] * 20
+            cols["t"] += list(t)
+            cols["q"] += list(1.5 + b + 0.1 * np.sin(t))
+            cols["p"] += list(0.1 * np.cos(t))
+    fig = wazewski.family_figure({k: np.asarray(v) for k, v in cols.items()}, family)
+    assert identifiers(fig) == []
+    assert fig.axes[0].get_title() == r"moving family: $\mu = 0.5$, $a = 8\,\sin(3\,t)$"
+    labels = [t.get_text() for t in fig.axes[1].get_legend().get_texts()]
+    assert labels == ["b = -0.3 (moving)", "b = 0 (moving)", "b = +0.3 (moving)"]
+
+
+def test_a_coulomb_law_is_labelled_without_a_shape_exponent():
+    assert friction.law_label({"name": "coulomb", "mu_s": 0.5, "mu_d": 0.5, "delta": 2.0}) == "Coulomb"
+    assert friction.law_label({"name": "gauss", "mu_s": 0.5, "mu_d": 0.3, "delta": 2.0}) == r"gauss ($\delta$=2)"
+
+
+def test_the_class_legend_names_each_class_at_the_strength_of_its_evidence():
+    assert classes.CLASS_LABELS[1] == "numerically closed periodic orbit"
+    assert classes.CLASS_LABELS[2] == "lying flat to round-off"
+    assert all("_" not in lab for lab in classes.CLASS_LABELS)

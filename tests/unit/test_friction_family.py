@@ -230,7 +230,8 @@ def test_figures_write_pdf_and_png_from_table_rows(tmp_path):
 
     agree = [{"solver": s, "value": v, "sup_error": e} for s, v, e in
              (("event", 1e-6, 1e-6), ("event", 1e-8, 1e-8), ("timestep", 1e-4, 1e-3), ("reference", 1e-11, 0.0))]
-    summaries = [{"name": "gauss", "delta": 2.0, "L": 50.0}, {"name": "cusp", "delta": 0.5, "L": math.inf}]
+    summaries = [{"name": "gauss", "mu_s": 0.5, "mu_d": 0.3, "delta": 2.0, "L": 50.0},
+                 {"name": "cusp", "mu_s": 0.5, "mu_d": 0.3, "delta": 0.5, "L": math.inf}]
     bins = [{"name": n, "kind": k, "r_at_max": r, "max_rho": v} for n in ("gauss", "cusp") for k in ("near", "same")
             for r, v in ((1e-6, 10.0), (1e-3, -1.0), (1e-2, 12.0))]
     sweep = [{**_shoot(c, ratio), "v_s": v, "amp_over_g": a, "mu_d": 0.3} for v in (0.05, 0.5)

@@ -13,14 +13,13 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 
 from nofall.figures import style
-from nofall.figures.classes import CLASS_COLORS, class_codes
+from nofall.figures.classes import CLASS_COLORS, CLASS_LABELS, class_codes
 from nofall.figures.sweeps import _edges, condition_curves, grid
 from nofall.science.survivors import CLASSES
 
 Rows = Sequence[Mapping[str, Any]]
 #: Legend labels of the survivor classes (the float ones: nothing in the colours is proved).
-LABELS = ("permanent equilibrium", "numerically closed periodic orbit", "lying flat to round-off",
-          "finite horizon only", "failed")
+LABELS = CLASS_LABELS
 Box = tuple[float, float, float, float]
 
 

@@ -17,7 +17,9 @@ from nofall.figures.sweeps import _edges, condition_curves, grid, sweep_title
 from nofall.science.survivors import CLASSES
 
 Rows = Sequence[Mapping[str, Any]]
-CLASS_LABELS = ("permanent equilibrium", "periodic orbit", "lying flat (boundary)", "finite horizon only", "failed")
+#: Legend labels of the survivor classes, at the strength of their evidence (nothing in the colours is proved).
+CLASS_LABELS = ("permanent equilibrium", "numerically closed periodic orbit", "lying flat to round-off",
+                "finite horizon only", "failed")
 CLASS_COLORS = ("#2ca02c", "#9467bd", "#d62728", "#bbbbbb", "#000000")
 
 
@@ -64,7 +66,7 @@ def class_phase_figure(rows_by_sweep: Mapping[str, Rows], paths=()):
             ax.set_xlabel(r"$\mu$")
             ax.set_ylabel(r"$A/g$")
         handles = [Patch(color=c, label=lab) for c, lab in zip(CLASS_COLORS, CLASS_LABELS)]
-        fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=6)
+        fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=6, frameon=False)
     if paths:
         style.save(fig, paths)
     return fig

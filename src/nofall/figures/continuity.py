@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import os
+import textwrap
 from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
@@ -19,6 +20,12 @@ DIRECTION_STYLE = {"q0": ("C0", "o", "δ in q0"), "p0": ("C1", "s", "δ in p0"),
                    "-q0": ("C9", "v", "−δ in q0"), "-p0": ("C4", "D", "−δ in p0"), "-t0": ("C5", "<", "−δ in t0")}
 SIDE_STYLE = {-1: ("C0", "exit q = 0"), 1: ("C3", "exit q = π"), 0: ("k", "survived")}
 JUMP_STYLE = {"side_change": ("k", "-"), "survivor": ("0.3", "--"), "tangency": ("C1", ":")}
+
+
+def panel_title(state: str, events: str, width: int = 24) -> str:
+    """The title of one eps(delta) panel: the state's name, then its base run's events wrapped to
+    ``width`` characters, so that the titles of a row of narrow panels stay apart."""
+    return style.words(state) + "\n" + textwrap.fill(f"({style.words(events)})", width)
 
 
 def plot_eps_delta(rows: Rows, paths: Iterable[str | os.PathLike] = (), floor: float = 1e-11):
@@ -44,9 +51,9 @@ def plot_eps_delta(rows: Rows, paths: Iterable[str | os.PathLike] = (), floor: f
                     ax.loglog(x, np.maximum(ex, floor), marker=mk, ms=2, color=col, ls="--", lw=0.7, mfc="none",
                               label=f"|Δ exit time|, {lab}")
             ax.axhline(floor, color="0.7", lw=0.6)
-            ax.set_title(f"{st} ({rs[0].get('base_events', '')})", fontsize=6.5)
+            ax.set_title(panel_title(st, str(rs[0].get("base_events", ""))), fontsize=6.5)
             ax.set_xlabel("δ")
-        axes[0].set_ylabel("ε(δ) = sup |x_δ − x|")
+        axes[0].set_ylabel(r"$\varepsilon(\delta) = \sup\,|x_\delta - x|$")
         axes[-1].legend(loc="lower right", fontsize=5.5)
         style.save(fig, paths)
     return fig
@@ -78,10 +85,10 @@ def plot_exit_map(rows: Rows, jumps: Rows, paths: Iterable[str | os.PathLike] = 
             for j in (j for j in jumps if j["case"] == case):
                 col, ls = JUMP_STYLE.get(str(j["kind"]), ("0.5", "-."))
                 ax.axvline(float(j["s"]), color=col, ls=ls, lw=0.8,
-                           label=f"jump: {j['kind']}" if j["kind"] not in seen else None)
+                           label=f"jump: {style.words(str(j['kind']))}" if j["kind"] not in seen else None)
                 seen.add(j["kind"])
             n = sum(1 for j in jumps if j["case"] == case)
-            ax.set_title(f"{case}: {n} jump{'s' if n != 1 else ''}", fontsize=7)
+            ax.set_title(f"{style.words(str(case))}: {n} jump{'s' if n != 1 else ''}", fontsize=7)
             ax.set_xlabel("s = q0 on p = c (q − π/2) [rad]")
             ax.set_xlim(0.0, math.pi)
         axes[0].set_ylabel("exit time [s] (survivors at the horizon)")

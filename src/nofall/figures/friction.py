@@ -18,6 +18,14 @@ from nofall.science.survivors import CLASSES
 Rows = Sequence[Mapping[str, Any]]
 
 
+def law_label(summary: Mapping[str, Any]) -> str:
+    """A friction law's legend label: "Coulomb" for equal coefficients (the shape exponent does not act),
+    else its name in words with its shape exponent delta."""
+    if float(summary["mu_s"]) == float(summary["mu_d"]):
+        return "Coulomb"
+    return f"{style.words(str(summary['name']))} ($\\delta$={float(summary['delta']):g})"
+
+
 def agreement_figure(rows: Rows, paths=()):
     """Sup-norm distance to the tightest event run against each solver's accuracy parameter (log-log)."""
     import matplotlib
@@ -31,8 +39,8 @@ def agreement_figure(rows: Rows, paths=()):
             if pts:
                 x, y = zip(*pts)
                 ax.loglog(x, y, **style.solver_style(solver))
-        ax.set_xlabel("rtol, h [s] or eps [rad/s]")
-        ax.set_ylabel("sup |x - x_ref|")
+        ax.set_xlabel(r"rtol, $h$ [s] or $\varepsilon$ [rad/s]")
+        ax.set_ylabel(r"$\sup\,|x - x_{\mathrm{ref}}|$")
         ax.legend(fontsize="small")
         style.save(fig, paths)
     return fig
@@ -60,12 +68,12 @@ def uniqueness_figure(bins: Rows, summaries: Rows, paths=()):
                 if not rs:
                     continue
                 x, y = zip(*rs)
-                ax.loglog(x, y, "o-", color=c, ms=3, label=f"{name} ($\\delta$={s['delta']:g})")
+                ax.loglog(x, y, "o-", color=c, ms=3, label=law_label(s))
                 if math.isfinite(s["L"]):
                     ax.axhline(s["L"], color=c, ls="--", lw=0.8)
-            ax.set_xlabel("|x - y|")
+            ax.set_xlabel(r"$|x - y|$")
             ax.set_title("one side of p = 0, both near it" if kind == "near" else "one side of p = 0", fontsize="small")
-        axes[0].set_ylabel("max rho (dashed: L)")
+        axes[0].set_ylabel(r"max $\rho$ (dashed: $L$)")
         axes[0].legend(fontsize="x-small")
         style.save(fig, paths)
     return fig

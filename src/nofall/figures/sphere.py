@@ -38,9 +38,9 @@ def plot_trajectories(rows: Rows, paths: Iterable[str | os.PathLike] = ()):
             stick = np.array([float(r["mode"]) == 0.0 for r in rs])
             if stick.any():
                 ax.scatter(u[stick, 0], u[stick, 1], u[stick, 2], color="k", s=2, label=f"{label}: stick")
-        ax.set_xlabel("u_x")
-        ax.set_ylabel("u_y")
-        ax.set_zlabel("u_z")
+        ax.set_xlabel("$u_x$")
+        ax.set_ylabel("$u_y$")
+        ax.set_zlabel("$u_z$")
         ax.set_box_aspect((1, 1, 0.5))
         ax.legend(loc="upper left", fontsize=5.5)
         style.save(fig, paths)

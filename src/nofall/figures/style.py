@@ -84,3 +84,22 @@ def save(fig, paths: Iterable[str | os.PathLike]) -> None:
         meta = {"CreationDate": None, "ModDate": None} if fmt == "pdf" else {"Software": None}
         with atomic_write(path, "wb") as fh:
             fig.savefig(fh, format=fmt, dpi=DPI, metadata=meta)
+
+
+def words(name: str) -> str:
+    """A table's identifier as words for a figure's text: ``moving_family`` -> ``moving family``."""
+    return name.replace("_", " ")
+
+
+def forcing_formula(spec: str) -> str:
+    """A forcing spec (``harmonic:amplitude=8.0,omega=3.0``) as the formula a figure prints
+    (``$a = 8\\,\\sin(3\\,t)$``; a in m/s^2, omega in rad/s); other families by their name in words."""
+    from nofall.core.forcing import Forcing
+
+    f = Forcing.from_spec(spec)
+    p = f.params
+    if f.family == "harmonic" and not p.get("phase", 0.0):
+        return rf"$a = {p['amplitude']:g}\,\sin({p['omega']:g}\,t)$"
+    if f.family == "constant":
+        return rf"$a = {p['a']:g}$"
+    return words(f.family)

@@ -86,12 +86,12 @@ def plot_convergence(rows: Rows, paths: Iterable[str | os.PathLike] = (), floor:
                 rs = sorted((r for r in rows if r["solver"] == solver and r["state"] == st), key=lambda r: r["value"])
                 x = [r["value"] for r in rs]
                 y = [max(float(r["sup_error"]), floor) if math.isfinite(float(r["sup_error"])) else np.nan for r in rs]
-                ax.loglog(x, y, "o-", ms=2.5, color=c, label=st)
+                ax.loglog(x, y, "o-", ms=2.5, color=c, label=style.words(st))
             xs = np.array(sorted({r["value"] for r in rows if r["solver"] == solver}))
             ax.loglog(xs, xs * (1.0 if solver != "event" else 10.0), color="0.4", ls=":", lw=0.9, label="slope 1")
             ax.set_xlabel(xlabels[solver])
             ax.set_title(style.solver_style(solver)["label"])
-        axes[0].set_ylabel("sup |x − x_ref| on [0, T]")
+        axes[0].set_ylabel(r"$\sup\,|x - x_{\mathrm{ref}}|$ on $[0, T]$")
         axes[-1].legend(loc="lower right", fontsize=5.5, ncol=2)
         style.save(fig, paths)
     return fig
@@ -118,14 +118,14 @@ def plot_backward(samples: Rows, summary: Mapping[str, Any], stick_band: tuple[f
             ax1.plot(q[:1], p[:1], "s", color=col, mfc="none")
             ax2.plot(t, q, color=col, ls="-" if name != "C" else "--", label=labels.get(name, name))
         ax1.plot([summary["q_star"]], [0.0], "*", color="k", ms=8, label=f"merge at q* = {summary['q_star']:.4f}")
-        ax2.axvline(summary["t_merge"], color="k", ls=":", lw=0.9, label=f"t_merge = {summary['t_merge']:.4f} s")
+        ax2.axvline(summary["t_merge"], color="k", ls=":", lw=0.9, label=f"$t_{{\\mathrm{{merge}}}}$ = {summary['t_merge']:.4f} s")
         ax1.set_xlabel("q [rad]")
         ax1.set_ylabel("p [rad/s]")
         ax1.set_title("different starts, one stuck state")
         ax1.legend(loc="best", fontsize=6)
         ax2.set_xlabel("t [s]")
         ax2.set_ylabel("q [rad]")
-        ax2.set_title("identical after t_merge (not backward unique)")
+        ax2.set_title(r"identical after $t_{\mathrm{merge}}$ (not backward unique)")
         ax2.legend(loc="best", fontsize=6)
         style.save(fig, paths)
     return fig

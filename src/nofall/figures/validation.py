@@ -158,10 +158,10 @@ def plot_apriori(samples: Rows, summary: Rows, paths: Iterable[str | os.PathLike
             p = np.array([float(r["p"]) for r in rs])
             m = np.array([float(r["margin"]) for r in rs])
             color = f"C{k}"
-            axes[0].scatter(q, p, s=2, color=color, alpha=0.5, lw=0, label=case)
+            axes[0].scatter(q, p, s=2, color=color, alpha=0.5, lw=0, label=style.words(case))
             for sgn in (-1.0, 1.0):
                 axes[0].axhline(sgn * pstar[case], color=color, ls="--", lw=0.8)
-            axes[1].scatter(np.abs(p) / pstar[case], m, s=2, color=color, alpha=0.5, lw=0, label=case)
+            axes[1].scatter(np.abs(p) / pstar[case], m, s=2, color=color, alpha=0.5, lw=0, label=style.words(case))
         axes[0].set_xlabel("q [rad]")
         axes[0].set_ylabel("p [rad/s]  (dashed: ±p*)")
         axes[0].set_xlim(0.0, 2.0 * math.pi)
@@ -198,7 +198,7 @@ def plot_siconos(rows: Rows, paths: Iterable[str | os.PathLike] = ()):
                     continue
                 h = np.array([float(r["h"]) for r in rs])
                 ax.loglog(h, _floor(float(r["err"]) for r in rs), "o-", ms=3.5, lw=1.0, color=colours(i % 10),
-                          label=case if ax is axes[0] else None)
+                          label=style.words(case) if ax is axes[0] else None)
                 ax.loglog(h, _floor(float(r["extrapolated_diff"]) for r in rs), "o", ms=4, mfc="none",
                           color=colours(i % 10))
             hs = np.array(sorted({float(r["h"]) for r in rows if r["form"] == form}))

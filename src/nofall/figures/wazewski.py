@@ -124,10 +124,11 @@ def family_figure(trajectories: Mapping[str, np.ndarray], family: Sequence[Mappi
                 ax_phase.plot(tr_all["q"][k], tr_all["p"][k], color=col, lw=0.7)
                 ax_phase.plot([row["q0"]], [row["p0"]], "o", color=col, ms=3)
                 ax_q.plot(tr_all["t"][k], tr_all["q"][k], color=col, lw=0.7,
-                          label=f"b = {float(row['offset']):+.2g} ({row['kind']})")
+                          label=f"b = {_signed(float(row['offset']))} ({row['kind']})")
                 p_lim = max(p_lim, 1.1 * float(np.max(np.abs(tr_all["p"][k]))))
             _strip(ax_phase, [(float(r["slope"]), float(r["offset"])) for r in rows], min(p_lim, 8.0))
-            ax_phase.set_title(f"{name}: $\\mu$ = {float(rows[0]['mu']):g}, {rows[0]['forcing']}", fontsize=7)
+            ax_phase.set_title(f"{style.words(name)}: $\\mu = {float(rows[0]['mu']):g}$, "
+                               f"{style.forcing_formula(str(rows[0]['forcing']))}", fontsize=7)
             ax_q.axhline(0.0, color="k", lw=0.6)
             ax_q.axhline(math.pi, color="k", lw=0.6)
             ax_q.set_ylim(-0.1, math.pi + 0.1)
@@ -135,6 +136,11 @@ def family_figure(trajectories: Mapping[str, np.ndarray], family: Sequence[Mappi
             ax_q.set_ylabel("$q$ [rad]")
             ax_q.legend(loc="lower left", fontsize=5.5, ncol=2)
     return fig
+
+
+def _signed(b: float) -> str:
+    """An offset with its sign for a legend (``+0.3``, ``-0.6``), zero as ``0``."""
+    return f"{b:+.2g}" if b else "0"
 
 
 def save_figure(fig, paths) -> None:
