@@ -117,6 +117,12 @@ def test_headline_numbers_keys_and_values():
     assert all(k.replace("_", "").isalpha() and k == k.lower() for k in n)
 
 
+def test_setup_numbers_give_the_jump_tolerance_and_reject_a_bad_one():
+    assert continuity_family.setup_numbers({"exit_map": {"jump_tol": 0.05}}) == {"exit_jump_tol": 0.05}
+    with pytest.raises(ValueError, match="jump_tol"):
+        continuity_family.setup_numbers({"exit_map": {"jump_tol": -1.0}})
+
+
 def test_degenerate_states_are_continuous_from_both_sides():
     # at rest on the edge pi/2 + atan(mu) of the stick band (a = 0): inside it stays, outside it slides
     # off; both sides must give eps(delta) -> 0

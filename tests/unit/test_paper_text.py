@@ -51,6 +51,16 @@ def test_wazewski_and_periodic_name_the_cases_the_certificates_prove_and_the_con
         assert same(cases["moving"], cert["stick_slip"]) and same(cases["frictionless"], cert["slip_frictionless"])
 
 
+def test_friction_names_the_stribeck_certificate_of_its_moving_case_and_the_config_agrees():
+    assert r"\ref{thm:certified-stribeck}" in section("friction")
+    cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    cert = {c["name"]: c for c in cfg["certificates"]["cases"]}["stribeck_moving"]
+    moving = {c["name"]: c for c in cfg["friction"]["shooting"]["cases"]}["moving"]
+    assert moving["forcing"] == cert["forcing"]
+    assert all(moving["law"][k] == cert["law"][k] for k in ("mu_s", "mu_d", "v_s", "delta"))
+    assert moving["law"].get("viscous", 0.0) == cert["law"].get("viscous", 0.0) == 0.0
+
+
 def test_the_bibliography_has_the_seeds_references_on_periodic_solutions():
     bib = (PAPER / "references.bib").read_text()
     for key, fields in (("polekhin2015forced", ("Nonlinear Analysis", "2015")),

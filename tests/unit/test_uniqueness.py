@@ -164,4 +164,5 @@ def test_headline_numbers_from_small_tables():
     assert n["max_rho_over_l"] <= 1.0 and n["control_violates"] and n["physical_violations"] == 0
     assert n["covers_stick"] and not n["covers_exit"]
     assert n["merge_time"] == back["t_merge"]
+    assert n["mus"] == "0.5"  # the physical sets' coefficients, not the control's
     assert all(k.replace("_", "").isalpha() and k == k.lower() for k in n)

@@ -43,6 +43,15 @@ def exit_summary(em, jumps: Sequence[Jump], info: Mapping[str, Any]) -> dict[str
     }
 
 
+def setup_numbers(section: Mapping[str, Any]) -> dict[str, Any]:
+    """Numbers of the configured method the text prints (keys [a-z_]+): ``exit_jump_tol`` [s], the
+    exit-time difference between grid neighbours above which an interval is bisected as a jump candidate."""
+    tol = float(section["exit_map"]["jump_tol"])
+    if not (math.isfinite(tol) and tol > 0.0):
+        raise ValueError(f"continuity.exit_map.jump_tol must be a positive number of seconds, got {tol!r}")
+    return {"exit_jump_tol": tol}
+
+
 _DIR_KEY = {"q0": "q", "p0": "p", "t0": "t", "-q0": "qminus", "-p0": "pminus", "-t0": "tminus"}
 
 

@@ -38,6 +38,8 @@ def headline_numbers(
         "lipschitz_min": min(float(r["L"]) for r in phys),
         "lipschitz_max": max(float(r["L"]) for r in phys),
         "n_parameter_sets": len(phys),
+        # the friction coefficients sampled, as the text lists them ("0, 0.1, 0.5, 1.5")
+        "mus": ", ".join(f"{m:g}" for m in sorted({float(r["mu"]) for r in phys})),
         "physical_violations": sum(io.flag(r["violated"]) for r in phys),
         "n_pairs": int(sum(int(r["n_pairs"]) for r in summary)),
     }
