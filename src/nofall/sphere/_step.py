@@ -15,40 +15,36 @@ from numba import njit
 from nofall.solvers import _event_kernel as K
 from nofall.sphere._field import field
 
-A = ((), (K.A21,), (K.A31, K.A32), (K.A41, K.A42, K.A43), (K.A51, K.A52, K.A53, K.A54),
-     (K.A61, K.A62, K.A63, K.A64, K.A65), (K.B1, 0.0, K.B3, K.B4, K.B5, K.B6))
-C = (0.0, K.C2, K.C3, K.C4, K.C5, 1.0, 1.0)
 E = (K.E1, 0.0, K.E3, K.E4, K.E5, K.E6, K.E7)
 PD = ((K.P10, K.P11, K.P12, K.P13), (0.0, 0.0, 0.0, 0.0), (0.0, K.P31, K.P32, K.P33), (0.0, K.P41, K.P42, K.P43),
       (0.0, K.P51, K.P52, K.P53), (0.0, K.P61, K.P62, K.P63), (0.0, K.P71, K.P72, K.P73))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def stage_state(y, h, k, ys, s):
-    """ys = y + h sum_j A[s][j] k[j] (the unrolled rows keep the stage sums allocation-free)."""
-    for i in range(6):
-        acc = 0.0
-        if s == 1:
-            acc = A[1][0] * k[0, i]
-        elif s == 2:
-            acc = A[2][0] * k[0, i] + A[2][1] * k[1, i]
-        elif s == 3:
-            acc = A[3][0] * k[0, i] + A[3][1] * k[1, i] + A[3][2] * k[2, i]
-        elif s == 4:
-            acc = A[4][0] * k[0, i] + A[4][1] * k[1, i] + A[4][2] * k[2, i] + A[4][3] * k[3, i]
-        elif s == 5:
-            acc = A[5][0] * k[0, i] + A[5][1] * k[1, i] + A[5][2] * k[2, i] + A[5][3] * k[3, i] + A[5][4] * k[4, i]
-        else:
-            acc = A[6][0] * k[0, i] + A[6][2] * k[2, i] + A[6][3] * k[3, i] + A[6][4] * k[4, i] + A[6][5] * k[5, i]
-        ys[i] = y[i] + h * acc
-
-
 @njit(cache=True, error_model="numpy")
 def dopri_step(t, h, y, k, ys, yn, dc, nst, sig, par, frc, rtol, atol):
-    """Stages 2..7 into k, y_{n+1} into yn, n at stages 2..7 into nst (6,); return the RMS error norm."""
-    for s in range(1, 7):
-        stage_state(y, h, k, ys if s < 6 else yn, s)
-        nst[s - 1] = field(t + C[s] * h, ys if s < 6 else yn, k[s], sig, par, frc)
+    """Stages 2..7 into k, y_{n+1} into yn, n at stages 2..7 into nst (6,); return the RMS error norm.
+
+    One straight loop per stage with its own coefficients (no stage index inside the component loops),
+    so every stage sum compiles to straight-line code.
+    """
+    for i in range(6):
+        ys[i] = y[i] + h * (K.A21 * k[0, i])
+    nst[0] = field(t + K.C2 * h, ys, k[1], sig, par, frc)
+    for i in range(6):
+        ys[i] = y[i] + h * (K.A31 * k[0, i] + K.A32 * k[1, i])
+    nst[1] = field(t + K.C3 * h, ys, k[2], sig, par, frc)
+    for i in range(6):
+        ys[i] = y[i] + h * (K.A41 * k[0, i] + K.A42 * k[1, i] + K.A43 * k[2, i])
+    nst[2] = field(t + K.C4 * h, ys, k[3], sig, par, frc)
+    for i in range(6):
+        ys[i] = y[i] + h * (K.A51 * k[0, i] + K.A52 * k[1, i] + K.A53 * k[2, i] + K.A54 * k[3, i])
+    nst[3] = field(t + K.C5 * h, ys, k[4], sig, par, frc)
+    for i in range(6):
+        ys[i] = y[i] + h * (K.A61 * k[0, i] + K.A62 * k[1, i] + K.A63 * k[2, i] + K.A64 * k[3, i] + K.A65 * k[4, i])
+    nst[4] = field(t + h, ys, k[5], sig, par, frc)
+    for i in range(6):
+        yn[i] = y[i] + h * (K.B1 * k[0, i] + K.B3 * k[2, i] + K.B4 * k[3, i] + K.B5 * k[4, i] + K.B6 * k[5, i])
+    nst[5] = field(t + h, yn, k[6], sig, par, frc)
     err = 0.0
     for i in range(6):
         e = h * (E[0] * k[0, i] + E[2] * k[2, i] + E[3] * k[3, i] + E[4] * k[4, i] + E[5] * k[5, i] + E[6] * k[6, i])

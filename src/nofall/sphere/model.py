@@ -95,3 +95,21 @@ def check_start(name_u: str, u0: object, name_v: str, v0: object) -> tuple[np.nd
     if u[2] < 0.0:
         raise ValueError(f"{name_u} starts below the horizontal (u_z < 0), got {u.tolist()!r}")
     return u, v
+
+
+def check_starts(name_u: str, U: np.ndarray, name_v: str, V: np.ndarray) -> None:
+    """ValueError from ``check_start`` for the first row pair (U[i], V[i]) of float arrays (n, 3) that is
+    not a start (named name_u[i], name_v[i]), else None.
+
+    One vectorised pass flags the rows that fail, or come within half the tolerances of failing, the
+    checks of ``check_start``; only those rows go through ``check_start`` itself, so the verdict and the
+    message are exactly its own.
+    """
+    with np.errstate(invalid="ignore", over="ignore"):
+        nv = np.linalg.norm(V, axis=1)
+        suspect = ~(np.isfinite(U).all(axis=1) & np.isfinite(V).all(axis=1)
+                    & (np.abs(np.linalg.norm(U, axis=1) - 1.0) <= 0.5 * UNIT_TOL)
+                    & (np.abs(np.einsum("ij,ij->i", U, V)) <= 0.5 * UNIT_TOL * np.maximum(1.0, nv))
+                    & (U[:, 2] >= 0.0))
+    for i in np.flatnonzero(suspect):
+        check_start(f"{name_u}[{i}]", U[i], f"{name_v}[{i}]", V[i])

@@ -18,7 +18,7 @@ from nofall.core import arguments
 from nofall.solvers import _event_kernel as K
 from nofall.sphere import _kernel
 from nofall.sphere import _record as R
-from nofall.sphere.model import PivotForcing, SphericalPendulum, check_start
+from nofall.sphere.model import PivotForcing, SphericalPendulum, check_start, check_starts
 
 
 @dataclass(frozen=True)
@@ -92,8 +92,7 @@ def simulate_sphere_batch(pend: SphericalPendulum, forcing: PivotForcing, U0, V0
     U, V = np.asarray(U0, dtype=np.float64), np.asarray(V0, dtype=np.float64)
     if U.ndim != 2 or U.shape[1:] != (3,) or V.shape != U.shape:
         raise ValueError(f"U0 and V0 must both have shape (n, 3), got {U.shape} and {V.shape}")
-    for i in range(U.shape[0]):
-        check_start(f"U0[{i}]", U[i], f"V0[{i}]", V[i])
+    check_starts("U0", U, "V0", V)
     args = kernel_args(pend, forcing, t0, t1, rtol, 1e-3 * rtol if atol is None else atol)
     caps = arguments.integer("max_steps", max_steps, 1), arguments.integer("max_events", max_events, 1)
     n = U.shape[0]
