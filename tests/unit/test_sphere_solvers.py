@@ -51,6 +51,24 @@ def test_a_start_off_the_sphere_or_off_its_tangent_plane_is_refused(u0, v0, name
         simulate_sphere(PEND, circular(8.0, 3.0), u0, v0, t1=1.0)
 
 
+@pytest.mark.parametrize("u0, v0, name", [
+    ((0.0, 0.0, 1.0 + 1e-9), (0, 0, 0), "U0"), ((0.0, 0.6, 0.8), (0.0, 0.0, 0.1), "V0"),
+    ((0.0, 0.6, -0.8), (0, 0, 0), "U0"), ((0.0, math.nan, 1.0), (0, 0, 0), "U0"), ((0, 0, 1), (0, math.inf, 0), "V0"),
+    ((0.0, 0.0, 1.0 + 0.9e-12), (0.0, 0.0, 0.0), None), ((0.0, 0.6, 0.8), (0.0, 0.9e-12, 0.0), None),
+])
+def test_a_batch_refuses_its_first_bad_start_by_row_with_the_single_run_message(u0, v0, name):
+    U = np.array([rest_state(0.3, 0.2), rest_state(0.4, 1.0), u0, (0.0, 0.0, 2.0)], dtype=float)
+    V = np.array([(0, 0, 0), (0, 0, 0), v0, (0, 0, 0)], dtype=float)
+    row = 2
+    if name is None:  # within the tolerances (if barely): accepted, so the last row is the first refused
+        name, u0, v0, row = "U0", U[3], V[3], 3
+    with pytest.raises(ValueError) as single:
+        simulate_sphere(PEND, circular(8.0, 3.0), u0, v0, t1=1.0)
+    with pytest.raises(ValueError, match=rf"{name}\[{row}\]") as batch:
+        simulate_sphere_batch(PEND, circular(8.0, 3.0), U, V, 0.0, 1.0)
+    assert str(batch.value) == str(single.value).replace("u0", f"U0[{row}]").replace("v0", f"V0[{row}]")
+
+
 def test_the_pivot_forcing_period_is_common_to_both_components_and_bad_components_are_refused():
     f = PivotForcing(Forcing.harmonic(1.0, 2.0), Forcing.harmonic(1.0, 3.0))
     assert f.period() == pytest.approx(2 * math.pi)

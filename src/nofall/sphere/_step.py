@@ -20,7 +20,7 @@ PD = ((K.P10, K.P11, K.P12, K.P13), (0.0, 0.0, 0.0, 0.0), (0.0, K.P31, K.P32, K.
       (0.0, K.P51, K.P52, K.P53), (0.0, K.P61, K.P62, K.P63), (0.0, K.P71, K.P72, K.P73))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def dopri_step(t, h, y, k, ys, yn, dc, nst, sig, par, frc, rtol, atol):
     """Stages 2..7 into k, y_{n+1} into yn, n at stages 2..7 into nst (6,); return the RMS error norm.
 
