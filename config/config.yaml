@@ -338,6 +338,10 @@ animations:
   survivor_pair: {case: moving, delta: 1.0e-3, fps: 15, speed: 1.0, dpi: 80}
   # the exit maps filling in: frame k at horizon T_k = horizon (k+1)/n_frames, from exit_maps.csv
   exit_map: {cases: [held, moving, frictionless], n_frames: 40, fps: 8, dpi: 80}
+  # the rod on its moving pivot in 3-D (4.8 x 4.0 inch frame): the cone of sphere.cones, and the located
+  # start of a sphere.wazewski case run again to its horizon; trail: seconds of the bob's path shown
+  sphere_cone: {fps: 15, speed: 1.0, trail: 1.0, dpi: 80}
+  sphere_survivor: {case: linear, fps: 15, speed: 1.0, trail: 1.0, dpi: 80}
 # <<< animations
 
 # >>> paper (workflow/schemas/paper.schema.yaml)

@@ -191,4 +191,6 @@ sphere:
 animations:
   survivor_pair: {fps: 6, speed: 2.0, dpi: 80}
   exit_map: {n_frames: 6, fps: 3, dpi: 80}
+  sphere_cone: {fps: 6, speed: 2.0}
+  sphere_survivor: {fps: 6, speed: 2.0}
 # <<< animations

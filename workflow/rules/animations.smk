@@ -1,9 +1,10 @@
 # Animations: a periodic orbit of section periodic on its moving pivot, beside the
 # phase-strip trace -> results/animations/orbit_<case>.gif / .mp4; a Ważewski survivor beside a
-# start that falls -> survivor_pair.*; the exit maps filling in as the horizon grows -> exit_map.*.
-# Drawn from the periodic tables, so an animation change reruns no orbit search. Not a result family
-# (no numbers, no paper section): it is listed in ARTIFACT_KEYS (paper.smk) and included after
-# paper.smk, before archive.smk (archived).
+# start that falls -> survivor_pair.*; the exit maps filling in as the horizon grows -> exit_map.*; the
+# spherical pendulum in 3-D: its steady cone -> sphere_cone.*, the located start of a sphere Ważewski
+# case -> sphere_survivor.*. Drawn from the families' tables, so an animation change reruns no search.
+# Not a result family (no numbers, no paper section): it is listed in ARTIFACT_KEYS (paper.smk) and
+# included after paper.smk, before archive.smk (archived).
 
 from nofall.families import animations as _animations_lib
 
@@ -14,7 +15,9 @@ ANIMATIONS_DIR = f"{RESULTS}/animations"
 _periodic_cases = {c["name"]: c for c in config["periodic"]["cases"]}
 # The Ważewski animations (a survivor beside a fall; the exit maps filling in) read the wazewski tables.
 _wazewski_cases = {c["name"]: c for c in config["wazewski"]["cases"]}
-_animations_lib.check_section(config["animations"], _periodic_cases, _wazewski_cases)
+# The sphere animations read the sphere family's trajectories and Ważewski summaries (sphere.smk).
+_sphere_cases = sphere_surv.case_names(config["sphere"])
+_animations_lib.check_section(config["animations"], _periodic_cases, _wazewski_cases, _sphere_cases)
 
 ANIMATION_TARGETS = [
     f"{ANIMATIONS_DIR}/orbit_{c}.{ext}"
@@ -23,7 +26,9 @@ ANIMATION_TARGETS = [
 ]
 
 ANIMATION_TARGETS += [
-    f"{ANIMATIONS_DIR}/{n}.{ext}" for n in ("survivor_pair", "exit_map") for ext in config["animations"]["formats"]
+    f"{ANIMATIONS_DIR}/{n}.{ext}"
+    for n in ("survivor_pair", "exit_map", "sphere_cone", "sphere_survivor")
+    for ext in config["animations"]["formats"]
 ]
 
 #: (description, files) of every animation, for the summary page.
@@ -43,6 +48,15 @@ ANIMATION_ENTRIES = [
     (
         "the Ważewski exit maps filling in as the horizon grows",
         [f"{ANIMATIONS_DIR}/exit_map.{ext}" for ext in config["animations"]["formats"]],
+    ),
+    (
+        "the spherical pendulum's steady cone under circular forcing, in 3-D on its moving pivot",
+        [f"{ANIMATIONS_DIR}/sphere_cone.{ext}" for ext in config["animations"]["formats"]],
+    ),
+    (
+        f"the located start of the sphere's Ważewski case {config['animations']['sphere_survivor']['case']} "
+        "(to the subdivision's horizon), in 3-D on its moving pivot",
+        [f"{ANIMATIONS_DIR}/sphere_survivor.{ext}" for ext in config["animations"]["formats"]],
     ),
 ]
 
@@ -129,6 +143,58 @@ rule animations_exit_map:
         labels={c["name"]: c.get("label") or c["name"] for c in config["wazewski"]["cases"]},
     script:
         "../scripts/animations_exit_map.py"
+
+
+rule animations_sphere_cone:
+    "Animation of the sphere family's steady cone under circular forcing: the rod on its moving pivot in 3-D."
+    input:
+        lib=library_sources("../scripts/animations_sphere_cone.py"),
+        trajectories=f"{SPHERE}/trajectories.csv",
+    output:
+        animation=report(
+            f"{ANIMATIONS_DIR}/sphere_cone.{{anim_format}}",
+            caption="../report/animations_sphere_cone.rst",
+            category="Animations",
+        ),
+    log:
+        log_path("animations_sphere_cone_{anim_format}"),
+    benchmark:
+        benchmark_path("animations_sphere_cone_{anim_format}")
+    conda:
+        NOFALL_ENV
+    params:
+        section=config["animations"]["sphere_cone"],
+        cones=config["sphere"]["cones"],
+        l=config["pendulum"]["l"],
+    script:
+        "../scripts/animations_sphere_cone.py"
+
+
+rule animations_sphere_survivor:
+    "Animation of the located start of a sphere Ważewski case, run again to its horizon: the rod on its moving pivot in 3-D."
+    input:
+        lib=library_sources("../scripts/animations_sphere_survivor.py"),
+        summary=f"{SPHERE_WAZEWSKI}/{config['animations']['sphere_survivor']['case']}_summary.csv",
+    output:
+        animation=report(
+            f"{ANIMATIONS_DIR}/sphere_survivor.{{anim_format}}",
+            caption="../report/animations_sphere_survivor.rst",
+            category="Animations",
+        ),
+    log:
+        log_path("animations_sphere_survivor_{anim_format}"),
+    benchmark:
+        benchmark_path("animations_sphere_survivor_{anim_format}")
+    conda:
+        NOFALL_ENV
+    params:
+        section=config["animations"]["sphere_survivor"],
+        case_section=canonical(
+            sphere_surv.case_section(config["sphere"], config["animations"]["sphere_survivor"]["case"])
+        ),
+        pendulum=config["pendulum"],
+    script:
+        "../scripts/animations_sphere_survivor.py"
 
 
 TARGETS["animations"] = list(ANIMATION_TARGETS)

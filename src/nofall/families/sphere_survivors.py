@@ -55,6 +55,22 @@ def run_case(pendulum: Mapping[str, float], cs: Mapping[str, Any]):
     return {**head, **summary}, cells, emap
 
 
+def survivor_run(pendulum: Mapping[str, float], cs: Mapping[str, Any], summary: Mapping[str, Any]):
+    """(forcing, run) of the located start of the summary row ``summary`` (results/sphere/wazewski/
+    <case>_summary.csv) of the case section ``cs`` (``case_section``): the run that gave its t_direct
+    (``science.sphere_never_fall.located_run``). ValueError naming the case if it located no start."""
+    from nofall.science.sphere_never_fall import forcing, located_run
+    from nofall.sphere import SphericalPendulum
+
+    c = cs["case"]
+    x, y = float(summary["x"]), float(summary["y"])
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise ValueError(f"case {c['name']!r} located no start (class {summary['survivor_class']!r})")
+    pend = SphericalPendulum(pendulum["l"], pendulum["g"], c["mu"])
+    run = located_run(pend, c["forcing"], c["amplitude"], c["omega"], x, y, cs["t1"], cs["rtol"])
+    return forcing(c["forcing"], c["amplitude"], c["omega"]), run
+
+
 def never_fall_rows(pendulum: Mapping[str, float], sec: Mapping[str, Any]) -> list[dict[str, Any]]:
     """The rows of results/sphere/never_fall.csv (``science.sphere_never_fall.never_fall_rows``)."""
     from nofall.science import sphere_never_fall as N

@@ -20,9 +20,11 @@ from nofall.core.analytic import permanent_stick_set
 from nofall.core.forcing import Forcing
 from nofall.rigorous.cone import prove_cone
 from nofall.science.sphere_validation import ZERO, circular, cone_rows
-from nofall.sphere import PivotForcing, SphereWazewski, SphericalPendulum, exit_map, wazewski_sphere
+from nofall.sphere import PivotForcing, SphereTrajectory, SphereWazewski, SphericalPendulum, exit_map, wazewski_sphere
 from nofall.sphere.cones import cone_multipliers
 from nofall.sphere.rest import meridian_stick_set, plane_y0_band
+from nofall.sphere.solve import simulate_sphere
+from nofall.sphere.winding import disk_start
 
 #: The forcings the family runs: a = A sin(wt) e_x, or a = A (cos wt, sin wt, 0).
 FORCINGS = ("linear", "circular")
@@ -48,6 +50,16 @@ def cell_rows(r: SphereWazewski) -> list[dict[str, Any]]:
     """One row per cell of the subdivision, from the initial square down: bounds, size, winding, new runs."""
     return [{"level": i, "x0": c.x0, "x1": c.x1, "y0": c.y0, "y1": c.y1, "size": c.size, "winding": c.winding,
              "n_new": c.n_new} for i, c in enumerate(r.cells)]
+
+
+def located_run(pend: SphericalPendulum, kind: str, A: float, omega: float, x: float, y: float, t1: float,
+                rtol: float = 1e-12) -> SphereTrajectory:
+    """The run from the located rest start (x, y) of a summary row (``wazewski_summary``) under the forcing
+    ``kind``, from t0 = 0 to t1 [s] at ``rtol``: the run ``wazewski_sphere`` makes for ``t_direct``
+    (its exit time, or t1 if it survives). ValueError if (x, y) is not finite (no start was located)."""
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise ValueError(f"x, y must be the finite located start of a case, got x={x!r}, y={y!r} (none located)")
+    return simulate_sphere(pend, forcing(kind, A, omega), disk_start(x, y), t0=0.0, t1=t1, rtol=rtol)
 
 
 def exit_map_rows(pend: SphericalPendulum, f: PivotForcing, n: int, t1: float, rtol: float) -> list[dict[str, Any]]:
