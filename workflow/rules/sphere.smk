@@ -2,7 +2,8 @@
 # stick caps, cones, symmetry, the regularised solver, work-precision, one-sided Lipschitz sampling,
 # eps(delta) at a stop) under results/sphere/validation/, trajectories on the sphere, Ważewski's winding
 # subdivision per case (results/sphere/wazewski/, summary table wazewski.csv), rest or a proved cone per
-# amplitude (never_fall.csv), three figures and numbers.json. Plugs in through the registries of common.smk only.
+# amplitude (never_fall.csv), three figures, numbers.json and the notebook notebooks/sphere.ipynb. Plugs in
+# through the registries of common.smk only.
 
 config.setdefault("sphere", {})
 validate(config["sphere"], "sphere.schema.yaml")
@@ -241,3 +242,14 @@ TARGETS["sphere"] = [
 ]
 NUMBERS["sphere"] = str(rules.sphere_numbers.output.numbers)
 PAPER_FIGURES["sphere"] = [f"{SPHERE}/figures/{f}.pdf" for f in SPHERE_FIGURES]
+# The notebook: every validation table, the Ważewski summaries, the cells and exit map of the first
+# Ważewski case, the rest/cone table, and the run's config for its live computations.
+NOTEBOOK_INPUTS["sphere"] = {
+    "numbers": NUMBERS["sphere"],
+    "config": NOTEBOOK_CONFIG,
+    **{item: f"{SPHERE_VALIDATION}/{item}.csv" for item in sphere_lib.ITEMS},
+    "wazewski": str(rules.sphere_wazewski_table.output.table),
+    "cells": f"{SPHERE_WAZEWSKI}/{SPHERE_CASES[0]}_cells.csv",
+    "exit_map": f"{SPHERE_WAZEWSKI}/{SPHERE_CASES[0]}_map.csv",
+    "never_fall": str(rules.sphere_never_fall.output.table),
+}

@@ -107,7 +107,7 @@ def _draw(fr: SphereFrames, l: float, title: str, trail_frames: int, dpi: float)
     from matplotlib.figure import Figure
 
     fig = Figure(figsize=FIGSIZE, dpi=dpi)
-    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.95)  # fixed: no per-frame layout
+    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.86)  # fixed: no per-frame layout
     ax = fig.add_subplot(projection="3d")
     (x0, x1), (y0, y1), (z0, z1) = box(fr, l)
     ax.set(xlim=(x0, x1), ylim=(y0, y1), zlim=(z0, z1), xlabel="x [m]", ylabel="y [m]", zlabel="z [m]")
@@ -121,8 +121,8 @@ def _draw(fr: SphereFrames, l: float, title: str, trail_frames: int, dpi: float)
     bob, = ax.plot([], [], [], "o", color=ROD, ms=6)
     pivot, = ax.plot([], [], [], "s", color=PIVOT, ms=6)
     trail, = ax.plot([], [], [], color=TRAIL, lw=1.0, alpha=0.8)
-    head = fig.text(0.5, 0.965, title, ha="center", va="top", fontsize=7)
-    clock = fig.text(0.5, 0.905, "", ha="center", va="top", fontsize=7)
+    head = fig.text(0.5, 0.975, title, ha="center", va="top", fontsize=7)
+    clock = fig.text(0.5, 0.88, "", ha="center", va="top", fontsize=7)
     tip = fr.tip(l)
 
     def update(i: int):

@@ -144,12 +144,18 @@ def _split(sampler: Sampler, cell: tuple[float, float, float, float], n_edge: in
     return next((t for t in tries if not t[1][-1].jump), tries[0])
 
 
+def time_up(tr: SphereTrajectory, t1: float) -> float:
+    """How long [s] the run ``tr`` to t1 stays up: its exit time if it falls, t1 if it survives, NaN if it
+    failed (the located start's ``t_direct``)."""
+    return tr.exit_time if tr.status == "exit" else (float(t1) if tr.status == "survived" else math.nan)
+
+
 def _survivor(sampler, pend, f, cells, rim_w, xy, located, size, boundary_tol, t1) -> SphereWazewski:
     tr = simulate_sphere(pend, f, disk_start(*xy), t0=sampler.t0, t1=t1, rtol=sampler.rtol)
     cls, why = _classify(pend, f, tr, boundary_tol)
     assert cls in CLASSES
     r = min(1.0, math.hypot(*xy))
-    t_direct = tr.exit_time if tr.status == "exit" else (t1 if tr.status == "survived" else math.nan)
+    t_direct = time_up(tr, t1)
     return SphereWazewski((math.asin(r), math.atan2(xy[1], xy[0])), xy, size, tuple(cells), rim_w,
                           sampler.n_trajectories + 1, float(t_direct), cls, f"{located}: {why}", located, t1)
 
