@@ -120,6 +120,18 @@ def descendants(pid: int) -> list[int]:
     return out
 
 
+def notebook_kernel() -> str:
+    """The Jupyter kernel the notebook tests run on: "nofall" when its spec is installed (``make``
+    installs it), else the venv's "python3"."""
+    from jupyter_client.kernelspec import KernelSpecManager, NoSuchKernel
+
+    try:
+        KernelSpecManager().get_kernel_spec("nofall")
+        return "nofall"
+    except NoSuchKernel:
+        return "python3"
+
+
 def need_ffmpeg() -> None:
     """Skip without ffmpeg, except under CI (CI=true), where make setup installs it and its absence is a failure."""
     if shutil.which("ffmpeg") is None:

@@ -12,8 +12,7 @@ from pathlib import Path
 import pytest
 
 papermill = pytest.importorskip("papermill")
-from jupyter_client.kernelspec import KernelSpecManager, NoSuchKernel  # noqa: E402
-from support import ROOT  # noqa: E402
+from support import ROOT, notebook_kernel  # noqa: E402
 
 from nofall.core import io  # noqa: E402
 from nofall.families import validation as validation_family  # noqa: E402
@@ -21,14 +20,6 @@ from nofall.science import siconos_compare as sc  # noqa: E402
 from nofall.science import validation as v  # noqa: E402
 
 CASE = {"name": "stop_and_stick", "mu": 0.5, "a": 0.0, "q0": 1.2, "p0": 1.0, "t1": 2.0}
-
-
-def kernel() -> str:
-    try:
-        KernelSpecManager().get_kernel_spec("nofall")
-        return "nofall"
-    except NoSuchKernel:
-        return "python3"
 
 
 def inputs(tmp_path: Path) -> dict[str, str]:
@@ -60,7 +51,7 @@ def siconos_rows() -> list[dict]:
 
 def run(tmp_path: Path, params: dict[str, str]):
     return papermill.execute_notebook(str(ROOT / "notebooks" / "validation.ipynb"), str(tmp_path / "out.ipynb"),
-                                      parameters=params, kernel_name=kernel(), cwd=str(tmp_path),
+                                      parameters=params, kernel_name=notebook_kernel(), cwd=str(tmp_path),
                                       progress_bar=False, execution_timeout=300)
 
 

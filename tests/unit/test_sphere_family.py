@@ -1,6 +1,8 @@
 """The sphere result family (nofall.families.sphere, workflow/rules/sphere.smk): config errors, the
 validation items it runs (one-sided Lipschitz sampling, eps(delta), work-precision), the motions that never
-fall (Ważewski per case, rest or a proved cone), its numbers, its figures, and that its rules are wired (one ``snakemake -n``)."""
+fall (Ważewski per case, rest or a proved cone), its numbers, its figures, that its rules are wired (one
+``snakemake -n``), and its notebook under papermill on a small result set made with the same library calls
+(its live checks pass; a tampered table fails them)."""
 
 from __future__ import annotations
 
@@ -8,15 +10,17 @@ import copy
 import functools
 import math
 import re
+from pathlib import Path
 
 import jsonschema
 import numpy as np
 import pytest
-from support import QUICK_RESULTS, ROOT, run_snakemake
+from support import QUICK_RESULTS, ROOT, notebook_kernel, run_snakemake
 
-from nofall.artifact import schemas
+from nofall.artifact import notebook_params, schemas
 from nofall.artifact.configerrors import describe
 from nofall.artifact.summary import HEADLINES
+from nofall.core import io
 from nofall.families import sphere as sf
 from nofall.families import sphere_survivors as ss
 from nofall.science import sphere_precision as P
@@ -244,3 +248,100 @@ def test_the_exit_map_figure_writes_pdf_and_png(tmp_path, waz_case):
     paths = [tmp_path / "exit_map.pdf", tmp_path / "exit_map.png"]
     fig.plot_exit_maps([(emap, cells, summary)], paths)
     assert all(p.stat().st_size > 1000 for p in paths)
+
+
+def test_the_survivor_run_is_the_run_that_gave_t_direct(waz_case):
+    import dataclasses
+
+    from nofall.sphere.wazewski import time_up
+    from nofall.sphere.winding import disk_start
+
+    summary = waz_case[0]
+    cs = ss.case_section(section(wazewski=WAZ_CHEAP), "circular")
+    forcing, run = ss.survivor_run(PEND, cs, summary)
+    assert forcing == circular(8.0, 3.0) and run.t[0] == 0.0
+    np.testing.assert_array_equal(run.u[0], disk_start(summary["x"], summary["y"]))
+    assert time_up(run, cs["t1"]) == summary["t_direct"]  # deterministic: the same run, the same time
+    assert math.isnan(time_up(dataclasses.replace(run, status="failed"), cs["t1"]))
+    fell = dataclasses.replace(run, status="exit", exit_time=1.25)
+    assert time_up(fell, cs["t1"]) == 1.25
+    with pytest.raises(ValueError, match="case 'circular' located no start"):
+        ss.survivor_run(PEND, cs, {**summary, "x": math.nan, "survivor_class": "none"})
+
+
+# -- the notebook ------------------------------------------------------------------------------------------
+NOTEBOOK = ROOT / "notebooks" / "sphere.ipynb"
+NEVER_FALL = {"ratios": [0.5, 2.0], "n_phi": 13}
+
+
+def inputs(tmp_path: Path) -> dict[str, str]:
+    """The notebook's inputs under tmp_path/r, as the sphere rules write them; {parameter: path}."""
+    sec = section(**CHEAP, wazewski=WAZ_CHEAP, never_fall=NEVER_FALL)
+    res = tmp_path / "r"
+    res.mkdir()
+    params = {}
+    tables = {item: sf.run_item(item, PEND, sec) for item in sf.ITEMS}
+    for item, rows in tables.items():
+        io.write_table(res / f"{item}.csv", rows)
+        params[item] = f"r/{item}.csv"
+    summary, cells, emap = ss.run_case(PEND, ss.case_section(sec, "circular"))
+    nf = ss.never_fall_rows(PEND, sec)
+    for name, rows in (("wazewski", [summary]), ("cells", cells), ("exit_map", emap), ("never_fall", nf)):
+        io.write_table(res / f"{name}.csv", rows)
+        params[name] = f"r/{name}.csv"
+    numbers = {**sf.headline_numbers(tables, sec), **ss.numbers([summary], nf, sec)}
+    io.write_json(res / "numbers.json", {"numbers": numbers})
+    io.write_json(res / "config.json", {"pendulum": PEND, "sphere": sec})
+    return {**params, "numbers": "r/numbers.json", "config": "r/config.json"}
+
+
+def run_notebook(tmp_path: Path, params: dict) -> str:
+    """The text output of the notebook run with ``params`` in ``tmp_path`` (papermill; skipped without it)."""
+    papermill = pytest.importorskip("papermill")
+    nb = papermill.execute_notebook(str(NOTEBOOK), str(tmp_path / "out.ipynb"), parameters=params,
+                                    kernel_name=notebook_kernel(), cwd=str(tmp_path), progress_bar=False,
+                                    execution_timeout=300)
+    return "".join(o.get("text", "") for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []))
+
+
+@pytest.fixture(scope="module")
+def made(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("sphere_nb")
+    return tmp, inputs(tmp)
+
+
+def test_the_notebook_declares_what_the_workflow_passes():
+    declared = notebook_params.notebook_parameters(NOTEBOOK)
+    smk = (ROOT / "workflow" / "rules" / "sphere.smk").read_text()
+    assert 'NOTEBOOK_INPUTS["sphere"]' in smk
+    assert set(declared) == {"numbers", "config", *sf.ITEMS, "wazewski", "cells", "exit_map", "never_fall", "ratio"}
+
+
+def test_the_notebook_runs_its_live_checks(made):
+    tmp, params = made
+    text = run_notebook(tmp, {**params, "ratio": 2.0})
+    assert "OK: the live run reproduces the stored t_direct" in text
+    assert "OK: rest for every A <= mu g and a proved cone for every A > mu g in the table" in text
+    assert "OK: the live row agrees with the stored row" in text
+    # a ratio the table does not hold is computed, not compared
+    text = run_notebook(tmp, {**params, "ratio": 0.7})
+    assert "(<= mu g): rest" in text and "agrees with the stored row" not in text
+
+
+@pytest.mark.parametrize("table, edit", [
+    ("wazewski", lambda rows: rows[0].update(t_direct=rows[0]["t_direct"] - 1e-6)),
+    ("never_fall", lambda rows: rows[1].update(theta_lo=rows[1]["theta_lo"] + 1e-9)),
+    ("never_fall", lambda rows: rows[0].update(motion="none")),
+], ids=["t_direct", "cone_theta", "motion"])
+def test_a_tampered_table_fails_the_notebook(made, tmp_path, table, edit):
+    src, params = made
+    work = tmp_path / "w"
+    (work / "r").mkdir(parents=True)
+    for p in (src / "r").iterdir():
+        (work / "r" / p.name).write_bytes(p.read_bytes())
+    rows = io.read_rows(work / "r" / f"{table}.csv")
+    edit(rows)
+    io.write_table(work / "r" / f"{table}.csv", rows)
+    papermill = pytest.importorskip("papermill")
+    with pytest.raises(papermill.PapermillExecutionError, match="AssertionError"):
+        run_notebook(work, {**params, "ratio": 2.0})
