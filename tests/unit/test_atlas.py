@@ -169,3 +169,33 @@ def test_a_strongly_expanding_slip_orbit_is_handed_to_the_proof():
                                     orbit_t0=0.0), slip_radii=(1e-10,))
     assert row["orbit_kind"] == "slip" and row["certified"], row["cert_reason"]
     assert row["unique"] and row["unstable"]
+
+
+# mu = 1, a = 23.544 sin 3t: the sweep's orbit point is a slipping state (p != 0) of an orbit that sticks
+# twice a period, so the slip-only box cannot hold it; the stick-slip proof starts from its longest stick
+STICKY = sweeps.Sweep(name="w3", forcing={"family": "harmonic", "omega": 3.0}, mu=(1.0,), amp_over_g=(2.4000000000000004,))
+STICKY_ROW = dict(mu=1.0, amp_over_g=2.4000000000000004, orbit_q0=1.3402656800340609, orbit_p0=-1.4346067880983095,
+                  orbit_t0=0.0)
+
+
+def test_a_slipping_orbit_point_of_an_orbit_that_sticks_gets_the_stick_slip_proof(tmp_path):
+    import json
+
+    from nofall.rigorous.certify import check_certificate
+
+    row, _ = atlas.attempt(STICKY, _row(**STICKY_ROW), radii=(1e-9,))
+    assert row["orbit_kind"] == "stick_slip" and row["certified"], row["cert_reason"]
+    start = atlas._stick_slip_start(STICKY, _row(**STICKY_ROW))
+    assert start is not None and 0.0 <= start[1] < 2 * math.pi / 3
+    cert = atlas._prove(STICKY, _row(**STICKY_ROW), 1e-9, 128, start)
+    assert [cert["q_bounds"][0], cert["q_bounds"][1]] == [row["q_lo"], row["q_hi"]]
+    path = tmp_path / "c.json"
+    path.write_text(json.dumps(cert))
+    assert check_certificate(str(path)) is True
+
+
+def test_the_slip_only_proof_of_that_orbit_still_fails_on_its_stick():
+    from nofall.rigorous.balls import CertificationFailed
+
+    with pytest.raises(CertificationFailed, match="not slip-only|does not slip"):
+        atlas._prove(STICKY, _row(**STICKY_ROW), 1e-10, 128, None)

@@ -23,6 +23,7 @@ from nofall.science.periodic import (
     find_periodic,
     orbit_state,
     stick_episodes,
+    stick_start,
     variational_monodromy,
 )
 from nofall.science.wazewski import LinearCurve, ShootOptions, shoot
@@ -372,3 +373,32 @@ def test_find_periodic_refuses_a_solver_choice_naming_the_argument(key, value):
     pend, f = MOVING
     with pytest.raises(ValueError, match=f"find_periodic takes no argument {key}"):
         find_periodic(pend, f, 1.44, 0.0, **{key: value})
+
+
+
+def test_stick_start_is_the_middle_of_the_longest_stick_of_a_sticking_orbit(moving_orbit):
+    pend, f = MOVING
+    T, tr = moving_orbit.period, moving_orbit.trajectory
+    # from a slipping state of the orbit the start lands on one of its stick episodes, a period on at most
+    k = int(np.flatnonzero(tr.p != 0.0)[0])
+    got = stick_start(pend, f, float(tr.q[k]), float(tr.p[k]), float(tr.t[k]), T)
+    assert got is not None
+    q_s, tau = got
+    assert tr.t[k] <= tau < tr.t[k] + T
+    t_k = float(tr.t[k])
+    episodes = [ep for ep in stick_episodes(simulate(pend, f, float(tr.q[k]), float(tr.p[k]), t_k, t_k + 2 * T,
+                                                     rtol=1e-12, atol=1e-14)) if t_k <= ep[0] < t_k + T]
+    longest = max(episodes, key=lambda ep: ep[1] - ep[0])
+    assert len(episodes) >= 2 and q_s == longest[2]
+    assert math.isclose(math.remainder(tau - 0.5 * (longest[0] + longest[1]), T), 0.0, abs_tol=1e-12)
+
+def test_stick_start_is_none_for_an_orbit_that_never_sticks(frictionless_survivor):
+    pend, f = FRICTIONLESS
+    orbit = find_periodic(pend, f, frictionless_survivor.q0, frictionless_survivor.p0, t0=frictionless_survivor.t0)
+    assert orbit is not None and orbit.kind == "slip"
+    assert stick_start(pend, f, orbit.q0, orbit.p0, orbit.t0, orbit.period) is None
+
+
+def test_stick_start_names_a_bad_period():
+    with pytest.raises(ValueError, match="period"):
+        stick_start(*MOVING, 1.4, 0.0, 0.0, 0.0)

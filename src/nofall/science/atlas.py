@@ -3,8 +3,9 @@ periodic orbit.
 
 A sweep row of class ``periodic`` carries the float orbit found from its survivor (``orbit_q0``,
 ``orbit_p0`` at ``orbit_t0``, period ``orbit_period``; ``nofall.science.sweeps.ORBIT_COLUMNS``). A
-stick-slip orbit (p = 0 there: the middle of a stick episode) is attempted with
-``nofall.rigorous.certify.certify_periodic``, a slip-only orbit with ``nofall.rigorous.slip.certify_slip``,
+stick-slip orbit is attempted with ``nofall.rigorous.certify.certify_periodic`` from the middle of a
+stick episode (the orbit point itself if p = 0 there, else the middle of the longest stick of the float
+run of one period from it), a slip-only orbit with ``nofall.rigorous.slip.certify_slip``,
 each at the radii of J (or of the box Q x P) in turn, smallest first, within a CPU budget per point.
 A certified row proves, for exactly the decimals of the grid point's parameters (mu, and the forcing
 with A = (A/g) g as a double), a periodic solution with q in [q_lo, q_hi] for all t; every other
@@ -33,7 +34,7 @@ COLUMNS: dict[str, type] = {
     "attempted": bool,        # survivor_class is "periodic": a proof was tried
     "certified": bool,
     "cert_reason": str,       # "certified", the reason the proof failed, or "not periodic"
-    "orbit_kind": str,        # "stick_slip" (mu > 0, p = 0 at orbit_t0) or "slip"; "" when not attempted
+    "orbit_kind": str,        # "stick_slip" (mu > 0 and the float orbit sticks) or "slip"; "" when not attempted
     "radius": float,          # [rad] radius of J (or of the box) of the certificate or of the last attempt
     "multiplier": str,        # ball of R'(q*) (stick-slip) or the largest eigenvalue ball (slip); "" if none
     "unique": bool,           # the fixed point is proved unique in J (Krawczyk)
@@ -114,17 +115,35 @@ def _period_multiple(sweep: Sweep, row: Mapping[str, Any]) -> int:
     return n
 
 
-def _prove(sweep: Sweep, row: Mapping[str, Any], radius: float, prec: int) -> dict[str, Any]:
-    """One proof at one radius: the certificate as a dict (CertificationFailed or ValueError if none)."""
+def _prove(sweep: Sweep, row: Mapping[str, Any], radius: float, prec: int,
+           start: tuple[float, float] | None) -> dict[str, Any]:
+    """One proof at one radius: the certificate as a dict (CertificationFailed or ValueError if none);
+    the stick–slip proof from ``start`` (q [rad], t [s]) if given, else the slip-only proof."""
     from nofall.rigorous.certify import certify_periodic
     from nofall.rigorous.slip import certify_slip
 
     pend, f = sweep.pendulum(int(row["i_mu"])), sweep.forcing_at(float(row["amp_over_g"]))
     q, p, t = float(row["orbit_q0"]), float(row["orbit_p0"]), float(row["orbit_t0"])
     n = _period_multiple(sweep, row)
-    if p == 0.0 and float(row["mu"]) > 0.0:
-        return asdict(certify_periodic(pend, f, q, t0=t, period=n, radius=radius, prec=prec))
+    if start is not None:
+        return asdict(certify_periodic(pend, f, start[0], t0=start[1], period=n, radius=radius, prec=prec))
     return asdict(certify_slip(pend, f, q, p, t0=t, period=n, radius=radius, prec=prec))
+
+
+def _stick_slip_start(sweep: Sweep, row: Mapping[str, Any]) -> tuple[float, float] | None:
+    """(q [rad], t [s]) where the stick–slip proof starts, or None for a slip-only orbit (mu = 0, or the
+    float orbit does not stick). A point with p = 0 and mu > 0 is the middle of a stick episode and is
+    taken as it is; any other orbit point is run one period in floating point
+    (``nofall.science.periodic.stick_start``) and, if it sticks, the middle of its longest stick is taken."""
+    from nofall.science.periodic import stick_start
+
+    q, p, t = float(row["orbit_q0"]), float(row["orbit_p0"]), float(row["orbit_t0"])
+    if float(row["mu"]) <= 0.0:
+        return None  # without friction nothing sticks: a state with p = 0 lies on a slip orbit
+    if p == 0.0:
+        return q, t
+    return stick_start(sweep.pendulum(int(row["i_mu"])), sweep.forcing_at(float(row["amp_over_g"])), q, p, t,
+                       float(row["orbit_period"]))
 
 
 def attempt(sweep: Sweep, row: Mapping[str, Any], *, radii: Sequence[float] = (1e-9, 1e-7, 1e-5),
@@ -154,15 +173,15 @@ def attempt(sweep: Sweep, row: Mapping[str, Any], *, radii: Sequence[float] = (1
     if not all(math.isfinite(float(row.get(k, math.nan))) for k in ORBIT_COLUMNS):
         out["cert_reason"] = "the sweep row records no orbit point (orbit_q0, orbit_p0, orbit_t0, orbit_period)"
         return out, 0.0
-    # without friction nothing sticks: a state with p = 0 there lies on a slip orbit (or is an equilibrium)
-    out["orbit_kind"] = "stick_slip" if float(row["orbit_p0"]) == 0.0 and float(row["mu"]) > 0.0 else "slip"
     start = time.process_time()
     try:
         with _cpu_budget(budget):
-            for r in (radii if out["orbit_kind"] == "stick_slip" else slip_radii):
+            stick = _stick_slip_start(sweep, row)
+            out["orbit_kind"] = "slip" if stick is None else "stick_slip"
+            for r in (radii if stick is not None else slip_radii):
                 out["radius"] = r
                 try:
-                    rec = _prove(sweep, row, r, prec)
+                    rec = _prove(sweep, row, r, prec, stick)
                 except CertificationFailed as exc:
                     out["cert_reason"] = exc.reason
                     continue

@@ -160,6 +160,28 @@ def stick_episodes(tr: Trajectory) -> list[tuple[float, float, float]]:
     return out
 
 
+def stick_start(pend: Pendulum, forcing: Forcing, q0: float, p0: float, t0: float, period: float, *,
+                rtol: float = 1e-12, atol: float = 1e-14) -> tuple[float, float] | None:
+    """(q_s [rad], tau [s]): the stick angle and the middle time, in [t0, t0 + period), of the longest
+    stick episode of the orbit through (q0 [rad], p0 [rad/s]) at t0 [s]; None if it does not stick.
+
+    The run from the point covers two periods so that an episode across t0 + period is seen whole;
+    episodes that begin in [t0, t0 + period) and end before t0 + 2 period are taken. Floating point
+    only: it chooses where a stick–slip proof starts, never what it proves.
+    """
+    period = arguments.positive("period", period)
+    q0, p0, t0, _, rtol, atol = _check(pend, forcing, q0, p0, t0, period, rtol, atol)
+    tr = simulate(pend, forcing, q0, p0, t0, t0 + 2.0 * period, rtol=rtol, atol=atol)
+    if tr.status != "survived":
+        return None
+    whole = [ep for ep in stick_episodes(tr) if t0 <= ep[0] < t0 + period and ep[1] < tr.t_end]
+    if not whole:
+        return None
+    t_b, t_e, q_s = max(whole, key=lambda ep: ep[1] - ep[0])
+    tau = 0.5 * (t_b + t_e)
+    return float(q_s), float(tau - math.floor((tau - t0) / period) * period)
+
+
 def _stick_fixed_point(m: _Map, q_s: float, tau: float) -> float | None:
     """A root of g(q) = R(q) - q near q_s, R the angle at tau + T from (q, 0, tau); None if no bracket."""
     def g_batch(qs):
