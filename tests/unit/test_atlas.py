@@ -41,9 +41,11 @@ def test_a_stick_slip_row_is_certified_unique_and_unstable(good):
 
 
 def test_a_row_away_from_any_orbit_fails_with_the_reason():
-    row, _ = atlas.attempt(SWEEP, _row(orbit_q0=1.30), radii=(1e-7, 1e-5))
+    row, _ = atlas.attempt(SWEEP, _row(orbit_q0=1.30), radii=(1e-7, 1e-5), fine_radii=())
     assert row["attempted"] and not row["certified"]
     assert "no stick-slip orbit" in row["cert_reason"] and row["radius"] == 1e-5  # both radii tried
+    row, _ = atlas.attempt(SWEEP, _row(orbit_q0=1.30), radii=(1e-7,), fine_radii=(1e-11,))
+    assert not row["certified"] and row["radius"] == 1e-11  # the fine radius is tried after the others
 
 
 def test_a_slip_orbit_is_attempted_with_the_slip_radii():
@@ -75,6 +77,7 @@ def test_the_cpu_budget_ends_an_attempt_with_that_reason():
 
 
 @pytest.mark.parametrize("kw, match", [({"radii": ()}, "radii"), ({"slip_radii": (0.0,)}, r"slip_radii\[0\]"),
+                                       ({"fine_radii": (-1e-11,)}, r"fine_radii\[0\]"),
                                        ({"budget": -1.0}, "budget")])
 def test_bad_options_name_the_argument(kw, match):
     with pytest.raises(ValueError, match=match):
@@ -138,9 +141,12 @@ SWEEPS = {"w1": SWEEP, "c": sweeps.Sweep(name="c", forcing={"family": "constant"
 def test_the_atlas_section_has_defaults_and_names_bad_keys():
     a = family.atlas_section({"atlas": {"figure_sweep": "w1"}}, SWEEPS)
     assert a["sweeps"] == ["w1", "c"] and a["radii"] == [1e-9, 1e-7, 1e-5] and a["budget"] == 10.0
+    assert a["fine_radii"] == [1e-11] and family.atlas_section({"atlas": {"figure_sweep": "w1", "fine_radii": []}},
+                                                              SWEEPS)["fine_radii"] == []
     for sec, match in [({"sweeps": ["w1", "x"], "figure_sweep": "w1"}, r"atlas.sweeps\[1\].*'x'"),
                        ({"figure_sweep": "c"}, "figure_sweep.*'c'"),
                        ({"figure_sweep": "w1", "radii": [1e-5, 1e-7]}, "atlas.radii"),
+                       ({"figure_sweep": "w1", "fine_radii": [0.0]}, "atlas.fine_radii"),
                        ({"figure_sweep": "w1", "budget": 0}, "atlas.budget")]:
         with pytest.raises(ValueError, match=match):
             family.atlas_section({"atlas": sec}, SWEEPS)
@@ -199,3 +205,22 @@ def test_the_slip_only_proof_of_that_orbit_still_fails_on_its_stick():
 
     with pytest.raises(CertificationFailed, match="not slip-only|does not slip"):
         atlas._prove(STICKY, _row(**STICKY_ROW), 1e-10, 128, None)
+
+
+def test_a_stop_near_a_tangency_is_proved_with_a_fine_j_and_rechecks(tmp_path):
+    # mu = 0.8, a = 13.734 sin t: a stop comes so close to a tangency that with J of radius 1e-9 or wider
+    # the sign of p on a step stays undecided; J of radius 1e-11 proves the orbit
+    import json
+
+    from nofall.rigorous.certify import check_certificate
+
+    sw = sweeps.Sweep(name="w3", forcing={"family": "harmonic", "omega": 1.0}, mu=(0.8,), amp_over_g=(1.4000000000000001,))
+    r = _row(mu=0.8, amp_over_g=1.4000000000000001, orbit_q0=1.834935672040408, orbit_p0=0.0,
+             orbit_t0=10.065547311283641, orbit_period=2 * math.pi)
+    row, _ = atlas.attempt(sw, r, radii=(1e-9,), fine_radii=())
+    assert not row["certified"] and "cannot prove the sign of stop" in row["cert_reason"]
+    row, _ = atlas.attempt(sw, r, radii=(1e-9,), fine_radii=(1e-11,))
+    assert row["certified"] and row["radius"] == 1e-11 and row["orbit_kind"] == "stick_slip", row["cert_reason"]
+    path = tmp_path / "c.json"
+    path.write_text(json.dumps(atlas._prove(sw, r, 1e-11, 128, atlas._stick_slip_start(sw, r))))
+    assert check_certificate(str(path)) is True

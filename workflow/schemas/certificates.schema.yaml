@@ -49,6 +49,11 @@ properties:
         items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.0e-3}
         default: [1.0e-10, 1.0e-8]
         description: radii of the box Q x P tried in turn for a slip-only orbit, smallest first [rad]
+      fine_radii:
+        type: array
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.0e-3}
+        default: [1.0e-11]
+        description: "radii of J tried in turn for a stick-slip orbit after every radius of radii failed, smallest first [rad]: a J that thin holds an orbit whose stop comes close to a tangency (may be empty)"
       budget:
         type: number
         exclusiveMinimum: 0

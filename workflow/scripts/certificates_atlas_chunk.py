@@ -11,7 +11,8 @@ p, w, out = snakemake.params, snakemake.wildcards, snakemake.output
 sweep = sweeps_family.get_sweep(p.section, p.pendulum, w.sweep)
 a = p.atlas
 rows, timing = atlas.run_chunk(sweep, sweeps.read_rows(snakemake.input.table), radii=a["radii"],
-                               slip_radii=a["slip_radii"], budget=a["budget"], prec=p.precision_bits)
+                               slip_radii=a["slip_radii"], fine_radii=a["fine_radii"], budget=a["budget"],
+                               prec=p.precision_bits)
 meta = provenance({"sweeps": p.section, "pendulum": p.pendulum, "atlas": a}, 0, nofall_version=nofall.__version__,
                   sweep=sweep.name, i_mu=int(w.i_mu), precision_bits=p.precision_bits)
 io.write_table(out.table, rows, meta, columns=list(atlas.COLUMNS))

@@ -91,10 +91,11 @@ def check_branch_case(c: Mapping[str, Any], where: str) -> None:
         raise ValueError(f"{where}.lo and {where}.hi must hold the model's {param} = {own}, got [{c['lo']}, {c['hi']}]")
 
 
-#: Defaults of ``certificates.atlas`` (also the schema's): J radii of a stick-slip proof and box radii of
-#: a slip proof [rad], smallest first; the CPU budget of one point [s]; the sweep the figure draws.
-ATLAS_DEFAULTS: dict[str, Any] = {"radii": [1e-9, 1e-7, 1e-5], "slip_radii": [1e-10, 1e-8], "budget": 10.0,
-                                  "figure_sweep": "harmonic_w3"}
+#: Defaults of ``certificates.atlas`` (also the schema's): J radii of a stick-slip proof, box radii of
+#: a slip proof and the J radii tried after ``radii`` fail [rad], smallest first; the CPU budget of one
+#: point [s]; the sweep the figure draws.
+ATLAS_DEFAULTS: dict[str, Any] = {"radii": [1e-9, 1e-7, 1e-5], "slip_radii": [1e-10, 1e-8], "fine_radii": [1e-11],
+                                  "budget": 10.0, "figure_sweep": "harmonic_w3"}
 
 
 def atlas_section(sec: Mapping[str, Any], sweeps: Mapping[str, Any]) -> dict[str, Any]:
@@ -108,9 +109,9 @@ def atlas_section(sec: Mapping[str, Any], sweeps: Mapping[str, Any]) -> dict[str
     if fig not in a["sweeps"] or sweeps[fig].family != "harmonic":
         harmonic = sorted(n for n in a["sweeps"] if sweeps[n].family == "harmonic")
         raise ValueError(f"certificates.atlas.figure_sweep must name a harmonic sweep of the atlas {harmonic}, got {fig!r}")
-    for key in ("radii", "slip_radii"):
+    for key in ("radii", "slip_radii", "fine_radii"):
         r = a[key]
-        if not r or any(not (0.0 < float(x) < 1e-3) for x in r) or list(r) != sorted(r):
+        if (not r and key != "fine_radii") or any(not (0.0 < float(x) < 1e-3) for x in r) or list(r) != sorted(r):
             raise ValueError(f"certificates.atlas.{key} must be increasing radii in (0, 1e-3) [rad], got {r!r}")
     if not float(a["budget"]) > 0.0:
         raise ValueError(f"certificates.atlas.budget must be > 0 CPU seconds, got {a['budget']!r}")

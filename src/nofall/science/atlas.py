@@ -147,20 +147,22 @@ def _stick_slip_start(sweep: Sweep, row: Mapping[str, Any]) -> tuple[float, floa
 
 
 def attempt(sweep: Sweep, row: Mapping[str, Any], *, radii: Sequence[float] = (1e-9, 1e-7, 1e-5),
-            slip_radii: Sequence[float] = (1e-10, 1e-8), budget: float | None = 10.0,
-            prec: int = 128) -> tuple[dict[str, Any], float]:
+            slip_radii: Sequence[float] = (1e-10, 1e-8), fine_radii: Sequence[float] = (1e-11,),
+            budget: float | None = 10.0, prec: int = 128) -> tuple[dict[str, Any], float]:
     """The atlas row (``COLUMNS``) of one sweep row, and the CPU seconds the attempt took.
 
     Rows of another class get ``cert_reason`` "not periodic". A ``periodic`` row is proved at each radius
     of ``radii`` [rad] (a stick-slip orbit's J) or ``slip_radii`` (a slip orbit's box) in turn until one
-    succeeds, all within ``budget`` CPU seconds (None: no limit);
+    succeeds, a stick-slip orbit then at each of ``fine_radii`` (may be empty): a J that thin holds an
+    orbit whose stop comes close to a tangency, where the spread of a wider J leaves the sign of p on a
+    step undecided. All within ``budget`` CPU seconds (None: no limit);
     on failure ``cert_reason`` is the last CertificationFailed reason (or why the law or orbit is not
     certifiable, or the budget). Never raises for a failed proof.
     """
     from nofall.rigorous.balls import CertificationFailed
 
-    for key, rs in (("radii", radii), ("slip_radii", slip_radii)):
-        if not rs:
+    for key, rs in (("radii", radii), ("slip_radii", slip_radii), ("fine_radii", fine_radii)):
+        if not rs and key != "fine_radii":
             raise ValueError(f"{key} must name at least one radius, got {rs!r}")
         for i, r in enumerate(rs):
             arguments.positive(f"{key}[{i}]", r)
@@ -178,7 +180,7 @@ def attempt(sweep: Sweep, row: Mapping[str, Any], *, radii: Sequence[float] = (1
         with _cpu_budget(budget):
             stick = _stick_slip_start(sweep, row)
             out["orbit_kind"] = "slip" if stick is None else "stick_slip"
-            for r in (radii if stick is not None else slip_radii):
+            for r in ((*radii, *fine_radii) if stick is not None else slip_radii):
                 out["radius"] = r
                 try:
                     rec = _prove(sweep, row, r, prec, stick)
