@@ -301,7 +301,7 @@ certificates:
   atlas:
     radii: [1.0e-9, 1.0e-7, 1.0e-5]  # J radii of a stick-slip orbit, tried in turn [rad]
     slip_radii: [1.0e-10, 1.0e-8] # box radii of a slip-only orbit [rad]
-    fine_radii: [1.0e-11]         # J radii of a stick-slip orbit tried after radii fail (near-tangent stops) [rad]
+    fine_radii: [1.0e-11]         # J radii of a stick-slip orbit tried after radii fail (near-tangent events) [rad]
     budget: 10.0                  # CPU seconds per point
     figure_sweep: harmonic_w3
 # <<< certificates

@@ -5,8 +5,9 @@ A sweep row of class ``periodic`` carries the float orbit found from its survivo
 ``orbit_p0`` at ``orbit_t0``, period ``orbit_period``; ``nofall.science.sweeps.ORBIT_COLUMNS``). A
 stick-slip orbit is attempted with ``nofall.rigorous.certify.certify_periodic`` from the middle of a
 stick episode (the orbit point itself if p = 0 there, else the middle of the longest stick of the float
-run of one period from it), a slip-only orbit with ``nofall.rigorous.slip.certify_slip``,
-each at the radii of J (or of the box Q x P) in turn, smallest first, within a CPU budget per point.
+run from it), a slip-only orbit with ``nofall.rigorous.slip.certify_slip``, each at the radii of J (or
+of the box Q x P) in turn, smallest first (a stick-slip orbit then at the fine radii), within a CPU
+budget per point.
 A certified row proves, for exactly the decimals of the grid point's parameters (mu, and the forcing
 with A = (A/g) g as a double), a periodic solution with q in [q_lo, q_hi] for all t; every other
 ``periodic`` row stays a numerically closed orbit, with the reason the proof failed.
@@ -154,8 +155,8 @@ def attempt(sweep: Sweep, row: Mapping[str, Any], *, radii: Sequence[float] = (1
     Rows of another class get ``cert_reason`` "not periodic". A ``periodic`` row is proved at each radius
     of ``radii`` [rad] (a stick-slip orbit's J) or ``slip_radii`` (a slip orbit's box) in turn until one
     succeeds, a stick-slip orbit then at each of ``fine_radii`` (may be empty): a J that thin holds an
-    orbit whose stop comes close to a tangency, where the spread of a wider J leaves the sign of p on a
-    step undecided. All within ``budget`` CPU seconds (None: no limit);
+    orbit whose stop or release comes close to a tangency, where the spread of a wider J leaves the sign
+    of p on a step or the bracket of the event undecided. All within ``budget`` CPU seconds (None: no limit);
     on failure ``cert_reason`` is the last CertificationFailed reason (or why the law or orbit is not
     certifiable, or the budget). Never raises for a failed proof.
     """
