@@ -108,6 +108,19 @@ def test_the_counts_per_sweep_keep_same_side_runs_apart():
     assert atlas.reason_class("something new") == "other"
 
 
+def test_the_family_counts_the_points_certified_at_a_fine_radius():
+    from nofall.families.certificates import atlas_numbers
+
+    rows = _atlas_rows()
+    rows[0]["radius"], rows[1]["radius"] = 1e-11, 1e-7  # certified; the other rows are not
+    rows[2]["radius"] = 1e-11
+    sec = {"radii": (1e-7, 1e-5), "slip_radii": (1e-8,), "fine_radii": (1e-11,), "budget": 10.0, "sweeps": ("a", "b")}
+    n = atlas_numbers(rows, sec)
+    assert n["atlas_certified_fine"] == 1 and n["atlas_n_fine_radii"] == 1 and n["atlas_fine_radius_first"] == 1e-11
+    n = atlas_numbers(rows, {**sec, "fine_radii": ()})
+    assert n["atlas_certified_fine"] == 0 and n["atlas_n_fine_radii"] == 0 and "atlas_fine_radius_first" not in n
+
+
 @pytest.mark.parametrize("reason, key", [
     ("R(q) - q has no sign change within 0.002 of q = 0.0962170281204: no periodic orbit near q0", "no_orbit_near_start"),
     ("not certifiable: the constant law of amplitude 9.81 has no period", "not_certifiable"),

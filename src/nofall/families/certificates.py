@@ -128,10 +128,25 @@ def atlas_numbers(rows: Sequence[Mapping[str, Any]], atlas: Mapping[str, Any]) -
     budget they were attempted with (``atlas_section``)."""
     from nofall.science.atlas import numbers
 
-    return {**numbers(rows), "atlas_radius_first": float(atlas["radii"][0]), "atlas_radius_last": float(atlas["radii"][-1]),
-            "atlas_slip_radius_first": float(atlas["slip_radii"][0]),
-            "atlas_slip_radius_last": float(atlas["slip_radii"][-1]), "atlas_budget": float(atlas["budget"]),
-            "atlas_sweeps": len(atlas["sweeps"])}
+    fine = [float(r) for r in atlas.get("fine_radii", ())]
+    out = {**numbers(rows), "atlas_radius_first": float(atlas["radii"][0]), "atlas_radius_last": float(atlas["radii"][-1]),
+           "atlas_slip_radius_first": float(atlas["slip_radii"][0]),
+           "atlas_slip_radius_last": float(atlas["slip_radii"][-1]), "atlas_budget": float(atlas["budget"]),
+           "atlas_sweeps": len(atlas["sweeps"]), "atlas_n_fine_radii": len(fine),
+           # certified at a fine radius: uniqueness is stated in that thinner J only
+           "atlas_certified_fine": sum(1 for r in rows if str(r.get("certified")).lower() == "true"
+                                       and _finite_float(r.get("radius")) in fine)}
+    if fine:
+        out["atlas_fine_radius_first"], out["atlas_fine_radius_last"] = fine[0], fine[-1]
+    return out
+
+
+def _finite_float(v: Any) -> float:
+    """A table cell as a float (NaN where it is empty or not a number)."""
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return math.nan
 
 
 def run_case(case: Mapping[str, Any], pendulum: Mapping[str, Any], prec: int, radius: float) -> tuple[dict, float]:
