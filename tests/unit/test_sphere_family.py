@@ -244,3 +244,21 @@ def test_the_exit_map_figure_writes_pdf_and_png(tmp_path, waz_case):
     paths = [tmp_path / "exit_map.pdf", tmp_path / "exit_map.png"]
     fig.plot_exit_maps([(emap, cells, summary)], paths)
     assert all(p.stat().st_size > 1000 for p in paths)
+
+
+def test_the_shadowed_orbit_gets_numbers_and_a_case_without_one_gets_none():
+    row = {"orbit_kind": "stick_slip", "orbit_runs": "30", "orbit_residual": "5e-15", "orbit_theta_min": "0.0003",
+           "orbit_theta_max": "0.127", "orbit_multiplier_1": "89.80764", "orbit_multiplier_2": "2.43",
+           "orbit_y_max": "1e-16", "cone_theta_diff": "nan", "cone_multiplier": "nan", "planar_multiplier": "89.80765"}
+    out = ss._orbit_numbers("wazewski_linear_", row)
+    assert out["wazewski_linear_orbit_kind"] == "stick-slip" and out["wazewski_linear_orbit_runs"] == 30
+    assert out["wazewski_linear_planar_multiplier_rel_diff"] == pytest.approx(1e-5 / 89.80765)
+    assert math.isnan(out["wazewski_linear_cone_theta_diff"])  # numbers() drops NaN entries
+    assert out["wazewski_linear_orbit_found"] == 1 and out["wazewski_linear_orbit_in_plane"] == 1
+    assert out["wazewski_linear_orbit_on_cone"] == 0
+    none = {"wazewski_linear_orbit_found": 0, "wazewski_linear_orbit_in_plane": 0, "wazewski_linear_orbit_on_cone": 0}
+    assert ss._orbit_numbers("wazewski_linear_", {**row, "orbit_kind": ""}) == none
+    assert ss._orbit_numbers("wazewski_linear_", {**row, "orbit_kind": "nan"}) == none
+    cone = ss._orbit_numbers("wazewski_c_", {**row, "orbit_kind": "slip", "planar_multiplier": "nan",
+                                             "cone_theta_diff": "7e-13", "cone_multiplier": "534.0"})
+    assert cone["wazewski_c_orbit_on_cone"] == 1 and cone["wazewski_c_orbit_in_plane"] == 0

@@ -2,3 +2,5 @@
 (``nofall.sphere.wazewski``) shooting; what each one shows is documented in ``nofall.science.survivors``."""
 
 CLASSES = ("permanent_equilibrium", "periodic", "boundary", "finite_horizon", "none")
+#: Largest |P(x) - x| of the stroboscopic map accepted as a numerically closed orbit (both shootings).
+PERIODIC_RESIDUAL = 1e-10

@@ -13,7 +13,13 @@ from typing import Any, Mapping, Sequence
 #: The columns of the table results/sphere/wazewski.csv (one row per case).
 SUMMARY_COLUMNS = ("case", "forcing", "mu", "amplitude", "omega", "theta", "phi", "x", "y", "cell_size", "n_cells",
                    "rim_winding", "final_winding", "n_trajectories", "t_direct", "t1", "survived", "survivor_class",
-                   "located", "reason", "rim_check")
+                   "located", "reason", "rim_check", "orbit_kind", "orbit_residual", "orbit_theta_min",
+                   "orbit_theta_max", "orbit_multiplier_1", "orbit_multiplier_2", "orbit_y_max", "orbit_runs",
+                   "cone_theta_diff", "cone_multiplier", "planar_multiplier")
+
+
+#: Largest polar-angle difference [rad] from the cone's closed form at which a shadowed orbit is the cone.
+CONE_MATCH_TOL = 1e-8
 
 
 def case_names(sec: Mapping[str, Any]) -> list[str]:
@@ -74,6 +80,26 @@ def _truth(v: Any) -> bool:
     return v is True or str(v) == "True"
 
 
+def _orbit_numbers(p: str, s: Mapping[str, Any]) -> dict[str, Any]:
+    """The numbers of the orbit a case's located start shadows; the counts ``orbit_found``, ``orbit_in_plane``
+    (the planar search found it from its rest point) and ``orbit_on_cone`` (within CONE_MATCH_TOL of the
+    cone's polar angle) are 0 or 1 and always present, for the paper's branches."""
+    if not str(s.get("orbit_kind", "")) or str(s["orbit_kind"]) == "nan":
+        return {p + "orbit_found": 0, p + "orbit_in_plane": 0, p + "orbit_on_cone": 0}
+    cone_diff = float(s["cone_theta_diff"])
+    out: dict[str, Any] = {p + "orbit_found": 1, p + "orbit_kind": str(s["orbit_kind"]).replace("_", "-"),
+                           p + "orbit_runs": int(float(s["orbit_runs"])),
+                           p + "orbit_in_plane": int(math.isfinite(float(s["planar_multiplier"]))),
+                           p + "orbit_on_cone": int(cone_diff <= CONE_MATCH_TOL)}
+    for k in ("orbit_residual", "orbit_theta_min", "orbit_theta_max", "orbit_multiplier_1", "orbit_multiplier_2",
+              "orbit_y_max", "cone_theta_diff", "cone_multiplier", "planar_multiplier"):
+        out[p + k] = float(s[k])
+    m = float(s["orbit_multiplier_1"])
+    for k in ("planar_multiplier", "cone_multiplier"):
+        out[p + k + "_rel_diff"] = abs(m - float(s[k])) / float(s[k])
+    return out
+
+
 def numbers(summaries: Sequence[Mapping[str, Any]], nf: Sequence[Mapping[str, Any]],
             sec: Mapping[str, Any]) -> dict[str, Any]:
     """The numbers.json entries of the Ważewski cases (``wazewski_<case>_...``) and of the rest/cone table
@@ -90,6 +116,7 @@ def numbers(summaries: Sequence[Mapping[str, Any]], nf: Sequence[Mapping[str, An
         out[p + "survived"] = _truth(s["survived"])
         out[p + "class"] = str(s["survivor_class"]).replace("_", " ")
         out[p + "located"] = str(s["located"]).replace("_", " ")
+        out.update(_orbit_numbers(p, s))
     rest = [r for r in nf if _truth(r["rest_circular"])]
     cones = [r for r in nf if _truth(r["cone_proved"])]
     below = [r for r in nf if float(r["ratio"]) <= 1.0]

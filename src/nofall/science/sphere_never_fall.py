@@ -18,9 +18,12 @@ import numpy as np
 
 from nofall.core.analytic import permanent_stick_set
 from nofall.core.forcing import Forcing
+from nofall.core.model import Pendulum
 from nofall.rigorous.cone import prove_cone
+from nofall.science.periodic import find_periodic
 from nofall.science.sphere_validation import ZERO, circular, cone_rows
 from nofall.sphere import PivotForcing, SphereWazewski, SphericalPendulum, exit_map, wazewski_sphere
+from nofall.sphere.closed import cone
 from nofall.sphere.cones import cone_multipliers
 from nofall.sphere.rest import meridian_stick_set, plane_y0_band
 
@@ -33,6 +36,42 @@ def forcing(kind: str, A: float, omega: float) -> PivotForcing:
     if kind not in FORCINGS:
         raise ValueError(f"kind must be one of {FORCINGS}, got {kind!r}")
     return PivotForcing(Forcing.harmonic(A, omega), ZERO) if kind == "linear" else circular(A, omega)
+
+
+#: |u_y| [1] below which an orbit under linear forcing along x counts as lying in the plane y = 0.
+IN_PLANE_TOL = 1e-12
+
+
+def orbit_summary(pend: SphericalPendulum, kind: str, A: float, omega: float, orbit) -> dict[str, Any]:
+    """The numerically closed orbit the located start shadows (NaN columns if none): its kind, residual,
+    polar-angle range, the two largest |multipliers|, max |u_y| over a period; against the cone's closed
+    form (circular forcing, A > mu g) the difference of polar angles and the cone's largest |multiplier|
+    (``cone_multipliers``, from the closed-form state); for an orbit in the plane y = 0 the
+    planar orbit search's multiplier from the same rest point and time (``planar_multiplier``)."""
+    row: dict[str, Any] = dict.fromkeys(ORBIT_COLUMNS, math.nan)
+    row["orbit_kind"] = "" if orbit is None else orbit.kind
+    if orbit is None:
+        return row
+    mods = sorted((abs(z) for z in orbit.multipliers), reverse=True)
+    row.update(orbit_residual=orbit.residual, orbit_theta_min=orbit.theta_range[0],
+               orbit_theta_max=orbit.theta_range[1], orbit_multiplier_1=mods[0], orbit_multiplier_2=mods[1],
+               orbit_y_max=float(np.abs(orbit.trajectory.u[:, 1]).max()), orbit_runs=orbit.n_runs)
+    if kind == "circular" and A > pend.mu * pend.g:
+        theta = cone(pend, A, omega)[0]
+        row["cone_theta_diff"] = max(abs(orbit.theta_range[0] - theta), abs(orbit.theta_range[1] - theta))
+        row["cone_multiplier"] = float(np.abs(cone_multipliers(pend, A, omega).multipliers).max())
+    if kind == "linear" and orbit.kind == "stick_slip" and row["orbit_y_max"] <= IN_PLANE_TOL:
+        u = orbit.u0
+        planar = find_periodic(Pendulum(pend.l, pend.g, friction=pend.law), Forcing.harmonic(A, omega),
+                               math.atan2(u[2], u[0]), 0.0, t0=orbit.t0, period=orbit.period)
+        if planar is not None:
+            row["planar_multiplier"] = float(max(abs(z) for z in planar.multipliers))
+    return row
+
+
+#: The orbit columns of the Ważewski summary (``orbit_summary``).
+ORBIT_COLUMNS = ("orbit_kind", "orbit_residual", "orbit_theta_min", "orbit_theta_max", "orbit_multiplier_1",
+                 "orbit_multiplier_2", "orbit_y_max", "orbit_runs", "cone_theta_diff", "cone_multiplier", "planar_multiplier")
 
 
 def wazewski_summary(r: SphereWazewski) -> dict[str, Any]:
@@ -66,7 +105,8 @@ def wazewski_case(pend: SphericalPendulum, kind: str, A: float, omega: float, t1
     """(summary row, cell rows, exit-map rows) of one configured case."""
     f = forcing(kind, A, omega)
     r = wazewski_sphere(pend, f, t1, tol=tol, rtol=rtol, n_edge=n_edge)
-    return wazewski_summary(r), cell_rows(r), exit_map_rows(pend, f, map_n, t1, map_rtol)
+    summary = {**wazewski_summary(r), **orbit_summary(pend, kind, A, omega, r.orbit)}
+    return summary, cell_rows(r), exit_map_rows(pend, f, map_n, t1, map_rtol)
 
 
 def _band_diff(pend: SphericalPendulum, A: float, omega: float) -> float:

@@ -29,7 +29,7 @@ import numpy as np
 
 from nofall.core.forcing import Forcing
 from nofall.core.model import STICK, Pendulum
-from nofall.core.survivor_classes import CLASSES  # noqa: F401  (re-exported: nofall.science.survivors.CLASSES)
+from nofall.core.survivor_classes import CLASSES, PERIODIC_RESIDUAL  # noqa: F401  (re-exported from here)
 
 #: What each class shows, as the text names it.
 CLASS_NAMES = {"permanent_equilibrium": "permanent equilibrium", "periodic": "numerically closed periodic orbit",
@@ -37,8 +37,6 @@ CLASS_NAMES = {"permanent_equilibrium": "permanent equilibrium", "periodic": "nu
 #: Classes that indicate survival for all time (not only up to a horizon); of these only the
 #: permanence after the rest of ``permanent_equilibrium`` is a closed-form argument.
 ALL_TIME = ("permanent_equilibrium", "periodic", "boundary")
-#: Largest |P(x) - x| of the stroboscopic map accepted as a closed orbit.
-PERIODIC_RESIDUAL = 1e-10
 #: Period [s] used for a constant law (every positive period is one; this one keeps the map cheap).
 CONSTANT_PERIOD = 1.0
 

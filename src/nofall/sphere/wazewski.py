@@ -17,8 +17,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from nofall.core import arguments
-from nofall.core.survivor_classes import CLASSES
+from nofall.core.survivor_classes import CLASSES, PERIODIC_RESIDUAL
 from nofall.sphere.model import PivotForcing, SphericalPendulum
+from nofall.sphere.periodic import SpherePeriodicOrbit, find_periodic_sphere
 from nofall.sphere.rest import all_time_forcing, holds_forever, sup_accel
 from nofall.sphere.solve import SphereTrajectory, simulate_sphere
 from nofall.sphere.winding import CurveWinding, Point, Sampler, disk_start, loop_winding, rim, segment
@@ -63,7 +64,9 @@ class SphereWazewski:
     ``located``: how the start was found: "survivor_sample" (a sample on a cell boundary that survived to
     t1), "unresolved_jump" (the longer-lived start of a jump of E that sampling at 100 rtol does not
     resolve: E's integration error is as large as its change there; the start fell before t1) or
-    "cell_centre" (the centre of a cell of size <= tol whose boundary winds non-zero)."""
+    "cell_centre" (the centre of a cell of size <= tol whose boundary winds non-zero). ``orbit``: for
+    class ``periodic``, the numerically closed orbit found from the located start's run
+    (``nofall.sphere.periodic``), which that run shadows."""
 
     start: tuple[float, float]
     start_xy: Point
@@ -77,6 +80,7 @@ class SphereWazewski:
     located: str
     t1: float
     rim_check: str = ""
+    orbit: SpherePeriodicOrbit | None = None
 
 
 def _boundary(x0: float, x1: float, y0: float, y1: float):
@@ -104,22 +108,72 @@ def _check_rim(sampler: Sampler, held: bool, w: CurveWinding) -> str:
     return f"mu sup|a| < g: the rim winds once, each of its {len(sampler.cache)} starts falls at t0 at its own azimuth"
 
 
-def _classify(pend: SphericalPendulum, f: PivotForcing, tr: SphereTrajectory, boundary_tol: float,
-              ) -> tuple[str, str]:
-    """(survivor_class, reason) of the run ``tr`` from the located start."""
+#: Fractions of [t0, t1] at whose samples the orbit search starts, best first: a survivor nears an
+#: unstable orbit along its stable directions and leaves it along the unstable ones before t1.
+ORBIT_STARTS = (0.5, 0.25, 0.75, 1.0)
+
+
+def _rest_class(pend: SphericalPendulum, f: PivotForcing, u: np.ndarray, t_stick: float,
+                boundary_tol: float) -> tuple[str, str] | None:
+    """The class of a rest at u from t_stick if it lies in the all-time stick set, else None."""
+    if all_time_forcing(f) is None or not holds_forever(pend, f, u):
+        return None
+    where = f"rests at u={np.round(u, 12).tolist()} from t={t_stick:.6g} s"
+    if u[2] <= boundary_tol:
+        return "boundary", where + " lying flat, held by friction for all time (closed form)"
+    return "permanent_equilibrium", where + " inside the all-time stick set (closed form)"
+
+
+def _period(f: PivotForcing) -> float | None:
+    try:
+        return f.period()
+    except ValueError:  # constant, or incommensurate frequencies: no stroboscopic map
+        return None
+
+
+def _orbit_class(pend: SphericalPendulum, f: PivotForcing, tr: SphereTrajectory, rtol: float, boundary_tol: float,
+                 ) -> tuple[str, str, SpherePeriodicOrbit | None] | None:
+    """``periodic`` with the numerically closed orbit found from a state of ``tr`` (a rest among rests is
+    the rest's class instead), or None if the forcing has no period or no search closes."""
+    T = _period(f)
+    if T is None:
+        return None
+    t0, t1 = float(tr.t[0]), float(tr.t[-1])
+    for frac in ORBIT_STARTS:
+        i = min(int(np.searchsorted(tr.t, t0 + frac * (t1 - t0))), tr.t.size - 1)
+        orbit = find_periodic_sphere(pend, f, tr.u[i], tr.v[i], t0=float(tr.t[i]), period=T, rtol=rtol)
+        if orbit is None or not (orbit.residual <= PERIODIC_RESIDUAL and orbit.min_height >= 0.0):
+            continue
+        if orbit.kind == "rest":
+            rest = _rest_class(pend, f, orbit.u0, orbit.t0, boundary_tol)
+            if rest is not None:
+                return (*rest, None)
+            continue
+        ms = ", ".join(f"{abs(z):.6g}" for z in orbit.multipliers[:2])
+        return "periodic", (f"numerically closed {orbit.kind} orbit of period {T:.6g} s from the state at "
+                            f"t={float(tr.t[i]):.6g} s: residual {orbit.residual:.2g}, theta in "
+                            f"[{orbit.theta_range[0]:.6g}, {orbit.theta_range[1]:.6g}] rad, |multipliers| {ms}; "
+                            "nothing is certified"), orbit
+    return None
+
+
+def _classify(pend: SphericalPendulum, f: PivotForcing, tr: SphereTrajectory, boundary_tol: float, rtol: float,
+              ) -> tuple[str, str, SpherePeriodicOrbit | None]:
+    """(survivor_class, reason, orbit) of the run ``tr`` from the located start."""
     if tr.status == "failed":
-        return "none", f"the run from the located start failed: {tr.message}"
+        return "none", f"the run from the located start failed: {tr.message}", None
     if tr.status == "exit":
         return "finite_horizon", (f"the located start falls at t={tr.exit_time:.6g} s; its cell's boundary "
-                                  "winds non-zero, so some start in the cell stays up to t1")
-    u = tr.u[-1]
-    if int(tr.mode[-1]) == 0 and all_time_forcing(f) is not None and holds_forever(pend, f, u):
+                                  "winds non-zero, so some start in the cell stays up to t1"), None
+    if int(tr.mode[-1]) == 0:
         t_stick = max((t for t, kind in tr.events if kind == "stick"), default=float(tr.t[0]))
-        where = f"rests at u={np.round(u, 12).tolist()} from t={t_stick:.6g} s"
-        if u[2] <= boundary_tol:
-            return "boundary", where + " lying flat, held by friction for all time (closed form)"
-        return "permanent_equilibrium", where + " inside the all-time stick set (closed form)"
-    return "finite_horizon", "survives to t1; no closed form or closed orbit shows more"
+        rest = _rest_class(pend, f, tr.u[-1], t_stick, boundary_tol)
+        if rest is not None:
+            return (*rest, None)
+    found = _orbit_class(pend, f, tr, rtol, boundary_tol)
+    if found is not None:
+        return found
+    return "finite_horizon", "survives to t1; no closed form or closed orbit shows more", None
 
 
 def _how(w: CurveWinding) -> str:
@@ -146,12 +200,13 @@ def _split(sampler: Sampler, cell: tuple[float, float, float, float], n_edge: in
 
 def _survivor(sampler, pend, f, cells, rim_w, xy, located, size, boundary_tol, t1) -> SphereWazewski:
     tr = simulate_sphere(pend, f, disk_start(*xy), t0=sampler.t0, t1=t1, rtol=sampler.rtol)
-    cls, why = _classify(pend, f, tr, boundary_tol)
+    cls, why, orbit = _classify(pend, f, tr, boundary_tol, sampler.rtol)
     assert cls in CLASSES
     r = min(1.0, math.hypot(*xy))
     t_direct = tr.exit_time if tr.status == "exit" else (t1 if tr.status == "survived" else math.nan)
     return SphereWazewski((math.asin(r), math.atan2(xy[1], xy[0])), xy, size, tuple(cells), rim_w,
-                          sampler.n_trajectories + 1, float(t_direct), cls, f"{located}: {why}", located, t1)
+                          sampler.n_trajectories + 1, float(t_direct), cls, f"{located}: {why}", located, t1,
+                          orbit=orbit)
 
 
 def _check_args(pend, f, t1, tol, t0, rtol, n_edge, max_levels):
