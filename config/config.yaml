@@ -435,4 +435,14 @@ sphere:
       - {name: linear, forcing: linear, mu: 0.5, amplitude: 8.0, omega: 3.0}
       - {name: circular, forcing: circular, mu: 0.3, amplitude: 8.0, omega: 3.0}
   never_fall: {mu: 0.3, omega: 3.0, ratios: [0.5, 0.9, 0.99, 1.01, 1.1, 1.5, 2.0, 2.72], n_phi: 73, rtol: 1.0e-12}
+  sweeps:   # the winding subdivision over (mu, A/g), one chunk per (forcing, mu); check runs to each horizon
+    omega: 3.0
+    forcings: [linear, circular]
+    mus: [0.1, 0.3, 0.5, 0.8]
+    ratios: [0.2, 0.6, 1.0, 1.4]
+    t1: 8.0
+    tol: 1.0e-10
+    rtol: 1.0e-12
+    n_edge: 4
+    horizons: [20.0, 40.0, 80.0]
 # <<< sphere

@@ -184,6 +184,7 @@ sphere:
   lipschitz: {n_pairs: 500}
   wazewski: {map_n: 41}
   never_fall: {ratios: [0.5, 0.99, 1.01, 2.72]}
+  sweeps: {mus: [0.3, 0.8], ratios: [0.2, 1.0]}
 # <<< sphere
 
 # >>> animations (workflow/schemas/animations.schema.yaml)

@@ -5,16 +5,15 @@ fall (Ważewski per case, rest or a proved cone), its numbers, its figures, and 
 from __future__ import annotations
 
 import copy
-import functools
 import math
 import re
 
 import jsonschema
 import numpy as np
 import pytest
-from support import QUICK_RESULTS, ROOT, run_snakemake
+from support import QUICK_RESULTS, run_snakemake
+from support.sphere import KEY, schemas_of_the_repository, section
 
-from nofall.artifact import schemas
 from nofall.artifact.configerrors import describe
 from nofall.artifact.summary import HEADLINES
 from nofall.families import sphere as sf
@@ -24,27 +23,6 @@ from nofall.science.sphere_validation import circular, fitted_order
 from nofall.sphere import SphericalPendulum
 
 PEND = {"l": 1.0, "g": 9.81}
-KEY = re.compile(r"^[a-z][a-z0-9_]*$")
-
-
-@functools.cache
-def _schemas():
-    return schemas.load(ROOT / "workflow" / "schemas")
-
-
-@functools.cache
-def _defaults() -> dict:
-    sec: dict = {}
-    _schemas().validate(sec, "sphere.schema.yaml")  # fills in the defaults
-    return sec
-
-
-def section(**over) -> dict:
-    """The schema's default-filled section with ``over`` merged into each subsection (one level deep)."""
-    sec = copy.deepcopy(_defaults())
-    for k, v in over.items():
-        sec[k] = {**sec[k], **copy.deepcopy(v)} if isinstance(v, dict) else v
-    return sec
 
 
 # -- config errors -----------------------------------------------------------------------------------
@@ -70,7 +48,7 @@ def test_cross_key_errors_name_the_key(over, key):
                                        ({"regularized": {"eps": [1e-2]}}, "sphere.regularized.eps")])
 def test_a_bad_value_gets_an_error_naming_its_key(over, key):
     with pytest.raises(jsonschema.ValidationError) as err:
-        _schemas().validate(copy.deepcopy(over), "sphere.schema.yaml")
+        schemas_of_the_repository().validate(copy.deepcopy(over), "sphere.schema.yaml")
     assert key in describe(err.value, "sphere")
 
 
@@ -176,7 +154,8 @@ def test_the_family_rules_are_wired(tmp_path):
     assert r.returncode == 0, out
     for rule, n in (("sphere_validation", len(sf.ITEMS)), ("sphere_trajectories", 1), ("sphere_figures", 1),
                     ("sphere_numbers", 1), ("sphere_wazewski", 2), ("sphere_wazewski_table", 1),
-                    ("sphere_never_fall", 1), ("sphere_wazewski_figure", 1)):
+                    ("sphere_never_fall", 1), ("sphere_wazewski_figure", 1), ("sphere_sweep_chunk", 4),
+                    ("sphere_sweep_merge", 1)):
         assert re.search(rf"^{rule}\s+{n}$", out, re.M), (rule, out[-3000:])
 
 

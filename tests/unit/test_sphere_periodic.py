@@ -15,7 +15,7 @@ from nofall.sphere import PivotForcing, SphericalPendulum, find_periodic_sphere,
 from nofall.sphere.closed import cone, cone_state
 from nofall.sphere.cones import cone_multipliers
 from nofall.sphere.periodic import chart_state, stick_episodes
-from nofall.sphere.wazewski import _classify
+from nofall.sphere.wazewski import classify_run
 
 ZERO = Forcing.constant(0.0)
 LINEAR = PivotForcing(Forcing.harmonic(8.0, 3.0), ZERO)
@@ -106,7 +106,7 @@ def test_a_run_that_shadows_an_orbit_to_t1_is_classed_periodic(planar, case):
         pend, f, (u, v), t0 = CONE_PEND, CIRCULAR, cone_state(theta, beta, 3.0, 0.0), 0.0
     tr = simulate_sphere(pend, f, u, v, t0=t0, t1=t0 + 8.0, rtol=1e-12)
     assert tr.status == "survived"  # started on the orbit, round-off grows by the multiplier per period
-    cls, why, orbit = _classify(pend, f, tr, 1e-8, 1e-12)
+    cls, why, orbit = classify_run(pend, f, tr, 1e-8, 1e-12)
     assert cls == "periodic" and "numerically closed" in why and "nothing is certified" in why
     assert orbit is not None and orbit.kind == ("stick_slip" if case == "linear" else "slip")
 
@@ -114,5 +114,5 @@ def test_a_run_that_shadows_an_orbit_to_t1_is_classed_periodic(planar, case):
 def test_a_survivor_without_a_period_stays_finite_horizon():
     f = PivotForcing(Forcing.multiharmonic([2.0, 2.0], [1.0, math.sqrt(2.0)], [0.0, 0.0]), ZERO)
     tr = simulate_sphere(SphericalPendulum(l=1.0, g=9.81, mu=0.0), f, [0.0, 0.0, 1.0], t1=0.5, rtol=1e-12)
-    cls, _, orbit = _classify(SphericalPendulum(l=1.0, g=9.81, mu=0.0), f, tr, 1e-8, 1e-12)
+    cls, _, orbit = classify_run(SphericalPendulum(l=1.0, g=9.81, mu=0.0), f, tr, 1e-8, 1e-12)
     assert tr.status == "survived" and cls == "finite_horizon" and orbit is None

@@ -9,16 +9,20 @@ validate(config["sphere"], "sphere.schema.yaml")
 
 from nofall.families import sphere as sphere_lib
 from nofall.families import sphere_survivors as sphere_surv
+from nofall.families import sphere_sweeps as sphere_sweeps_lib
 
 # Cross-key checks (unique names, a cone exists, the cap above the horizontal, ranges), before any job.
 sphere_lib.check_section(config["sphere"], config["pendulum"]["g"])
 sphere_surv.check_section(config["sphere"])
+sphere_sweeps_lib.check_section(config["sphere"])
 
 SPHERE = f"{RESULTS}/sphere"
 SPHERE_VALIDATION = f"{SPHERE}/validation"
 SPHERE_WAZEWSKI = f"{SPHERE}/wazewski"
 SPHERE_CASES = sphere_surv.case_names(config["sphere"])
-SPHERE_FIGURES = ("trajectories", "work_precision", "exit_map")
+SPHERE_SWEEPS = f"{SPHERE}/sweeps"
+SPHERE_SWEEP_CHUNKS = range(sphere_sweeps_lib.n_chunks(config["sphere"]))
+SPHERE_FIGURES = ("trajectories", "work_precision", "exit_map", "sweeps")
 
 
 rule sphere_validation:
@@ -199,12 +203,90 @@ rule sphere_wazewski_figure:
         "../scripts/sphere_wazewski_figure.py"
 
 
+rule sphere_sweep_chunk:
+    "One (forcing, mu) row of the sphere's sweep: the winding subdivision per A/g and its horizon check."
+    input:
+        lib=library_sources("../scripts/sphere_sweep_chunk.py"),
+    output:
+        table=f"{SPHERE_SWEEPS}/chunk{{i}}.csv",
+        meta=f"{SPHERE_SWEEPS}/chunk{{i}}.json",
+        horizon=f"{SPHERE_SWEEPS}/chunk{{i}}_horizon.csv",
+        horizon_meta=f"{SPHERE_SWEEPS}/chunk{{i}}_horizon.json",
+    log:
+        log_path("sphere_sweep_chunk_{i}"),
+    benchmark:
+        benchmark_path("sphere_sweep_chunk_{i}")
+    wildcard_constraints:
+        i=r"\d+",
+    conda:
+        NOFALL_ENV
+    params:
+        pendulum=config["pendulum"],
+        seed=config["sphere"]["seed"],
+        section=canonical(sphere_sweeps_lib.chunk_section(config["sphere"])),
+    script:
+        "../scripts/sphere_sweep_chunk.py"
+
+
+rule sphere_sweep_merge:
+    "The sphere's sweep as one table and its horizon check as another (chunks in grid order)."
+    input:
+        chunks=expand(f"{SPHERE_SWEEPS}/chunk{{i}}.csv", i=SPHERE_SWEEP_CHUNKS),
+        horizons=expand(f"{SPHERE_SWEEPS}/chunk{{i}}_horizon.csv", i=SPHERE_SWEEP_CHUNKS),
+        lib=library_sources("../scripts/sphere_sweep_merge.py"),
+    output:
+        table=report(
+            f"{SPHERE}/sweeps.csv",
+            caption="../report/sphere_sweeps.rst",
+            category="Sphere",
+            subcategory="Tables",
+        ),
+        meta=f"{SPHERE}/sweeps.json",
+        horizon=f"{SPHERE}/sweeps_horizon.csv",
+        horizon_meta=f"{SPHERE}/sweeps_horizon.json",
+    log:
+        log_path("sphere_sweep_merge"),
+    benchmark:
+        benchmark_path("sphere_sweep_merge")
+    localrule: True
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/sphere_sweep_merge.py"
+
+
+rule sphere_sweep_figure:
+    "The sphere's class diagrams over (mu, A/g) for linear and circular forcing (PDF and PNG)."
+    input:
+        lib=library_sources("../scripts/sphere_sweep_figure.py"),
+        table=rules.sphere_sweep_merge.output.table,
+    output:
+        pdf=f"{SPHERE}/figures/sweeps.pdf",
+        png=report(
+            f"{SPHERE}/figures/sweeps.png",
+            caption="../report/sphere_sweeps_figure.rst",
+            category="Sphere",
+            subcategory="Figures",
+        ),
+    log:
+        log_path("sphere_sweep_figure"),
+    benchmark:
+        benchmark_path("sphere_sweep_figure")
+    localrule: True
+    conda:
+        NOFALL_ENV
+    script:
+        "../scripts/sphere_sweep_figure.py"
+
+
 rule sphere_numbers:
     "Headline numbers of the sphere family (numbers.json for the paper)."
     input:
         **{item: f"{SPHERE_VALIDATION}/{item}.csv" for item in sphere_lib.ITEMS},
         wazewski=rules.sphere_wazewski_table.output.table,
         never_fall=rules.sphere_never_fall.output.table,
+        sweeps=rules.sphere_sweep_merge.output.table,
+        sweeps_horizon=rules.sphere_sweep_merge.output.horizon,
         lib=library_sources("../scripts/sphere_numbers.py"),
     output:
         numbers=report(
@@ -236,6 +318,8 @@ TARGETS["sphere"] = [
         rules.sphere_wazewski_table.output,
         rules.sphere_never_fall.output,
         rules.sphere_wazewski_figure.output,
+        rules.sphere_sweep_merge.output,
+        rules.sphere_sweep_figure.output,
         rules.sphere_numbers.output,
     ),
 ]

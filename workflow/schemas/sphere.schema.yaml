@@ -197,3 +197,21 @@ properties:
                default: [0.5, 0.9, 0.99, 1.01, 1.1, 1.5, 2.0, 2.72], description: "A / (mu g); 1 itself is the tangency"}
       n_phi: {type: integer, minimum: 4, maximum: 10000, default: 73, description: "azimuths of the linear forcing's rest check"}
       rtol: {$ref: "#/$defs/rtol", default: 1.0e-12}
+  sweeps:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: "the winding subdivision over a (mu, A/g) grid, one chunk per (forcing, mu) (docs/sphere.md §12)"
+    properties:
+      omega: {$ref: "#/$defs/omega", default: 3.0}
+      forcings: {type: array, minItems: 1, uniqueItems: true, items: {enum: [linear, circular]},
+                 default: [linear, circular], description: "a = A sin(wt) e_x, or a = A (cos wt, sin wt, 0)"}
+      mus: {type: array, minItems: 1, uniqueItems: true, items: {$ref: "#/$defs/mu"}, default: [0.1, 0.3, 0.5, 0.8]}
+      ratios: {type: array, minItems: 1, uniqueItems: true, items: {type: number, exclusiveMinimum: 0, maximum: 10},
+               default: [0.2, 0.6, 1.0, 1.4], description: "A / g"}
+      t1: {$ref: "#/$defs/horizon", default: 8.0, description: "horizon of the subdivision's rest starts [s]"}
+      tol: {type: number, minimum: 1.0e-14, maximum: 1, default: 1.0e-10, description: "final cell size in (x, y)"}
+      rtol: {$ref: "#/$defs/rtol", default: 1.0e-12}
+      n_edge: {type: integer, minimum: 2, maximum: 64, default: 4, description: "initial samples per cell edge"}
+      horizons: {type: array, minItems: 1, uniqueItems: true, items: {$ref: "#/$defs/horizon"}, default: [20.0, 40.0, 80.0],
+                 description: "horizons [s] of the located start's check run, each > t1"}

@@ -15,7 +15,7 @@ SUMMARY_COLUMNS = ("case", "forcing", "mu", "amplitude", "omega", "theta", "phi"
                    "rim_winding", "final_winding", "n_trajectories", "t_direct", "t1", "survived", "survivor_class",
                    "located", "reason", "rim_check", "orbit_kind", "orbit_residual", "orbit_theta_min",
                    "orbit_theta_max", "orbit_multiplier_1", "orbit_multiplier_2", "orbit_y_max", "orbit_runs",
-                   "cone_theta_diff", "cone_multiplier", "planar_multiplier")
+                   "orbit_motion", "cone_theta_diff", "cone_multiplier", "planar_multiplier")
 
 
 #: Largest polar-angle difference [rad] from the cone's closed form at which a shadowed orbit is the cone.

@@ -44,7 +44,7 @@ IN_PLANE_TOL = 1e-12
 
 def orbit_summary(pend: SphericalPendulum, kind: str, A: float, omega: float, orbit) -> dict[str, Any]:
     """The numerically closed orbit the located start shadows (NaN columns if none): its kind, residual,
-    polar-angle range, the two largest |multipliers|, max |u_y| over a period; against the cone's closed
+    polar-angle range, the two largest |multipliers|, max |u_y| over a period, how far it moves; against the cone's closed
     form (circular forcing, A > mu g) the difference of polar angles and the cone's largest |multiplier|
     (``cone_multipliers``, from the closed-form state); for an orbit in the plane y = 0 the
     planar orbit search's multiplier from the same rest point and time (``planar_multiplier``)."""
@@ -55,7 +55,8 @@ def orbit_summary(pend: SphericalPendulum, kind: str, A: float, omega: float, or
     mods = sorted((abs(z) for z in orbit.multipliers), reverse=True)
     row.update(orbit_residual=orbit.residual, orbit_theta_min=orbit.theta_range[0],
                orbit_theta_max=orbit.theta_range[1], orbit_multiplier_1=mods[0], orbit_multiplier_2=mods[1],
-               orbit_y_max=float(np.abs(orbit.trajectory.u[:, 1]).max()), orbit_runs=orbit.n_runs)
+               orbit_y_max=float(np.abs(orbit.trajectory.u[:, 1]).max()), orbit_runs=orbit.n_runs,
+               orbit_motion=orbit.motion)
     if kind == "circular" and A > pend.mu * pend.g:
         theta = cone(pend, A, omega)[0]
         row["cone_theta_diff"] = max(abs(orbit.theta_range[0] - theta), abs(orbit.theta_range[1] - theta))
@@ -71,7 +72,7 @@ def orbit_summary(pend: SphericalPendulum, kind: str, A: float, omega: float, or
 
 #: The orbit columns of the Ważewski summary (``orbit_summary``).
 ORBIT_COLUMNS = ("orbit_kind", "orbit_residual", "orbit_theta_min", "orbit_theta_max", "orbit_multiplier_1",
-                 "orbit_multiplier_2", "orbit_y_max", "orbit_runs", "cone_theta_diff", "cone_multiplier", "planar_multiplier")
+                 "orbit_multiplier_2", "orbit_y_max", "orbit_runs", "orbit_motion", "cone_theta_diff", "cone_multiplier", "planar_multiplier")
 
 
 def wazewski_summary(r: SphereWazewski) -> dict[str, Any]:

@@ -73,6 +73,11 @@ class SpherePeriodicOrbit:
     trajectory: SphereTrajectory
 
     @property
+    def motion(self) -> float:
+        """max |u(t) - u0| over the samples of the period: how far the orbit moves (0 for a rest)."""
+        return float(np.linalg.norm(self.trajectory.u - self.u0, axis=1).max())
+
+    @property
     def max_multiplier(self) -> float:
         """The largest |multiplier|."""
         return float(max(abs(z) for z in self.multipliers))
@@ -169,8 +174,9 @@ def _orbit(m: _Map, u: np.ndarray, v: np.ndarray, t0: float, tol: float, kind: s
     if not (residual <= tol and height >= 0.0):
         return None
     n_stick = sum(1 for _, k in tr.events if k == "stick") or int(int(tr.mode[0]) == 0 and not np.any(v))
-    if kind == "stick_slip" and not tr.events and int(tr.mode[0]) == 0:
-        kind, mults = "rest", np.array([1.0, 1.0, 0.0, 0.0])  # held all period: a rest among rests (DR = I)
+    if not tr.events and not np.any(tr.mode) and not np.any(v):
+        # held all period, whichever search found it: a rest among rests (DR = I), not a moving orbit
+        kind, mults = "rest", np.array([1.0, 1.0, 0.0, 0.0])
     mults = mults[np.argsort(-np.abs(mults), kind="stable")]
     ms = tuple(complex(z) if abs(complex(z).imag) > 0.0 else float(complex(z).real) for z in mults)
     theta = np.arctan2(np.hypot(tr.u[:, 0], tr.u[:, 1]), tr.u[:, 2])

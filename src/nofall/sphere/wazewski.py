@@ -152,14 +152,18 @@ def _orbit_class(pend: SphericalPendulum, f: PivotForcing, tr: SphereTrajectory,
         ms = ", ".join(f"{abs(z):.6g}" for z in orbit.multipliers[:2])
         return "periodic", (f"numerically closed {orbit.kind} orbit of period {T:.6g} s from the state at "
                             f"t={float(tr.t[i]):.6g} s: residual {orbit.residual:.2g}, theta in "
-                            f"[{orbit.theta_range[0]:.6g}, {orbit.theta_range[1]:.6g}] rad, |multipliers| {ms}; "
+                            f"[{orbit.theta_range[0]:.6g}, {orbit.theta_range[1]:.6g}] rad, moves by at most "
+                            f"{orbit.motion:.2g}, |multipliers| {ms}; "
                             "nothing is certified"), orbit
     return None
 
 
-def _classify(pend: SphericalPendulum, f: PivotForcing, tr: SphereTrajectory, boundary_tol: float, rtol: float,
-              ) -> tuple[str, str, SpherePeriodicOrbit | None]:
-    """(survivor_class, reason, orbit) of the run ``tr`` from the located start."""
+def classify_run(pend: SphericalPendulum, f: PivotForcing, tr: SphereTrajectory, boundary_tol: float, rtol: float,
+                 ) -> tuple[str, str, SpherePeriodicOrbit | None]:
+    """(survivor_class, reason, orbit) of the run ``tr`` from a located start: ``failed`` is "none", a fall
+    "finite_horizon"; a final rest in the all-time stick set "permanent_equilibrium" (or "boundary" lying
+    flat); a survivor that shadows a numerically closed orbit (``ORBIT_STARTS``) "periodic"; else
+    "finite_horizon". ``rtol`` is the orbit search's."""
     if tr.status == "failed":
         return "none", f"the run from the located start failed: {tr.message}", None
     if tr.status == "exit":
@@ -200,7 +204,7 @@ def _split(sampler: Sampler, cell: tuple[float, float, float, float], n_edge: in
 
 def _survivor(sampler, pend, f, cells, rim_w, xy, located, size, boundary_tol, t1) -> SphereWazewski:
     tr = simulate_sphere(pend, f, disk_start(*xy), t0=sampler.t0, t1=t1, rtol=sampler.rtol)
-    cls, why, orbit = _classify(pend, f, tr, boundary_tol, sampler.rtol)
+    cls, why, orbit = classify_run(pend, f, tr, boundary_tol, sampler.rtol)
     assert cls in CLASSES
     r = min(1.0, math.hypot(*xy))
     t_direct = tr.exit_time if tr.status == "exit" else (t1 if tr.status == "survived" else math.nan)
