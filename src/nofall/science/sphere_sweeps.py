@@ -23,7 +23,7 @@ from nofall.science.sphere_never_fall import ORBIT_COLUMNS, forcing, orbit_summa
 from nofall.sphere import SphericalPendulum, simulate_sphere, wazewski_sphere
 from nofall.sphere.closed import cone
 from nofall.sphere.cones import cone_multipliers
-from nofall.sphere.wazewski import classify_run
+from nofall.sphere.wazewski import classify_run, time_up
 from nofall.sphere.winding import disk_start
 
 #: The columns of one grid point's row.
@@ -66,7 +66,7 @@ def run_point(pend: SphericalPendulum, kind: str, ratio: float, omega: float, t1
         for T in horizons:
             tr = simulate_sphere(pend, f, disk_start(*r.start_xy), t0=0.0, t1=float(T), rtol=rtol)
             cls = classify_run(pend, f, tr, boundary_tol, rtol)[0]
-            t_up = tr.exit_time if tr.status == "exit" else (float(T) if tr.status == "survived" else math.nan)
+            t_up = time_up(tr, T)
             hz.append({"forcing": kind, "mu": pend.mu, "amp_over_g": float(ratio), "horizon": float(T),
                        "t_up": float(t_up), "survived": tr.status == "survived", "survivor_class": cls,
                        "class_at_t1": r.survivor_class})
