@@ -9,12 +9,8 @@ from __future__ import annotations
 import math
 from typing import Any, Mapping, Sequence
 
-from nofall.core.survivor_classes import CLASSES
+from nofall.core.survivor_classes import CLASSES, NEAR_REST_MOTION
 from nofall.families.sphere_survivors import CONE_MATCH_TOL
-
-#: Largest orbit motion [1] (max |u(t) - u0| over a period) at which a closed orbit counts as a near-rest:
-#: a rest on the edge of the all-time stick set, released and re-stuck by round-off once a period.
-NEAR_REST_MOTION = 1e-8
 
 
 def n_chunks(sec: Mapping[str, Any]) -> int:

@@ -12,8 +12,7 @@ from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 
-from nofall.core.survivor_classes import CLASSES
-from nofall.families.sphere_sweeps import NEAR_REST_MOTION
+from nofall.core.survivor_classes import CLASSES, NEAR_REST_MOTION
 from nofall.figures import style
 from nofall.figures.classes import CLASS_COLORS, CLASS_LABELS
 
