@@ -99,3 +99,30 @@ def test_passing_close_to_rest_without_stopping_is_cheap_and_continuous_in_the_m
         assert np.linalg.norm(tr.v, axis=1).min() < 1e3 * d  # it did come that close to rest
         assert abs(tr.exit_time - flat.exit_time) <= 1e-8
         assert tr.exit_azimuth / d == pytest.approx(2.597, rel=2e-3)  # the miss sets the side it falls to
+
+
+@pytest.mark.parametrize("t0", [1e12, 1e15])
+def test_a_time_origin_too_far_for_doubles_is_refused_not_skipped(t0):
+    # near t = 1e15 the doubles are 0.125 s apart: no step could advance t, and the run would report its
+    # start as its state at t1; the planar solver's resolution limit applies (core.limits.check_time_resolution)
+    with pytest.raises(ValueError, match="double precision cannot resolve the dynamics"):
+        simulate_sphere(PEND, circular(8.0, 3.0), rest_state(0.3, 0.0), [0.0, 0.5, 0.0], t0=t0, t1=t0 + 1.0)
+    with pytest.raises(ValueError, match="double precision cannot resolve the dynamics"):
+        simulate_sphere_batch(PEND, circular(8.0, 3.0), [rest_state(0.3, 0.0)], [[0.0, 0.0, 0.0]], t0, t0 + 1.0)
+
+
+@pytest.mark.parametrize("kw, name", [({"rtol": 1e-300}, "rtol"), ({"rtol": 1e-10, "atol": 1e-40}, "atol"),
+                                      ({"t0": 2e9, "t1": 2e9 + 1e-3}, "t0")])
+def test_tolerances_and_times_outside_the_planar_limits_are_refused_by_name(kw, name):
+    with pytest.raises(ValueError, match=name):
+        simulate_sphere(PEND, circular(8.0, 3.0), rest_state(0.3, 0.0), **{"t1": kw.get("t0", 0.0) + 1.0, **kw})
+
+
+def test_a_run_that_hits_the_event_cap_fails_without_nan():
+    lin = PivotForcing(Forcing.harmonic(8.0, 3.0), Forcing.constant(0.0))
+    u0 = np.array([math.cos(1.4435077345087748), 0.0, math.sin(1.4435077345087748)])  # the planar orbit's rest
+    free = simulate_sphere(PEND, lin, u0, t0=0.25477995014050275, t1=8.0, rtol=1e-12)
+    assert free.status == "survived" and len(free.events) > 3  # it sticks and releases twice a period
+    tr = simulate_sphere(PEND, lin, u0, t0=0.25477995014050275, t1=8.0, rtol=1e-12, max_events=3)
+    assert tr.status == "failed" and "max_events" in tr.message and len(tr.events) == 3
+    assert np.all(np.isfinite(tr.u)) and np.all(np.isfinite(tr.v))

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numba
 import numpy as np
 
-from nofall.core import arguments
+from nofall.core import arguments, limits
 from nofall.solvers import _event_kernel as K
 from nofall.sphere import _kernel
 from nofall.sphere import _record as R
@@ -37,14 +37,26 @@ class SphereTrajectory:
     stats: dict = field(default_factory=dict)
 
 
-def kernel_args(pend: SphericalPendulum, forcing: PivotForcing, t0: float, t1: float, rtol: float, atol: float):
-    """(t0, t1, par, frc, eta, lip, dt, rtol, atol) for the compiled kernels, arguments checked."""
+def kernel_args(pend: SphericalPendulum, forcing: PivotForcing, t0: float, t1: float, rtol: float, atol: float,
+                v_max: float = 0.0):
+    """(t0, t1, par, frc, eta, lip, dt, rtol, atol) for the compiled kernels, arguments checked.
+
+    The limits are the planar solver's (``nofall.core.limits``): rtol and atol in their ranges, |t0|,
+    |t1| <= T_MAX, and doubles near t0..t1 fine enough for the motion's shortest time scale (angular
+    speed up to ``v_max`` [1/s]); beyond that a step could not advance t and a run could report its
+    start as its state at t1."""
     if not isinstance(pend, SphericalPendulum) or not isinstance(forcing, PivotForcing):
         raise ValueError(f"pend must be a SphericalPendulum and forcing a PivotForcing, got {pend!r}, {forcing!r}")
     t0, t1 = arguments.finite("t0", t0), arguments.finite("t1", t1)
     if not t1 >= t0:
         raise ValueError(f"t1 must be >= t0, got t0={t0!r}, t1={t1!r}")
-    rtol, atol = arguments.positive("rtol", rtol), arguments.positive("atol", atol)
+    rtol = arguments.within("rtol", arguments.positive("rtol", rtol), limits.RTOL_MIN, limits.RTOL_MAX)
+    atol = arguments.within("atol", arguments.positive("atol", atol), limits.ATOL_MIN, limits.ATOL_MAX)
+    tau = limits.time_scale(pend.l, pend.g, pend.mu, forcing.scale(), forcing.max_omega(), float(v_max),
+                            0.0 if pend.friction is None else pend.friction.viscous)
+    limits.check_time_resolution(t0, t1, tau)
+    arguments.magnitude("t0", t0, limits.T_MAX)
+    arguments.magnitude("t1", t1, limits.T_MAX)
     par = np.array([pend.l, pend.g, pend.mu, *pend.friction_args()], dtype=np.float64)
     eta = K.margin_band(pend.g, pend.mu, forcing.x.bound(), np.array([forcing.y.bound()]))
     lip = (pend.mu + 1.0) * forcing.lipschitz()
@@ -59,7 +71,8 @@ def simulate_sphere(pend: SphericalPendulum, forcing: PivotForcing, u0, v0=(0.0,
     """One trajectory from u0 (unit, u_z >= 0) with du/dt = v0 (tangent) at t0, sampled at every step and
     event; atol defaults to 1e-3 rtol. With ``stop_on_exit=False`` it goes on below the horizontal."""
     u, v = check_start("u0", u0, "v0", v0)
-    args = kernel_args(pend, forcing, t0, t1, rtol, 1e-3 * rtol if atol is None else atol)
+    args = kernel_args(pend, forcing, t0, t1, rtol, 1e-3 * rtol if atol is None else atol,
+                       float(np.linalg.norm(v)))
     caps = arguments.integer("max_steps", max_steps, 1), arguments.integer("max_events", max_events, 1)
     cap, ecap = 4096, 256
     cnt, wk = np.empty(R.N_COUNTERS, dtype=np.int64), _kernel.work()
@@ -93,7 +106,8 @@ def simulate_sphere_batch(pend: SphericalPendulum, forcing: PivotForcing, U0, V0
     if U.ndim != 2 or U.shape[1:] != (3,) or V.shape != U.shape:
         raise ValueError(f"U0 and V0 must both have shape (n, 3), got {U.shape} and {V.shape}")
     check_starts("U0", U, "V0", V)
-    args = kernel_args(pend, forcing, t0, t1, rtol, 1e-3 * rtol if atol is None else atol)
+    args = kernel_args(pend, forcing, t0, t1, rtol, 1e-3 * rtol if atol is None else atol,
+                       float(np.linalg.norm(V, axis=1).max()) if V.shape[0] else 0.0)
     caps = arguments.integer("max_steps", max_steps, 1), arguments.integer("max_events", max_events, 1)
     n = U.shape[0]
     status, exit_time, y_end = np.empty(n, dtype=np.int64), np.empty(n), np.empty((n, 6))
