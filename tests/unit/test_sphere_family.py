@@ -7,7 +7,6 @@ fall (Ważewski per case, rest or a proved cone), its numbers, its figures, that
 from __future__ import annotations
 
 import copy
-import functools
 import math
 import re
 from pathlib import Path
@@ -16,8 +15,9 @@ import jsonschema
 import numpy as np
 import pytest
 from support import QUICK_RESULTS, ROOT, notebook_kernel, run_snakemake
+from support.sphere import KEY, schemas_of_the_repository, section
 
-from nofall.artifact import notebook_params, schemas
+from nofall.artifact import notebook_params
 from nofall.artifact.configerrors import describe
 from nofall.artifact.summary import HEADLINES
 from nofall.core import io
@@ -28,27 +28,6 @@ from nofall.science.sphere_validation import circular, fitted_order
 from nofall.sphere import SphericalPendulum
 
 PEND = {"l": 1.0, "g": 9.81}
-KEY = re.compile(r"^[a-z][a-z0-9_]*$")
-
-
-@functools.cache
-def _schemas():
-    return schemas.load(ROOT / "workflow" / "schemas")
-
-
-@functools.cache
-def _defaults() -> dict:
-    sec: dict = {}
-    _schemas().validate(sec, "sphere.schema.yaml")  # fills in the defaults
-    return sec
-
-
-def section(**over) -> dict:
-    """The schema's default-filled section with ``over`` merged into each subsection (one level deep)."""
-    sec = copy.deepcopy(_defaults())
-    for k, v in over.items():
-        sec[k] = {**sec[k], **copy.deepcopy(v)} if isinstance(v, dict) else v
-    return sec
 
 
 # -- config errors -----------------------------------------------------------------------------------
@@ -74,7 +53,7 @@ def test_cross_key_errors_name_the_key(over, key):
                                        ({"regularized": {"eps": [1e-2]}}, "sphere.regularized.eps")])
 def test_a_bad_value_gets_an_error_naming_its_key(over, key):
     with pytest.raises(jsonschema.ValidationError) as err:
-        _schemas().validate(copy.deepcopy(over), "sphere.schema.yaml")
+        schemas_of_the_repository().validate(copy.deepcopy(over), "sphere.schema.yaml")
     assert key in describe(err.value, "sphere")
 
 
@@ -180,7 +159,8 @@ def test_the_family_rules_are_wired(tmp_path):
     assert r.returncode == 0, out
     for rule, n in (("sphere_validation", len(sf.ITEMS)), ("sphere_trajectories", 1), ("sphere_figures", 1),
                     ("sphere_numbers", 1), ("sphere_wazewski", 2), ("sphere_wazewski_table", 1),
-                    ("sphere_never_fall", 1), ("sphere_wazewski_figure", 1)):
+                    ("sphere_never_fall", 1), ("sphere_wazewski_figure", 1), ("sphere_sweep_chunk", 4),
+                    ("sphere_sweep_merge", 1)):
         assert re.search(rf"^{rule}\s+{n}$", out, re.M), (rule, out[-3000:])
 
 
@@ -248,6 +228,24 @@ def test_the_exit_map_figure_writes_pdf_and_png(tmp_path, waz_case):
     paths = [tmp_path / "exit_map.pdf", tmp_path / "exit_map.png"]
     fig.plot_exit_maps([(emap, cells, summary)], paths)
     assert all(p.stat().st_size > 1000 for p in paths)
+
+
+def test_the_shadowed_orbit_gets_numbers_and_a_case_without_one_gets_none():
+    row = {"orbit_kind": "stick_slip", "orbit_runs": "30", "orbit_residual": "5e-15", "orbit_theta_min": "0.0003",
+           "orbit_theta_max": "0.127", "orbit_multiplier_1": "89.80764", "orbit_multiplier_2": "2.43",
+           "orbit_y_max": "1e-16", "cone_theta_diff": "nan", "cone_multiplier": "nan", "planar_multiplier": "89.80765"}
+    out = ss._orbit_numbers("wazewski_linear_", row)
+    assert out["wazewski_linear_orbit_kind"] == "stick-slip" and out["wazewski_linear_orbit_runs"] == 30
+    assert out["wazewski_linear_planar_multiplier_rel_diff"] == pytest.approx(1e-5 / 89.80765)
+    assert math.isnan(out["wazewski_linear_cone_theta_diff"])  # numbers() drops NaN entries
+    assert out["wazewski_linear_orbit_found"] == 1 and out["wazewski_linear_orbit_in_plane"] == 1
+    assert out["wazewski_linear_orbit_on_cone"] == 0
+    none = {"wazewski_linear_orbit_found": 0, "wazewski_linear_orbit_in_plane": 0, "wazewski_linear_orbit_on_cone": 0}
+    assert ss._orbit_numbers("wazewski_linear_", {**row, "orbit_kind": ""}) == none
+    assert ss._orbit_numbers("wazewski_linear_", {**row, "orbit_kind": "nan"}) == none
+    cone = ss._orbit_numbers("wazewski_c_", {**row, "orbit_kind": "slip", "planar_multiplier": "nan",
+                                             "cone_theta_diff": "7e-13", "cone_multiplier": "534.0"})
+    assert cone["wazewski_c_orbit_on_cone"] == 1 and cone["wazewski_c_orbit_in_plane"] == 0
 
 
 def test_the_survivor_run_is_the_run_that_gave_t_direct(waz_case):
