@@ -26,6 +26,7 @@ FAMILY_OF = {
     "nofall.science.stribeck_survival": "nofall.families.friction",
     "nofall.science.sphere_validation": "nofall.families.sphere",
     "nofall.science.sphere_never_fall": "nofall.families.sphere_survivors",
+    "nofall.science.sphere_sweeps": "nofall.families.sphere_sweeps",
 }
 
 
