@@ -78,7 +78,7 @@ def test_a_package_of_an_optional_extra_only_is_caught():
 
 
 def test_markdown_table_formats_rows_for_a_notebook():
-    from nofall.core.io import markdown_table
+    from nofall.artifact.markdown import markdown_table
 
     rows = [{"a": 1.23456789, "b": "x|y", "c": True}, {"a": 2.0, "b": "z", "c": False}]
     assert markdown_table(rows).splitlines() == ["| a | b | c |", "|---|---|---|", "| 1.23457 | x\\|y | True |",
