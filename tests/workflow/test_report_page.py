@@ -20,11 +20,12 @@ PAGE = ROOT / "workflow" / "report" / "workflow.rst"
 #: The path expression of every ``report(...)`` registration in the rule files.
 
 
-def _render(text: str, config: dict) -> tuple[str, list[str]]:
+def _render(text: str, config: dict, wildcards: dict | None = None) -> tuple[str, list[str]]:
     class Snakemake:
         pass
 
     Snakemake.config = config
+    Snakemake.wildcards = type("Wildcards", (), wildcards or {})
     body = jinja2.Environment(undefined=jinja2.StrictUndefined).from_string(text).render(snakemake=Snakemake)
     warnings: list[str] = []
 
@@ -49,6 +50,14 @@ def test_the_landing_page_renders_without_a_warning():
     assert "How to read this report" in html and "summary.md" in html and "nofall restore" in html
     for key in config:  # the config's sections are named, from the run's config
         assert key in html, key
+
+
+@pytest.mark.parametrize("caption", sorted(p.name for p in PAGE.parent.glob("*.rst") if p != PAGE))
+def test_every_caption_renders_without_a_warning(caption):
+    # a bare |x| in reStructuredText is a substitution reference: the report shows an error in its place
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    _, warnings = _render((PAGE.parent / caption).read_text(), config, {"notebook": "sphere", "sweep": "harmonic_w1"})
+    assert warnings == []
 
 
 def test_a_broken_page_would_be_caught():
