@@ -134,19 +134,11 @@ def atlas_numbers(rows: Sequence[Mapping[str, Any]], atlas: Mapping[str, Any]) -
            "atlas_slip_radius_last": float(atlas["slip_radii"][-1]), "atlas_budget": float(atlas["budget"]),
            "atlas_sweeps": len(atlas["sweeps"]), "atlas_n_fine_radii": len(fine),
            # certified at a fine radius: uniqueness is stated in that thinner J only
-           "atlas_certified_fine": sum(1 for r in rows if str(r.get("certified")).lower() == "true"
-                                       and _finite_float(r.get("radius")) in fine)}
+           "atlas_certified_fine": sum(1 for r in rows if r["certified"] and r["radius"] in fine)}
     if fine:
         out["atlas_fine_radius_first"], out["atlas_fine_radius_last"] = fine[0], fine[-1]
     return out
 
-
-def _finite_float(v: Any) -> float:
-    """A table cell as a float (NaN where it is empty or not a number)."""
-    try:
-        return float(v)
-    except (TypeError, ValueError):
-        return math.nan
 
 
 def run_case(case: Mapping[str, Any], pendulum: Mapping[str, Any], prec: int, radius: float) -> tuple[dict, float]:

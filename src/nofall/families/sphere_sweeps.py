@@ -10,7 +10,7 @@ import math
 from typing import Any, Mapping, Sequence
 
 from nofall.core.survivor_classes import CLASSES, NEAR_REST_MOTION
-from nofall.families.sphere_survivors import CONE_MATCH_TOL
+from nofall.families.sphere_survivors import CONE_MATCH_TOL, _truth
 
 
 def n_chunks(sec: Mapping[str, Any]) -> int:
@@ -43,14 +43,6 @@ def run_chunk(pendulum: Mapping[str, float], sec: Mapping[str, Any], i: int, pro
     return S.run_chunk(pendulum, sec["sweeps"], i, progress)
 
 
-def _f(v: Any) -> float:
-    return float(v)
-
-
-def _truth(v: Any) -> bool:
-    return v is True or str(v) == "True"
-
-
 def numbers(rows: Sequence[Mapping[str, Any]], horizon: Sequence[Mapping[str, Any]],
             sec: Mapping[str, Any]) -> dict[str, Any]:
     """The numbers.json entries of the sweeps (``sweep_...``): counts per forcing and class, the rest region
@@ -67,26 +59,26 @@ def numbers(rows: Sequence[Mapping[str, Any]], horizon: Sequence[Mapping[str, An
         out[p + "points"] = len(rs)
         for c in CLASSES:
             out[p + c] = sum(1 for r in rs if r["survivor_class"] == c)
-        rest = [r for r in rs if _f(r["amp_over_g"]) <= _f(r["mu"])]
+        rest = [r for r in rs if float(r["amp_over_g"]) <= float(r["mu"])]
         out[p + "rest_region"] = len(rest)
         out[p + "rest_region_equilibria"] = sum(1 for r in rest if r["survivor_class"] == "permanent_equilibrium")
         per = [r for r in rs if r["survivor_class"] == "periodic"]
-        near = [r for r in per if _f(r["orbit_motion"]) <= NEAR_REST_MOTION]
+        near = [r for r in per if float(r["orbit_motion"]) <= NEAR_REST_MOTION]
         out[p + "near_rest"] = len(near)
-        moving = [r for r in per if _f(r["orbit_motion"]) > NEAR_REST_MOTION]
+        moving = [r for r in per if float(r["orbit_motion"]) > NEAR_REST_MOTION]
         out[p + "moving_orbits"] = len(moving)
         out[p + "stick_slip"] = sum(1 for r in moving if r["orbit_kind"] == "stick_slip")
-        mults = [_f(r["orbit_multiplier_1"]) for r in moving]
+        mults = [float(r["orbit_multiplier_1"]) for r in moving]
         if mults:
             out[p + "multiplier_min"], out[p + "multiplier_max"] = min(mults), max(mults)
         out[p + "errors"] = sum(1 for r in rs if r["located"] == "error")
         out[p + "unresolved"] = sum(1 for r in rs if r["located"] == "unresolved_jump")
-    cones = [r for r in rows if r["forcing"] == "circular" and math.isfinite(_f(r["cone_theta"]))]
+    cones = [r for r in rows if r["forcing"] == "circular" and math.isfinite(float(r["cone_theta"]))]
     out["sweep_cone_points"] = len(cones)
-    out["sweep_cone_shadowed"] = sum(1 for r in cones if _f(r["cone_theta_diff"]) <= CONE_MATCH_TOL)
-    out["sweep_cone_all_unstable"] = all(_f(r["cone_max_multiplier"]) > 1.0 for r in cones) if cones else False
+    out["sweep_cone_shadowed"] = sum(1 for r in cones if float(r["cone_theta_diff"]) <= CONE_MATCH_TOL)
+    out["sweep_cone_all_unstable"] = all(float(r["cone_max_multiplier"]) > 1.0 for r in cones) if cones else False
     hz = sorted(float(T) for T in sw["horizons"])
-    at = {T: [h for h in horizon if _f(h["horizon"]) == T] for T in hz}
+    at = {T: [h for h in horizon if float(h["horizon"]) == T] for T in hz}
     out["sweep_horizons"] = ", ".join(f"{T:g}" for T in hz)
     out["sweep_horizon_runs"] = len(at[hz[0]])
     for name, T in (("first", hz[0]), ("last", hz[-1])):
@@ -94,7 +86,7 @@ def numbers(rows: Sequence[Mapping[str, Any]], horizon: Sequence[Mapping[str, An
         out[f"sweep_horizon_{name}_changed"] = sum(1 for h in at[T] if h["survivor_class"] != h["class_at_t1"])
     out["sweep_horizon_last_all_rest"] = all(h["survivor_class"] in ("permanent_equilibrium", "boundary")
                                              for h in at[hz[-1]] if _truth(h["survived"]))
-    t_up = [_f(h["t_up"]) for h in horizon if not _truth(h["survived"]) and math.isfinite(_f(h["t_up"]))]
+    t_up = [float(h["t_up"]) for h in horizon if not _truth(h["survived"]) and math.isfinite(float(h["t_up"]))]
     if t_up:
         out["sweep_fall_time_min"], out["sweep_fall_time_max"] = min(t_up), max(t_up)
     return out

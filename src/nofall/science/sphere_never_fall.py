@@ -44,12 +44,22 @@ def forcing(kind: str, A: float, omega: float) -> PivotForcing:
 IN_PLANE_TOL = 1e-12
 
 
-def orbit_summary(pend: SphericalPendulum, kind: str, A: float, omega: float, orbit) -> dict[str, Any]:
+def cone_reference(pend: SphericalPendulum, kind: str, A: float, omega: float,
+                   rtol: float = 1e-12) -> tuple[float, float] | None:
+    """(polar angle [rad], largest |multiplier|) of the steady cone (closed form; ``cone_multipliers`` from
+    its state) under circular forcing above mu g, else None (no cone)."""
+    if not (kind == "circular" and A > pend.mu * pend.g):
+        return None
+    return cone(pend, A, omega)[0], float(np.abs(cone_multipliers(pend, A, omega, rtol=rtol).multipliers).max())
+
+
+def orbit_summary(pend: SphericalPendulum, kind: str, A: float, omega: float, orbit,
+                  cone_ref: tuple[float, float] | None) -> dict[str, Any]:
     """The numerically closed orbit the located start shadows (NaN columns if none): its kind, residual,
-    polar-angle range, the two largest |multipliers|, max |u_y| over a period, how far it moves; against the cone's closed
-    form (circular forcing, A > mu g) the difference of polar angles and the cone's largest |multiplier|
-    (``cone_multipliers``, from the closed-form state); for an orbit in the plane y = 0 the
-    planar orbit search's multiplier from the same rest point and time (``planar_multiplier``)."""
+    polar-angle range, the two largest |multipliers|, max |u_y| over a period, how far it moves; against the
+    cone ``cone_ref`` (``cone_reference``; None: no cone) the difference of polar angles and the cone's
+    largest |multiplier|; for an orbit in the plane y = 0 the planar orbit search's multiplier from the
+    same rest point and time (``planar_multiplier``)."""
     row: dict[str, Any] = dict.fromkeys(ORBIT_COLUMNS, math.nan)
     row["orbit_kind"] = "" if orbit is None else orbit.kind
     if orbit is None:
@@ -59,10 +69,9 @@ def orbit_summary(pend: SphericalPendulum, kind: str, A: float, omega: float, or
                orbit_theta_max=orbit.theta_range[1], orbit_multiplier_1=mods[0], orbit_multiplier_2=mods[1],
                orbit_y_max=float(np.abs(orbit.trajectory.u[:, 1]).max()), orbit_runs=orbit.n_runs,
                orbit_motion=orbit.motion)
-    if kind == "circular" and A > pend.mu * pend.g:
-        theta = cone(pend, A, omega)[0]
+    if cone_ref is not None:
+        theta, row["cone_multiplier"] = cone_ref
         row["cone_theta_diff"] = max(abs(orbit.theta_range[0] - theta), abs(orbit.theta_range[1] - theta))
-        row["cone_multiplier"] = float(np.abs(cone_multipliers(pend, A, omega).multipliers).max())
     if kind == "linear" and orbit.kind == "stick_slip" and row["orbit_y_max"] <= IN_PLANE_TOL:
         u = orbit.u0
         planar = find_periodic(Pendulum(pend.l, pend.g, friction=pend.law), Forcing.harmonic(A, omega),
@@ -118,7 +127,8 @@ def wazewski_case(pend: SphericalPendulum, kind: str, A: float, omega: float, t1
     """(summary row, cell rows, exit-map rows) of one configured case."""
     f = forcing(kind, A, omega)
     r = wazewski_sphere(pend, f, t1, tol=tol, rtol=rtol, n_edge=n_edge)
-    summary = {**wazewski_summary(r), **orbit_summary(pend, kind, A, omega, r.orbit)}
+    cone_ref = None if r.orbit is None else cone_reference(pend, kind, A, omega)
+    summary = {**wazewski_summary(r), **orbit_summary(pend, kind, A, omega, r.orbit, cone_ref)}
     return summary, cell_rows(r), exit_map_rows(pend, f, map_n, t1, map_rtol)
 
 

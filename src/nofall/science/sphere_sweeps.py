@@ -17,14 +17,9 @@ from __future__ import annotations
 import math
 from typing import Any, Mapping, Sequence
 
-import numpy as np
-
-from nofall.science.sphere_never_fall import ORBIT_COLUMNS, forcing, orbit_summary
-from nofall.sphere import SphericalPendulum, simulate_sphere, wazewski_sphere
-from nofall.sphere.closed import cone
-from nofall.sphere.cones import cone_multipliers
+from nofall.science.sphere_never_fall import ORBIT_COLUMNS, cone_reference, forcing, located_run, orbit_summary
+from nofall.sphere import SphericalPendulum, wazewski_sphere
 from nofall.sphere.wazewski import classify_run, time_up
-from nofall.sphere.winding import disk_start
 
 #: The columns of one grid point's row.
 COLUMNS = ("forcing", "mu", "amp_over_g", "amplitude", "omega", "mu_sup_over_g", "survivor_class", "located",
@@ -45,26 +40,24 @@ def run_point(pend: SphericalPendulum, kind: str, ratio: float, omega: float, t1
     f = forcing(kind, A, omega)
     head = {"forcing": kind, "mu": pend.mu, "amp_over_g": float(ratio), "amplitude": A, "omega": float(omega),
             "mu_sup_over_g": pend.mu * A / pend.g}
-    cone_cols = {"cone_theta": math.nan, "cone_max_multiplier": math.nan}
-    if kind == "circular" and A > pend.mu * pend.g:
-        cone_cols = {"cone_theta": cone(pend, A, omega)[0],
-                     "cone_max_multiplier": float(np.abs(cone_multipliers(pend, A, omega, rtol=rtol).multipliers).max())}
+    cone_ref = cone_reference(pend, kind, A, omega, rtol)
+    cone_cols = dict(zip(("cone_theta", "cone_max_multiplier"), cone_ref or (math.nan, math.nan)))
     try:
         r = wazewski_sphere(pend, f, t1, tol=tol, rtol=rtol, n_edge=n_edge, boundary_tol=boundary_tol)
     except RuntimeError as e:
         row = {**head, "survivor_class": "none", "located": "error", "reason": f"the subdivision stopped: {e}",
                **dict.fromkeys(("cell_size", "t_direct", "x", "y"), math.nan),
                **dict.fromkeys(("n_cells", "final_winding", "n_trajectories"), 0),
-               **orbit_summary(pend, kind, A, omega, None), **cone_cols}
+               **orbit_summary(pend, kind, A, omega, None, cone_ref), **cone_cols}
         return {k: row[k] for k in COLUMNS}, []
     row = {**head, "survivor_class": r.survivor_class, "located": r.located, "reason": r.reason,
            "cell_size": r.cell_size, "n_cells": len(r.cells), "final_winding": r.cells[-1].winding if r.cells else 0,
            "n_trajectories": r.n_trajectories, "t_direct": r.t_direct, "x": r.start_xy[0], "y": r.start_xy[1],
-           **orbit_summary(pend, kind, A, omega, r.orbit), **cone_cols}
+           **orbit_summary(pend, kind, A, omega, r.orbit, cone_ref), **cone_cols}
     hz = []
     if math.isfinite(r.start_xy[0]):
         for T in horizons:
-            tr = simulate_sphere(pend, f, disk_start(*r.start_xy), t0=0.0, t1=float(T), rtol=rtol)
+            tr = located_run(pend, kind, A, omega, *r.start_xy, float(T), rtol)
             cls = classify_run(pend, f, tr, boundary_tol, rtol)[0]
             t_up = time_up(tr, T)
             hz.append({"forcing": kind, "mu": pend.mu, "amp_over_g": float(ratio), "horizon": float(T),

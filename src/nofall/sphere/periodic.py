@@ -100,10 +100,10 @@ class _Map:
     def __init__(self, pend: SphericalPendulum, f: PivotForcing, period: float, rtol: float) -> None:
         self.pend, self.f, self.period, self.rtol, self.n = pend, f, period, rtol, 0
 
-    def run(self, u: np.ndarray, v: np.ndarray, t0: float, t1: float | None = None) -> SphereTrajectory:
+    def run(self, u: np.ndarray, v: np.ndarray, t0: float) -> SphereTrajectory:
+        """One period from (u, v) at t0."""
         self.n += 1
-        return simulate_sphere(self.pend, self.f, u, v, t0=t0, t1=t0 + self.period if t1 is None else t1,
-                               rtol=self.rtol)
+        return simulate_sphere(self.pend, self.f, u, v, t0=t0, t1=t0 + self.period, rtol=self.rtol)
 
     def stick_map(self, xy: np.ndarray, tau: float) -> np.ndarray:
         """R(x, y) - (x, y); NaN where the run from rest falls, fails or is not at rest at tau + T."""
