@@ -431,6 +431,7 @@ sphere:
   eps_delta: {mu: 0.5, theta: 0.3, phi: 0.0, speed: 0.5, t1: 2.0, deltas: [1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6, 1.0e-7, 1.0e-8]}
   wazewski:
     t1: 8.0
+    t1_max: 16.0   # the horizon rises, a period at a time, while every split meets a survivor
     tol: 1.0e-10
     rtol: 1.0e-12
     n_edge: 4
@@ -446,6 +447,7 @@ sphere:
     mus: [0.1, 0.3, 0.5, 0.8]
     ratios: [0.2, 0.6, 1.0, 1.4]
     t1: 8.0
+    t1_max: 16.0
     tol: 1.0e-10
     rtol: 1.0e-12
     n_edge: 4

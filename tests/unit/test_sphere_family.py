@@ -165,13 +165,14 @@ def test_the_family_rules_are_wired(tmp_path):
 
 
 # -- motions that never fall: Ważewski per case, rest or a proved cone -----------------------------------
-WAZ_CHEAP = {"t1": 3.0, "tol": 1e-3, "rtol": 1e-10, "map_n": 9,
+WAZ_CHEAP = {"t1": 3.0, "t1_max": 3.0, "tol": 1e-3, "rtol": 1e-10, "map_n": 9,
              "cases": [{"name": "circular", "forcing": "circular", "mu": 0.3, "amplitude": 8.0, "omega": 3.0}]}
 
 
 @pytest.mark.parametrize("over, key", [
     ({"wazewski": {"cases": [WAZ_CHEAP["cases"][0]] * 2}}, "sphere.wazewski.cases names"),
     ({"wazewski": {"tol": 1e-11, "rtol": 1e-12}}, "sphere.wazewski.tol"),
+    ({"wazewski": {"t1": 8.0, "t1_max": 6.0}}, "sphere.wazewski.t1_max"),
 ])
 def test_never_fall_cross_key_errors_name_the_key(over, key):
     with pytest.raises(ValueError, match=re.escape(key)):
@@ -219,6 +220,19 @@ def test_the_never_fall_numbers_have_macro_keys(waz_case, nf_rows):
     assert all(KEY.match(k) for k in out)
     assert out["nf_rest_iff_below"] is True and out["nf_cone_iff_above"] is True and out["nf_every_amplitude"] is True
     assert out["wazewski_circular_rim_winding"] == 1 and out["nf_rows"] == 2 and out["nf_all_unstable"] is True
+    assert out["wazewski_t1_max"] == 3.0 and out["wazewski_circular_horizon"] == float(waz_case[0]["horizon"])
+
+
+def test_a_case_is_reported_against_its_cell_floor(waz_case, nf_rows):
+    sec = section(wazewski={"tol": 1e-10, "rtol": 1e-12})
+    row = {**waz_case[0], "orbit_multiplier_1": "89.8", "orbit_multiplier_2": "2.43", "cell_size": "0.0069"}
+    out = ss.numbers([row], nf_rows, sec)
+    assert out["wazewski_circular_at_tol"] is False
+    assert out["wazewski_circular_cell_floor"] == pytest.approx(1e-10 ** (math.log(2.43) / math.log(89.8)))
+    assert out["wazewski_circular_h_needed"] == pytest.approx(1e-10 ** (math.log(89.8) / math.log(2.43)))
+    assert ss.numbers([{**row, "cell_size": "8e-12"}], nf_rows, sec)["wazewski_circular_at_tol"] is True
+    no_orbit = ss.numbers([{**row, "orbit_multiplier_1": "nan", "orbit_multiplier_2": "nan"}], nf_rows, sec)
+    assert "wazewski_circular_cell_floor" not in no_orbit and "wazewski_circular_h_needed" not in no_orbit
 
 
 def test_the_exit_map_figure_writes_pdf_and_png(tmp_path, waz_case):

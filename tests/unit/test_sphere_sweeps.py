@@ -64,7 +64,9 @@ def test_chunks_are_one_per_forcing_and_mu_and_a_bad_chunk_is_refused():
 
 @pytest.mark.parametrize("over, key", [
     ({"tol": 1e-11, "rtol": 1e-12}, "sphere.sweeps.tol"),
-    ({"horizons": [5.0], "t1": 8.0}, "sphere.sweeps.horizons"),
+    ({"horizons": [5.0], "t1": 8.0, "t1_max": 8.0}, "sphere.sweeps.horizons"),
+    ({"horizons": [10.0], "t1": 8.0, "t1_max": 12.0}, "sphere.sweeps.horizons"),
+    ({"t1": 8.0, "t1_max": 6.0}, "sphere.sweeps.t1_max"),
 ])
 def test_sweep_cross_key_errors_name_the_key(over, key):
     with pytest.raises(ValueError, match=re.escape(key)):
@@ -72,8 +74,9 @@ def test_sweep_cross_key_errors_name_the_key(over, key):
 
 
 def _row(kind, mu, ratio, cls, motion=math.nan, located="survivor_sample", cone_diff=math.nan, cone_theta=math.nan,
-         m1=math.nan, orbit_kind=""):
+         m1=math.nan, orbit_kind="", m2=math.nan, cell=0.1, horizon=8.0):
     return {"forcing": kind, "mu": str(mu), "amp_over_g": str(ratio), "survivor_class": cls, "orbit_motion": str(motion),
+            "orbit_multiplier_2": str(m2), "cell_size": str(cell), "horizon": str(horizon),
             "located": located, "cone_theta_diff": str(cone_diff), "cone_theta": str(cone_theta),
             "cone_max_multiplier": "534.0", "orbit_multiplier_1": str(m1), "orbit_kind": orbit_kind}
 
@@ -81,10 +84,11 @@ def _row(kind, mu, ratio, cls, motion=math.nan, located="survivor_sample", cone_
 def test_the_sweep_numbers_count_classes_near_rests_cones_and_horizons():
     rows = [_row("linear", 0.8, 0.2, "permanent_equilibrium"),
             _row("linear", 0.3, 0.2, "periodic", motion=1e-10, m1=1.0, orbit_kind="slip"),
-            _row("linear", 0.5, 1.0, "periodic", motion=0.2, m1=234.9, orbit_kind="stick_slip"),
+            _row("linear", 0.5, 1.0, "periodic", motion=0.2, m1=234.9, orbit_kind="stick_slip", m2=3.9,
+                 cell=0.0112),
             _row("circular", 0.3, 1.0, "finite_horizon", located="unresolved_jump", cone_theta=0.4),
             _row("circular", 0.5, 1.0, "periodic", motion=0.5, cone_diff=3e-13, cone_theta=0.4, m1=641.6,
-                 orbit_kind="slip"),
+                 orbit_kind="slip", m2=641.6, cell=8e-11, horizon=10.1),
             _row("circular", 0.8, 1.4, "none", located="error", cone_theta=0.6)]
     hz = [{"horizon": str(T), "survived": str(s), "t_up": str(t), "survivor_class": c, "class_at_t1": c1}
           for T in (20.0, 80.0)
@@ -101,6 +105,11 @@ def test_the_sweep_numbers_count_classes_near_rests_cones_and_horizons():
     assert out["sweep_horizons"] == "20, 80" and out["sweep_horizon_runs"] == 2
     assert out["sweep_horizon_first_survived"] == 1 and out["sweep_horizon_last_changed"] == 1
     assert out["sweep_horizon_last_all_rest"] is True and out["sweep_fall_time_max"] == 8.4
+    assert (out["sweep_linear_at_tol"], out["sweep_circular_at_tol"]) == (0, 1)
+    assert (out["sweep_linear_raised"], out["sweep_circular_raised"]) == (0, 1)
+    floor = (100.0 * 1e-12) ** (math.log(3.9) / math.log(234.9))  # the default rtol
+    assert out["sweep_linear_floor_ratio_min"] == pytest.approx(0.0112 / floor)
+    assert out["sweep_circular_floor_ratio_max"] == pytest.approx(0.8)
 
 
 def test_the_class_diagram_writes_pdf_and_png(tmp_path):

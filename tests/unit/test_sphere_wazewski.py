@@ -177,3 +177,77 @@ def test_the_subdivision_locates_a_start_in_a_cell_of_non_zero_winding(forcing):
         b = simulate_sphere_batch(pend, f, U, np.zeros_like(U), 0.0, 4.0, 1e-10)
         t_up = np.where(b["status"] == "exit", b["exit_time"], 4.0)
         assert t_up.max() < r.t_direct if far else t_up.max() <= r.t_direct, (d, t_up, r.t_direct)
+
+
+def _same(a, b):
+    return [v[0] for v in a] == [v[0] for v in b] and np.array_equal([v[1:] for v in a], [v[1:] for v in b],
+                                                                     equal_nan=True)
+
+
+def test_the_sampler_counts_survival_against_its_horizon_without_running_again():
+    pts = [(0.3, 0.1), (0.05, 0.02), (-0.6, 0.4), (0.0, 0.9)]
+    s = Sampler(PEND, LINEAR, 0.0, 3.0, 1e-10, horizon=0.5)
+    early = s.run(pts)
+    n = s.n_trajectories
+    s.raise_horizon(3.0)
+    late = s.run(pts)
+    assert s.n_trajectories == n == len(pts)
+    assert _same(late, Sampler(PEND, LINEAR, 0.0, 3.0, 1e-10).run(pts))  # the same runs as a horizon of t1
+    moved = 0
+    for a, b in zip(early, late):
+        if b[0] == "exit" and b[2] <= 0.5:
+            assert _same([a], [b])
+        else:
+            assert a[0] == "survived"
+            moved += b[0] == "exit"
+    assert moved >= 1  # a start that falls between the two horizons counts as a survivor of the first
+    with pytest.raises(ValueError, match="horizon must lie in"):
+        s.raise_horizon(2.0)
+    with pytest.raises(ValueError, match="horizon must lie in"):
+        Sampler(PEND, LINEAR, 0.0, 3.0, 1e-10, horizon=4.0)
+
+
+CIRCULAR = PivotForcing(x=Forcing.harmonic(8.0, 3.0, phase=math.pi / 2), y=Forcing.harmonic(8.0, 3.0))
+
+
+def test_a_rising_horizon_lets_the_splits_pass_beside_the_survivors():
+    # Under circular forcing the starts that stay up to the horizon gather around the cone's stable set,
+    # shrinking ~534 times a period: at t1 = 2 s a split of a cell of ~0.05 already meets one; with the
+    # horizon free to rise to 6 s the splits pass beside them down to a cell of 1e-6.
+    pend = SphericalPendulum(l=1.0, g=9.81, mu=0.3)
+    fixed = wazewski_sphere(pend, CIRCULAR, t1=2.0, tol=1e-6, rtol=1e-12)
+    risen = wazewski_sphere(pend, CIRCULAR, t1=2.0, tol=1e-6, rtol=1e-12, t1_max=6.0)
+    assert fixed.located == "survivor_sample" and fixed.cell_size > 1e-3 and fixed.horizon == 2.0
+    # the located start stays up to the horizon, in (or on the edge of a child of) a cell of size <= tol
+    assert risen.located in ("cell_centre", "survivor_sample") and risen.cell_size <= 1e-6
+    assert 2.0 < risen.horizon <= 6.0 and risen.t_direct == risen.horizon and risen.t1 == 2.0
+    assert all(c.winding != 0 for c in risen.cells) and risen.survivor_class == "periodic"
+    hs = [c.t1 for c in risen.cells]
+    assert hs == sorted(hs) and hs[0] == 2.0 and hs[-1] == risen.horizon
+    k = hs.count(2.0)  # up to the first rise, the same cells as at the fixed horizon
+    assert [(c.x0, c.x1, c.y0, c.y1, c.winding) for c in risen.cells[:k]] == \
+        [(c.x0, c.x1, c.y0, c.y1, c.winding) for c in fixed.cells[:k]]
+    with pytest.raises(ValueError, match="t1_max must be >= t1"):
+        wazewski_sphere(pend, CIRCULAR, t1=4.0, t1_max=3.0)
+
+
+def test_the_cell_floor_is_h_min_for_equal_moduli_and_coarser_for_unequal_ones():
+    from nofall.sphere.wazewski import cell_floor
+
+    assert cell_floor(534.0, 534.0, 1e-10) == pytest.approx(1e-10, rel=1e-12)
+    assert cell_floor(2.43, 89.8, 1e-10) == pytest.approx(1e-10 ** (math.log(2.43) / math.log(89.8)))
+    assert 0.01 < cell_floor(89.8, 2.43, 1e-10) < 0.012  # the planar orbit seen in the sphere
+    assert math.isnan(cell_floor(89.8, 1.0, 1e-10)) and math.isnan(cell_floor(math.nan, 2.0, 1e-10))
+
+
+def test_under_linear_forcing_the_subdivision_stops_near_the_cell_floor_and_keeps_its_survivor():
+    # The planar stick-slip orbit (multipliers 89.8 in the plane, 2.43 across) bounds the cells doubles
+    # can decide near ~0.01 (cell_floor): the rising horizon ends in an undecided split there, and the
+    # survivor that made the horizon rise last, which stays up to its horizon, is the located start.
+    from nofall.sphere.wazewski import H_MIN_RTOL, cell_floor
+
+    r = wazewski_sphere(PEND, LINEAR, t1=2.0, tol=1e-6, rtol=1e-12, t1_max=14.0)
+    assert r.located == "survivor_sample" and r.cell_size > 1e-6 and 2.0 < r.horizon < 14.0
+    assert r.t_direct == r.horizon and r.survivor_class == "periodic" and r.orbit.kind == "stick_slip"
+    m1, m2 = (abs(z) for z in r.orbit.multipliers[:2])
+    assert 0.1 < r.cell_size / cell_floor(m1, m2, H_MIN_RTOL * 1e-12) < 10.0

@@ -164,6 +164,7 @@ properties:
     description: "Ważewski's winding subdivision of the disk of rest starts (docs/sphere.md §9), one run per case"
     properties:
       t1: {$ref: "#/$defs/horizon", default: 8.0, description: "horizon of every rest start [s]"}
+      t1_max: {$ref: "#/$defs/horizon", default: 16.0, description: "latest horizon the subdivision may rise to [s], >= t1"}
       tol: {type: number, minimum: 1.0e-14, maximum: 1, default: 1.0e-10, description: "final cell size in (x, y)"}
       rtol: {$ref: "#/$defs/rtol", default: 1.0e-12}
       n_edge: {type: integer, minimum: 2, maximum: 64, default: 4, description: "initial samples per cell edge"}
@@ -210,8 +211,9 @@ properties:
       ratios: {type: array, minItems: 1, uniqueItems: true, items: {type: number, exclusiveMinimum: 0, maximum: 10},
                default: [0.2, 0.6, 1.0, 1.4], description: "A / g"}
       t1: {$ref: "#/$defs/horizon", default: 8.0, description: "horizon of the subdivision's rest starts [s]"}
+      t1_max: {$ref: "#/$defs/horizon", default: 16.0, description: "latest horizon the subdivision may rise to [s], >= t1"}
       tol: {type: number, minimum: 1.0e-14, maximum: 1, default: 1.0e-10, description: "final cell size in (x, y)"}
       rtol: {$ref: "#/$defs/rtol", default: 1.0e-12}
       n_edge: {type: integer, minimum: 2, maximum: 64, default: 4, description: "initial samples per cell edge"}
       horizons: {type: array, minItems: 1, uniqueItems: true, items: {$ref: "#/$defs/horizon"}, default: [20.0, 40.0, 80.0],
-                 description: "horizons [s] of the located start's check run, each > t1"}
+                 description: "horizons [s] of the located start's check run, each > t1_max"}

@@ -12,7 +12,7 @@ from typing import Any, Mapping, Sequence
 
 #: The columns of the table results/sphere/wazewski.csv (one row per case).
 SUMMARY_COLUMNS = ("case", "forcing", "mu", "amplitude", "omega", "theta", "phi", "x", "y", "cell_size", "n_cells",
-                   "rim_winding", "final_winding", "n_trajectories", "t_direct", "t1", "survived", "survivor_class",
+                   "rim_winding", "final_winding", "n_trajectories", "t_direct", "t1", "t1_max", "horizon", "survived", "survivor_class",
                    "located", "reason", "rim_check", "orbit_kind", "orbit_residual", "orbit_theta_min",
                    "orbit_theta_max", "orbit_multiplier_1", "orbit_multiplier_2", "orbit_y_max", "orbit_runs",
                    "orbit_motion", "cone_theta_diff", "cone_multiplier", "planar_multiplier")
@@ -37,6 +37,8 @@ def check_section(sec: Mapping[str, Any]) -> None:
     if not w["tol"] * (1.0 + 1e-9) >= 100.0 * w["rtol"]:
         raise ValueError(f"config sphere.wazewski.tol must be at least 100 rtol = {100.0 * w['rtol']!r} (a cell must "
                          f"be wider than the exit azimuth's integration error), got {w['tol']!r}")
+    if not w["t1_max"] >= w["t1"]:
+        raise ValueError(f"config sphere.wazewski.t1_max must be >= t1 = {w['t1']!r}, got {w['t1_max']!r}")
 
 
 def case_section(sec: Mapping[str, Any], name: str) -> dict[str, Any]:
@@ -56,7 +58,7 @@ def run_case(pendulum: Mapping[str, float], cs: Mapping[str, Any]):
     c = cs["case"]
     pend = SphericalPendulum(pendulum["l"], pendulum["g"], c["mu"])
     summary, cells, emap = wazewski_case(pend, c["forcing"], c["amplitude"], c["omega"], cs["t1"], cs["tol"],
-                                         cs["rtol"], cs["n_edge"], cs["map_n"], cs["map_rtol"])
+                                         cs["rtol"], cs["n_edge"], cs["map_n"], cs["map_rtol"], cs["t1_max"])
     head = {"case": c["name"], "forcing": c["forcing"], "mu": c["mu"], "amplitude": c["amplitude"], "omega": c["omega"]}
     return {**head, **summary}, cells, emap
 
@@ -73,7 +75,7 @@ def survivor_run(pendulum: Mapping[str, float], cs: Mapping[str, Any], summary: 
     if not (math.isfinite(x) and math.isfinite(y)):
         raise ValueError(f"case {c['name']!r} located no start (class {summary['survivor_class']!r})")
     pend = SphericalPendulum(pendulum["l"], pendulum["g"], c["mu"])
-    run = located_run(pend, c["forcing"], c["amplitude"], c["omega"], x, y, cs["t1"], cs["rtol"])
+    run = located_run(pend, c["forcing"], c["amplitude"], c["omega"], x, y, float(summary["horizon"]), cs["rtol"])
     return forcing(c["forcing"], c["amplitude"], c["omega"]), run
 
 
@@ -121,12 +123,21 @@ def numbers(summaries: Sequence[Mapping[str, Any]], nf: Sequence[Mapping[str, An
     """The numbers.json entries of the Ważewski cases (``wazewski_<case>_...``) and of the rest/cone table
     (``nf_...``): keys [a-z0-9_]+."""
     w = sec["wazewski"]
-    out: dict[str, Any] = {"wazewski_t1": float(w["t1"]), "wazewski_tol": float(w["tol"]),
+    from nofall.sphere.wazewski import H_MIN_RTOL, cell_floor
+
+    out: dict[str, Any] = {"wazewski_t1": float(w["t1"]), "wazewski_t1_max": float(w["t1_max"]),
+                           "wazewski_tol": float(w["tol"]),
                            "wazewski_rtol": float(w["rtol"]), "wazewski_map_n": int(w["map_n"])}
     for s in summaries:
         p = f"wazewski_{s['case']}_"
-        for k in ("mu", "amplitude", "omega", "theta", "phi", "cell_size", "t_direct"):
+        for k in ("mu", "amplitude", "omega", "theta", "phi", "cell_size", "t_direct", "horizon"):
             out[p + k] = float(s[k])
+        out[p + "at_tol"] = float(s["cell_size"]) <= float(w["tol"]) * (1.0 + 1e-9)
+        floor = cell_floor(float(s["orbit_multiplier_1"]), float(s["orbit_multiplier_2"]), H_MIN_RTOL * float(w["rtol"]))
+        if math.isfinite(floor):  # and the sampling limit a cell of tol would need there
+            m = sorted(abs(float(s[k])) for k in ("orbit_multiplier_1", "orbit_multiplier_2"))
+            out[p + "cell_floor"] = floor
+            out[p + "h_needed"] = float(w["tol"]) ** (math.log(m[1]) / math.log(m[0]))
         for k in ("n_cells", "rim_winding", "final_winding", "n_trajectories"):
             out[p + k] = int(float(s[k]))
         out[p + "survived"] = _truth(s["survived"])

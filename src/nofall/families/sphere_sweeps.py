@@ -27,8 +27,11 @@ def check_section(sec: Mapping[str, Any]) -> None:
     if not sw["tol"] * (1.0 + 1e-9) >= 100.0 * sw["rtol"]:
         raise ValueError(f"config sphere.sweeps.tol must be at least 100 rtol = {100.0 * sw['rtol']!r} (a cell must "
                          f"be wider than the exit azimuth's integration error), got {sw['tol']!r}")
-    if any(not h > sw["t1"] for h in sw["horizons"]):
-        raise ValueError(f"config sphere.sweeps.horizons must all exceed t1 = {sw['t1']!r}, got {sw['horizons']!r}")
+    if not sw["t1_max"] >= sw["t1"]:
+        raise ValueError(f"config sphere.sweeps.t1_max must be >= t1 = {sw['t1']!r}, got {sw['t1_max']!r}")
+    if any(not h > sw["t1_max"] for h in sw["horizons"]):
+        raise ValueError(f"config sphere.sweeps.horizons must all exceed t1_max = {sw['t1_max']!r}, "
+                         f"got {sw['horizons']!r}")
 
 
 def chunk_section(sec: Mapping[str, Any]) -> dict[str, Any]:
@@ -47,8 +50,11 @@ def numbers(rows: Sequence[Mapping[str, Any]], horizon: Sequence[Mapping[str, An
             sec: Mapping[str, Any]) -> dict[str, Any]:
     """The numbers.json entries of the sweeps (``sweep_...``): counts per forcing and class, the rest region
     A <= mu g against the classes, the cones the circular survivors shadow, and the horizon check."""
+    from nofall.sphere.wazewski import H_MIN_RTOL, cell_floor
+
     sw = sec["sweeps"]
     out: dict[str, Any] = {"sweep_points": len(rows), "sweep_t1": float(sw["t1"]), "sweep_tol": float(sw["tol"]),
+                           "sweep_t1_max": float(sw["t1_max"]),
                            "sweep_omega": float(sw["omega"]), "sweep_n_mu": len(sw["mus"]),
                            "sweep_n_ratio": len(sw["ratios"]), "sweep_mu_min": min(sw["mus"]),
                            "sweep_mu_max": max(sw["mus"]), "sweep_ratio_min": min(sw["ratios"]),
@@ -71,6 +77,13 @@ def numbers(rows: Sequence[Mapping[str, Any]], horizon: Sequence[Mapping[str, An
         mults = [float(r["orbit_multiplier_1"]) for r in moving]
         if mults:
             out[p + "multiplier_min"], out[p + "multiplier_max"] = min(mults), max(mults)
+        out[p + "at_tol"] = sum(1 for r in rs if float(r["cell_size"]) <= float(sw["tol"]) * (1.0 + 1e-9))
+        out[p + "raised"] = sum(1 for r in rs if float(r["horizon"]) > float(sw["t1"]))
+        ratios = [float(r["cell_size"]) / floor for r in moving
+                  if math.isfinite(floor := cell_floor(float(r["orbit_multiplier_1"]), float(r["orbit_multiplier_2"]),
+                                                       H_MIN_RTOL * float(sw["rtol"])))]
+        if ratios:
+            out[p + "floor_ratio_min"], out[p + "floor_ratio_max"] = min(ratios), max(ratios)
         out[p + "errors"] = sum(1 for r in rs if r["located"] == "error")
         out[p + "unresolved"] = sum(1 for r in rs if r["located"] == "unresolved_jump")
     cones = [r for r in rows if r["forcing"] == "circular" and math.isfinite(float(r["cone_theta"]))]

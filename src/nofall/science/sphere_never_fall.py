@@ -91,14 +91,15 @@ def wazewski_summary(r: SphereWazewski) -> dict[str, Any]:
     return {"theta": r.start[0], "phi": r.start[1], "x": r.start_xy[0], "y": r.start_xy[1],
             "cell_size": r.cell_size, "n_cells": len(r.cells), "rim_winding": r.rim_winding,
             "final_winding": r.cells[-1].winding if r.cells else 0, "n_trajectories": r.n_trajectories,
-            "t_direct": r.t_direct, "t1": r.t1, "survived": bool(r.t_direct >= r.t1),
+            "t_direct": r.t_direct, "t1": r.t1, "t1_max": r.t1_max, "horizon": r.horizon,
+            "survived": bool(r.t_direct >= r.t1),
             "survivor_class": r.survivor_class, "located": r.located, "reason": r.reason, "rim_check": r.rim_check}
 
 
 def cell_rows(r: SphereWazewski) -> list[dict[str, Any]]:
     """One row per cell of the subdivision, from the initial square down: bounds, size, winding, new runs."""
     return [{"level": i, "x0": c.x0, "x1": c.x1, "y0": c.y0, "y1": c.y1, "size": c.size, "winding": c.winding,
-             "n_new": c.n_new} for i, c in enumerate(r.cells)]
+             "n_new": c.n_new, "t1": c.t1} for i, c in enumerate(r.cells)]
 
 
 def located_run(pend: SphericalPendulum, kind: str, A: float, omega: float, x: float, y: float, t1: float,
@@ -123,10 +124,10 @@ def exit_map_rows(pend: SphericalPendulum, f: PivotForcing, n: int, t1: float, r
 
 
 def wazewski_case(pend: SphericalPendulum, kind: str, A: float, omega: float, t1: float, tol: float, rtol: float,
-                  n_edge: int, map_n: int, map_rtol: float):
-    """(summary row, cell rows, exit-map rows) of one configured case."""
+                  n_edge: int, map_n: int, map_rtol: float, t1_max: float | None = None):
+    """(summary row, cell rows, exit-map rows) of one configured case (the exit map to t1)."""
     f = forcing(kind, A, omega)
-    r = wazewski_sphere(pend, f, t1, tol=tol, rtol=rtol, n_edge=n_edge)
+    r = wazewski_sphere(pend, f, t1, tol=tol, rtol=rtol, n_edge=n_edge, t1_max=t1_max)
     cone_ref = None if r.orbit is None else cone_reference(pend, kind, A, omega)
     summary = {**wazewski_summary(r), **orbit_summary(pend, kind, A, omega, r.orbit, cone_ref)}
     return summary, cell_rows(r), exit_map_rows(pend, f, map_n, t1, map_rtol)

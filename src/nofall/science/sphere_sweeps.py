@@ -23,14 +23,14 @@ from nofall.sphere.wazewski import classify_run, time_up
 
 #: The columns of one grid point's row.
 COLUMNS = ("forcing", "mu", "amp_over_g", "amplitude", "omega", "mu_sup_over_g", "survivor_class", "located",
-           "reason", "cell_size", "n_cells", "final_winding", "n_trajectories", "t_direct", "x", "y",
+           "reason", "cell_size", "n_cells", "final_winding", "n_trajectories", "t_direct", "horizon", "x", "y",
            *ORBIT_COLUMNS, "cone_theta", "cone_max_multiplier")
 #: The columns of the horizon check (one row per grid point and horizon).
 HORIZON_COLUMNS = ("forcing", "mu", "amp_over_g", "horizon", "t_up", "survived", "survivor_class", "class_at_t1")
 
 
 def run_point(pend: SphericalPendulum, kind: str, ratio: float, omega: float, t1: float, tol: float, rtol: float,
-              n_edge: int, horizons: Sequence[float], boundary_tol: float = 1e-8,
+              n_edge: int, horizons: Sequence[float], boundary_tol: float = 1e-8, t1_max: float | None = None,
               ) -> tuple[dict[str, Any], list[dict[str, Any]]]:
     """(row, horizon rows) of the grid point A = ratio g under forcing ``kind`` (see the module docstring).
 
@@ -43,16 +43,17 @@ def run_point(pend: SphericalPendulum, kind: str, ratio: float, omega: float, t1
     cone_ref = cone_reference(pend, kind, A, omega, rtol)
     cone_cols = dict(zip(("cone_theta", "cone_max_multiplier"), cone_ref or (math.nan, math.nan)))
     try:
-        r = wazewski_sphere(pend, f, t1, tol=tol, rtol=rtol, n_edge=n_edge, boundary_tol=boundary_tol)
+        r = wazewski_sphere(pend, f, t1, tol=tol, rtol=rtol, n_edge=n_edge, boundary_tol=boundary_tol, t1_max=t1_max)
     except RuntimeError as e:
         row = {**head, "survivor_class": "none", "located": "error", "reason": f"the subdivision stopped: {e}",
-               **dict.fromkeys(("cell_size", "t_direct", "x", "y"), math.nan),
+               **dict.fromkeys(("cell_size", "t_direct", "horizon", "x", "y"), math.nan),
                **dict.fromkeys(("n_cells", "final_winding", "n_trajectories"), 0),
                **orbit_summary(pend, kind, A, omega, None, cone_ref), **cone_cols}
         return {k: row[k] for k in COLUMNS}, []
     row = {**head, "survivor_class": r.survivor_class, "located": r.located, "reason": r.reason,
            "cell_size": r.cell_size, "n_cells": len(r.cells), "final_winding": r.cells[-1].winding if r.cells else 0,
-           "n_trajectories": r.n_trajectories, "t_direct": r.t_direct, "x": r.start_xy[0], "y": r.start_xy[1],
+           "n_trajectories": r.n_trajectories, "t_direct": r.t_direct, "horizon": r.horizon,
+           "x": r.start_xy[0], "y": r.start_xy[1],
            **orbit_summary(pend, kind, A, omega, r.orbit, cone_ref), **cone_cols}
     hz = []
     if math.isfinite(r.start_xy[0]):
@@ -84,7 +85,7 @@ def run_chunk(pendulum: Mapping[str, float], section: Mapping[str, Any], i: int,
     rows, hz = [], []
     for ratio in tqdm(section["ratios"], desc=f"{kind} mu={mu:g}", file=progress, disable=progress is None):
         row, h = run_point(pend, kind, ratio, section["omega"], section["t1"], section["tol"], section["rtol"],
-                           section["n_edge"], section["horizons"])
+                           section["n_edge"], section["horizons"], t1_max=section["t1_max"])
         rows.append(row)
         hz.extend(h)
     return rows, hz

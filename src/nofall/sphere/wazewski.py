@@ -6,6 +6,12 @@ whose boundary winds a non-zero number of times therefore holds a start that sta
 of rest starts (``nofall.sphere.winding``) has winding 1 on its rim when mu sup|a| < g (a start on the
 horizontal then falls at once at its own azimuth; checked here on the samples). The subdivision splits
 such a cell into four, keeps a child of non-zero winding, and repeats down to a size <= tol.
+
+Survival is counted against a horizon that may rise from t1 to t1_max, one forcing period at a time,
+when every split of a cell larger than tol meets a start that survives to it: the set of starts that
+stay up to the horizon shrinks around an unstable orbit as the horizon rises, so the split lines can pass
+beside it. Raising the horizon keeps every winding already found: a start that fell before the old
+horizon falls before the new one, at the same time and azimuth (``winding.Sampler``).
 Units: t [s], angles [rad]; (x, y) = sin theta (cos phi, sin phi). docs/sphere.md §9.
 """
 
@@ -35,12 +41,16 @@ RIM_AZIMUTH_TOL = 1e-9
 #: An edge is refined down to this many times rtol [in (x, y)] before a jump of E counts as unresolved:
 #: along a run that stays up long, the amplified integration error of E is ~ rtol / spacing of its change.
 H_MIN_RTOL = 100.0
+#: Levels tried below the first cell of size <= tol for a start that survives to the horizon (its centre
+#: may fall a little before it: the cell holds a survivor, not necessarily at its centre).
+SMALL_LEVELS = 8
 
 
 @dataclass(frozen=True)
 class Cell:
     """A square-ish cell [x0, x1] x [y0, y1] of the (x, y) plane, the winding of E along its boundary
-    (counter-clockwise) and the trajectories newly run to decide this level."""
+    (counter-clockwise), the trajectories newly run to decide this level and the horizon ``t1`` [s] the
+    winding counts survival against (it holds for every later horizon too)."""
 
     x0: float
     x1: float
@@ -48,6 +58,7 @@ class Cell:
     y1: float
     winding: int
     n_new: int
+    t1: float = math.nan
 
     @property
     def size(self) -> float:
@@ -66,7 +77,9 @@ class SphereWazewski:
     resolve: E's integration error is as large as its change there; the start fell before t1) or
     "cell_centre" (the centre of a cell of size <= tol whose boundary winds non-zero). ``orbit``: for
     class ``periodic``, the numerically closed orbit found from the located start's run
-    (``nofall.sphere.periodic``), which that run shadows."""
+    (``nofall.sphere.periodic``), which that run shadows. ``t1`` is the horizon asked for; ``horizon``
+    [s] the one the last winding counts against (t1 <= horizon <= ``t1_max``); the located start is run
+    to the horizon and ``t_direct`` is the time it stays up (so it survives to t1 if t_direct >= t1)."""
 
     start: tuple[float, float]
     start_xy: Point
@@ -81,6 +94,24 @@ class SphereWazewski:
     t1: float
     rim_check: str = ""
     orbit: SpherePeriodicOrbit | None = None
+    horizon: float = math.nan
+    t1_max: float = math.nan
+
+
+def cell_floor(m1: float, m2: float, h_min: float) -> float:
+    """The smallest cell [in (x, y)] around the stable set of an orbit with unstable multipliers of moduli
+    m1, m2 (> 1) whose boundary winding sampling at spacing h_min can decide: h_min ** (ln m_w / ln m_s),
+    m_s >= m_w the two moduli; NaN unless both exceed 1.
+
+    A start at distance d from that set along the weak direction stays near the orbit for
+    n = ln(1/d) / ln m_w periods, while the strong direction grows m_s**n; across the line through the
+    set along the weak direction E turns by about pi within a layer of width d (m_w / m_s)**n
+    = d ** (ln m_s / ln m_w). A cell's boundary crosses that line, so the layer must be wider than h_min.
+    Equal moduli (a complex pair, as at a cone) give h_min itself."""
+    ms, mw = max(abs(m1), abs(m2)), min(abs(m1), abs(m2))
+    if not (math.isfinite(ms) and mw > 1.0 and h_min > 0.0):
+        return math.nan
+    return float(h_min ** (math.log(mw) / math.log(ms)))
 
 
 def _boundary(x0: float, x1: float, y0: float, y1: float):
@@ -208,71 +239,111 @@ def time_up(tr: SphereTrajectory, t1: float) -> float:
     return tr.exit_time if tr.status == "exit" else (float(t1) if tr.status == "survived" else math.nan)
 
 
-def _survivor(sampler, pend, f, cells, rim_w, xy, located, size, boundary_tol, t1) -> SphereWazewski:
-    tr = simulate_sphere(pend, f, disk_start(*xy), t0=sampler.t0, t1=t1, rtol=sampler.rtol)
+def _survivor(sampler, pend, f, cells, rim_w, xy, located, size, boundary_tol, t1, horizon) -> SphereWazewski:
+    tr = simulate_sphere(pend, f, disk_start(*xy), t0=sampler.t0, t1=horizon, rtol=sampler.rtol)
     cls, why, orbit = classify_run(pend, f, tr, boundary_tol, sampler.rtol)
     assert cls in CLASSES
     r = min(1.0, math.hypot(*xy))
-    t_direct = time_up(tr, t1)
+    t_direct = time_up(tr, horizon)
     return SphereWazewski((math.asin(r), math.atan2(xy[1], xy[0])), xy, size, tuple(cells), rim_w,
                           sampler.n_trajectories + 1, float(t_direct), cls, f"{located}: {why}", located, t1,
-                          orbit=orbit)
+                          orbit=orbit, horizon=float(horizon), t1_max=sampler.t1)
 
 
-def _check_args(pend, f, t1, tol, t0, rtol, n_edge, max_levels):
+def _horizon_step(f: PivotForcing, t0: float, t1: float) -> float:
+    """How far [s] the horizon rises at a time: one forcing period, else a quarter of [t0, t1]."""
+    T = _period(f)
+    return 0.25 * (t1 - t0) if T is None else T
+
+
+def _check_args(pend, f, t1, tol, t0, rtol, n_edge, max_levels, t1_max):
     if not isinstance(pend, SphericalPendulum) or not isinstance(f, PivotForcing):
         raise ValueError(f"pend must be a SphericalPendulum and f a PivotForcing, got {pend!r}, {f!r}")
     t0, t1 = arguments.finite("t0", t0), arguments.finite("t1", t1)
     if not t1 > t0:
         raise ValueError(f"t1 must be > t0, got t0={t0!r}, t1={t1!r}")
+    t1_max = t1 if t1_max is None else arguments.finite("t1_max", t1_max)
+    if not t1_max >= t1:
+        raise ValueError(f"t1_max must be >= t1, got t1={t1!r}, t1_max={t1_max!r}")
     tol = arguments.positive("tol", tol)
     if not tol >= 1e-14:
         raise ValueError(f"tol must be >= 1e-14 (a cell must hold distinct floats), got tol={tol!r}")
     return (t0, t1, tol, arguments.positive("rtol", rtol), arguments.integer("n_edge", n_edge, 2),
-            arguments.integer("max_levels", max_levels, 1))
+            arguments.integer("max_levels", max_levels, 1), t1_max)
 
 
 def wazewski_sphere(pend: SphericalPendulum, f: PivotForcing, t1: float, tol: float = 1e-10, *, t0: float = 0.0,
                     rtol: float = 1e-12, n_edge: int = 4, max_levels: int = 200,
-                    boundary_tol: float = 1e-8) -> SphereWazewski:
+                    boundary_tol: float = 1e-8, t1_max: float | None = None) -> SphereWazewski:
     """Locate a rest start that stays up to t1 by the winding subdivision (module docstring).
 
-    Rest starts run from t0 to t1 at ``rtol`` (far below tol: the exit azimuth of starts tol apart must
-    be resolved); each cell edge starts with ``n_edge`` samples. RuntimeError if the windings of four
-    children do not sum to their parent's or a jump of E is not resolved (sampling too coarse).
+    Rest starts run from t0 to ``t1_max`` (t1 if None) at ``rtol`` (far below tol: the exit azimuth of
+    starts tol apart must be resolved) and count as survivors against a horizon that starts at t1 and
+    rises towards t1_max while every split of a cell larger than tol meets a survivor; each cell edge
+    starts with ``n_edge`` samples. Once a cell is no larger than tol, its centre is the located start if
+    it survives to the horizon; else the subdivision goes on at that horizon (down to a survivor on a
+    child's edge, a centre that survives, or an unresolved jump). A split left undecided after a rise
+    falls back on the survivor that made the horizon rise last. RuntimeError if the windings of four
+    children do not sum to their parent's with no such survivor to fall back on (sampling too coarse).
     """
-    t0, t1, tol, rtol, n_edge, max_levels = _check_args(pend, f, t1, tol, t0, rtol, n_edge, max_levels)
-    sampler = Sampler(pend, f, t0, t1, rtol)
+    t0, t1, tol, rtol, n_edge, max_levels, t1_max = _check_args(pend, f, t1, tol, t0, rtol, n_edge, max_levels,
+                                                                t1_max)
+    sampler = Sampler(pend, f, t0, t1_max, rtol, horizon=t1)
+    step = _horizon_step(f, t0, t1)
     h_min = H_MIN_RTOL * rtol
     w_rim = loop_winding(sampler, rim(), 4 * n_edge, h_min)
     rim_check = _check_rim(sampler, pend.mu * sup_accel(f) >= pend.g, w_rim)
     rim_w = 0 if w_rim.winding is None else w_rim.winding
 
-    def found(cells, xy, located, size):
-        return replace(_survivor(sampler, pend, f, cells, rim_w, xy, located, size, boundary_tol, t1),
+    def found(cells, xy, located, size, horizon=None):
+        horizon = sampler.horizon if horizon is None else horizon
+        return replace(_survivor(sampler, pend, f, cells, rim_w, xy, located, size, boundary_tol, t1, horizon),
                        rim_check=rim_check)
+
+    def settle(cells, first_small):
+        """The first cell no larger than tol and its centre (below it, nothing better was found)."""
+        kept = cells[:first_small[0]]
+        return found(kept, first_small[1], "cell_centre", kept[-1].size)
 
     if w_rim.survivor is not None:
         return found([], w_rim.survivor, _how(w_rim), 2.0)
-    cell, cells = (-1.0, 1.0, -1.0, 1.0), list[Cell]()
+    cell, cells, first_small, before_rise = (-1.0, 1.0, -1.0, 1.0), list[Cell](), None, None
     w = loop_winding(sampler, _boundary(*cell), n_edge, h_min)
     if w.survivor is None and w.winding != rim_w:  # E outside D is E on the rim: the windings agree
         raise RuntimeError(f"the square [-1, 1]^2 winds {w.winding} times, the rim {rim_w} times")
     for _ in range(max_levels):
         if w.survivor is not None:
             return found(cells, w.survivor, _how(w), Cell(*cell, 0, 0).size)
-        cells.append(Cell(*cell, int(w.winding or 0), sampler.n_trajectories - sum(c.n_new for c in cells)))
+        cells.append(Cell(*cell, int(w.winding or 0), sampler.n_trajectories - sum(c.n_new for c in cells),
+                          float(sampler.horizon)))
         if w.winding == 0:
             return SphereWazewski((math.nan, math.nan), (math.nan, math.nan), cells[-1].size, tuple(cells), rim_w,
                                   sampler.n_trajectories, math.nan, "none", "the boundary winds 0 times: the "
-                                  "argument locates nothing", "none", t1, rim_check)
-        if cells[-1].size <= tol:
+                                  "argument locates nothing", "none", t1, rim_check, horizon=float(sampler.horizon),
+                                  t1_max=t1_max)
+        small = cells[-1].size <= tol
+        if small:
             xy = (0.5 * (cell[0] + cell[1]), 0.5 * (cell[2] + cell[3]))
-            return found(cells, xy, "cell_centre", cells[-1].size)
+            first_small = first_small or (len(cells), xy)
+            if sampler.run([xy])[0][0] == "survived":
+                return found(cells, xy, "cell_centre", cells[-1].size)
+            if len(cells) - first_small[0] >= SMALL_LEVELS:
+                return settle(cells, first_small)
         kids, ws = _split(sampler, cell, n_edge, h_min)
+        while not small and ws[-1].survivor is not None and not ws[-1].jump and sampler.horizon < t1_max:
+            # the survivor that made the horizon rise, kept in case the later horizon decides nothing better
+            before_rise = (list(cells), ws[-1].survivor, "survivor_sample", cells[-1].size, sampler.horizon)
+            sampler.raise_horizon(min(sampler.horizon + step, t1_max))
+            kids, ws = _split(sampler, cell, n_edge, h_min)
+        undecided = ws[-1].jump or (ws[-1].survivor is None and sum(int(c.winding or 0) for c in ws) != w.winding)
+        if undecided and small:
+            return settle(cells, first_small)
+        if undecided and before_rise is not None:
+            # a start that stays up to an earlier horizon says more than one that falls before this one
+            return found(*before_rise)
         if ws[-1].survivor is not None:
             return found(cells, ws[-1].survivor, _how(ws[-1]), cells[-1].size)
-        if sum(int(c.winding or 0) for c in ws) != w.winding:
+        if undecided:
             raise RuntimeError(f"the children of cell {cell!r} wind {[c.winding for c in ws]} times, which does not "
                                f"sum to its {w.winding}: sampling too coarse (raise n_edge or lower rtol)")
         i = next(j for j, c in enumerate(ws) if c.winding)

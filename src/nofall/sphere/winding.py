@@ -39,7 +39,11 @@ def wrap(d: np.ndarray | float) -> np.ndarray:
 
 @dataclass
 class Sampler:
-    """Runs rest starts from t0 to t1 at rtol once each (a cache keyed by the start's u)."""
+    """Runs rest starts from t0 to t1 at rtol once each (a cache keyed by the start's u) and reports each
+    against the ``horizon`` (<= t1; t1 if NaN): a start that falls after it counts as surviving to it.
+
+    Raising ``horizon`` towards t1 needs no new run: each start's run to t1 is the same run whatever the
+    horizon, so a start that fell before the old horizon keeps its exit time and azimuth exactly."""
 
     pend: SphericalPendulum
     forcing: PivotForcing
@@ -49,9 +53,23 @@ class Sampler:
     cache: dict = field(default_factory=dict)
     n_trajectories: int = 0
     batches: list = field(default_factory=list)  # trajectories run per call of ``run``
+    horizon: float = math.nan
+
+    def __post_init__(self) -> None:
+        if math.isnan(self.horizon):
+            self.horizon = self.t1
+        if not self.t0 < self.horizon <= self.t1:
+            raise ValueError(f"horizon must lie in (t0, t1] = ({self.t0!r}, {self.t1!r}], got {self.horizon!r}")
+
+    def raise_horizon(self, horizon: float) -> None:
+        """Count survival to the later ``horizon`` (<= t1) from now on."""
+        if not self.horizon < horizon <= self.t1:
+            raise ValueError(f"horizon must lie in ({self.horizon!r}, t1={self.t1!r}], got {horizon!r}")
+        self.horizon = horizon
 
     def run(self, points: list[Point]) -> list[tuple[str, float, float]]:
-        """(status, exit azimuth, exit time) of each point; new starts run in one parallel batch."""
+        """(status, exit azimuth, exit time) of each point against the horizon (a start that falls after it:
+        ("survived", NaN, NaN)); new starts run to t1 in one parallel batch."""
         keys = [tuple(disk_start(*p)) for p in points]
         new = list(dict.fromkeys(k for k in keys if k not in self.cache))
         if new:
@@ -66,7 +84,10 @@ class Sampler:
                 self.cache[k] = (str(b["status"][i]), float(b["exit_azimuth"][i]), float(b["exit_time"][i]))
             self.n_trajectories += len(new)
             self.batches.append(len(new))
-        return [self.cache[k] for k in keys]
+        return [self._at_horizon(self.cache[k]) for k in keys]
+
+    def _at_horizon(self, v: tuple[str, float, float]) -> tuple[str, float, float]:
+        return ("survived", math.nan, math.nan) if v[0] == "exit" and v[2] > self.horizon else v
 
 
 @dataclass(frozen=True)
