@@ -11,13 +11,14 @@ inp, out, p = snakemake.input, snakemake.output, snakemake.params
 sec, cs = p.section, p.case_section
 (summary,) = io.read_rows(inp.summary)
 forcing, run = sphere_survivors.survivor_run(p.pendulum, cs, summary)
-t_direct = time_up(run, cs["t1"])
+T = float(summary["horizon"])  # the last horizon of the subdivision: the run's end
+t_direct = time_up(run, T)
 if not abs(t_direct - float(summary["t_direct"])) <= 1e-9:
     raise RuntimeError(f"the run from the located start stays up to {t_direct!r} s, the summary says "
                        f"{summary['t_direct']!r} s ({run.status} {run.message})")
 frames = animation_sphere.sphere_frames(run.t, run.u, run.mode, forcing, sec["fps"], sec["speed"], run.exit_time)
 c = cs["case"]
-fate = f"stays up to T = {cs['t1']:g} s" if run.status == "survived" else f"falls at t = {run.exit_time:.3f} s"
+fate = f"stays up to T = {T:g} s" if run.status == "survived" else f"falls at t = {run.exit_time:.3f} s"
 title = (f"{c['name']}: {c['forcing']} forcing, μ = {c['mu']:g}, A = {c['amplitude']:g} m/s², ω = {c['omega']:g} rad/s"
          f"\nlocated start θ = {float(summary['theta']):.6f}, φ = {float(summary['phi']):.6f} rad; {fate}")
 animation_sphere.write_sphere_animation(out.animation, frames, p.pendulum["l"], title, sec["fps"], sec["trail"],
