@@ -227,10 +227,10 @@ def test_a_case_is_reported_against_its_cell_floor(waz_case, nf_rows):
     sec = section(wazewski={"tol": 1e-10, "rtol": 1e-12})
     row = {**waz_case[0], "orbit_multiplier_1": "89.8", "orbit_multiplier_2": "2.43", "cell_size": "0.0069"}
     out = ss.numbers([row], nf_rows, sec)
-    assert out["wazewski_circular_at_tol"] is False
+    assert out["wazewski_circular_at_tol"] == 0
     assert out["wazewski_circular_cell_floor"] == pytest.approx(1e-10 ** (math.log(2.43) / math.log(89.8)))
     assert out["wazewski_circular_h_needed"] == pytest.approx(1e-10 ** (math.log(89.8) / math.log(2.43)))
-    assert ss.numbers([{**row, "cell_size": "8e-12"}], nf_rows, sec)["wazewski_circular_at_tol"] is True
+    assert ss.numbers([{**row, "cell_size": "8e-12"}], nf_rows, sec)["wazewski_circular_at_tol"] == 1
     no_orbit = ss.numbers([{**row, "orbit_multiplier_1": "nan", "orbit_multiplier_2": "nan"}], nf_rows, sec)
     assert "wazewski_circular_cell_floor" not in no_orbit and "wazewski_circular_h_needed" not in no_orbit
 

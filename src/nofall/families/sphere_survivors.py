@@ -132,7 +132,7 @@ def numbers(summaries: Sequence[Mapping[str, Any]], nf: Sequence[Mapping[str, An
         p = f"wazewski_{s['case']}_"
         for k in ("mu", "amplitude", "omega", "theta", "phi", "cell_size", "t_direct", "horizon"):
             out[p + k] = float(s[k])
-        out[p + "at_tol"] = float(s["cell_size"]) <= float(w["tol"]) * (1.0 + 1e-9)
+        out[p + "at_tol"] = int(float(s["cell_size"]) <= float(w["tol"]) * (1.0 + 1e-9))  # a count (the paper branches on it)
         floor = cell_floor(float(s["orbit_multiplier_1"]), float(s["orbit_multiplier_2"]), H_MIN_RTOL * float(w["rtol"]))
         if math.isfinite(floor):  # and the sampling limit a cell of tol would need there
             m = sorted(abs(float(s[k])) for k in ("orbit_multiplier_1", "orbit_multiplier_2"))
