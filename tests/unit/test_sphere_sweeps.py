@@ -109,7 +109,7 @@ def test_the_sweep_numbers_count_classes_near_rests_cones_and_horizons():
     assert (out["sweep_linear_raised"], out["sweep_circular_raised"]) == (0, 1)
     floor = (100.0 * 1e-12) ** (math.log(3.9) / math.log(234.9))  # the default rtol
     assert out["sweep_linear_floor_ratio_min"] == pytest.approx(0.0112 / floor)
-    assert out["sweep_circular_floor_ratio_max"] == pytest.approx(0.8)
+    assert "sweep_circular_floor_ratio_max" not in out  # equal moduli at the cone: no floor above h
 
 
 def test_the_class_diagram_writes_pdf_and_png(tmp_path):

@@ -79,9 +79,10 @@ def numbers(rows: Sequence[Mapping[str, Any]], horizon: Sequence[Mapping[str, An
             out[p + "multiplier_min"], out[p + "multiplier_max"] = min(mults), max(mults)
         out[p + "at_tol"] = sum(1 for r in rs if float(r["cell_size"]) <= float(sw["tol"]) * (1.0 + 1e-9))
         out[p + "raised"] = sum(1 for r in rs if float(r["horizon"]) > float(sw["t1"]))
-        ratios = [float(r["cell_size"]) / floor for r in moving
-                  if math.isfinite(floor := cell_floor(float(r["orbit_multiplier_1"]), float(r["orbit_multiplier_2"]),
-                                                       H_MIN_RTOL * float(sw["rtol"])))]
+        # against the cell floor of orbits with distinct moduli (equal moduli, as at a cone, give h itself)
+        m12 = [(float(r["orbit_multiplier_1"]), float(r["orbit_multiplier_2"]), float(r["cell_size"])) for r in moving]
+        ratios = [c / floor for m1, m2, c in m12 if not math.isclose(m1, m2, rel_tol=1e-6)
+                  and math.isfinite(floor := cell_floor(m1, m2, H_MIN_RTOL * float(sw["rtol"])))]
         if ratios:
             out[p + "floor_ratio_min"], out[p + "floor_ratio_max"] = min(ratios), max(ratios)
         out[p + "errors"] = sum(1 for r in rs if r["located"] == "error")
