@@ -22,6 +22,11 @@ SUMMARY_COLUMNS = ("case", "forcing", "mu", "amplitude", "omega", "theta", "phi"
 CONE_MATCH_TOL = 1e-8
 
 
+def at_tol(cell_size: Any, tol: Any) -> bool:
+    """Whether a table's final cell size is no larger than tol (to the table's 1e-9 relative rounding)."""
+    return float(cell_size) <= float(tol) * (1.0 + 1e-9)
+
+
 def case_names(sec: Mapping[str, Any]) -> list[str]:
     """The names of the Ważewski cases of the section ``sphere``."""
     return [c["name"] for c in sec["wazewski"]["cases"]]
@@ -132,12 +137,12 @@ def numbers(summaries: Sequence[Mapping[str, Any]], nf: Sequence[Mapping[str, An
         p = f"wazewski_{s['case']}_"
         for k in ("mu", "amplitude", "omega", "theta", "phi", "cell_size", "t_direct", "horizon"):
             out[p + k] = float(s[k])
-        out[p + "at_tol"] = int(float(s["cell_size"]) <= float(w["tol"]) * (1.0 + 1e-9))  # a count (the paper branches on it)
-        floor = cell_floor(float(s["orbit_multiplier_1"]), float(s["orbit_multiplier_2"]), H_MIN_RTOL * float(w["rtol"]))
-        if math.isfinite(floor):  # and the sampling limit a cell of tol would need there
-            m = sorted(abs(float(s[k])) for k in ("orbit_multiplier_1", "orbit_multiplier_2"))
+        out[p + "at_tol"] = int(at_tol(s["cell_size"], w["tol"]))  # a count (the paper branches on it)
+        h = H_MIN_RTOL * float(w["rtol"])
+        floor = cell_floor(float(s["orbit_multiplier_1"]), float(s["orbit_multiplier_2"]), h)
+        if math.isfinite(floor):  # floor = h**e; a cell of tol would need the sampling limit tol**(1/e)
             out[p + "cell_floor"] = floor
-            out[p + "h_needed"] = float(w["tol"]) ** (math.log(m[1]) / math.log(m[0]))
+            out[p + "h_needed"] = float(w["tol"]) ** (math.log(h) / math.log(floor))
         for k in ("n_cells", "rim_winding", "final_winding", "n_trajectories"):
             out[p + k] = int(float(s[k]))
         out[p + "survived"] = _truth(s["survived"])

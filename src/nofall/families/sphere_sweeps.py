@@ -10,7 +10,7 @@ import math
 from typing import Any, Mapping, Sequence
 
 from nofall.core.survivor_classes import CLASSES, NEAR_REST_MOTION
-from nofall.families.sphere_survivors import CONE_MATCH_TOL, _truth
+from nofall.families.sphere_survivors import CONE_MATCH_TOL, _truth, at_tol
 
 
 def n_chunks(sec: Mapping[str, Any]) -> int:
@@ -77,7 +77,7 @@ def numbers(rows: Sequence[Mapping[str, Any]], horizon: Sequence[Mapping[str, An
         mults = [float(r["orbit_multiplier_1"]) for r in moving]
         if mults:
             out[p + "multiplier_min"], out[p + "multiplier_max"] = min(mults), max(mults)
-        out[p + "at_tol"] = sum(1 for r in rs if float(r["cell_size"]) <= float(sw["tol"]) * (1.0 + 1e-9))
+        out[p + "at_tol"] = sum(1 for r in rs if at_tol(r["cell_size"], sw["tol"]))
         out[p + "raised"] = sum(1 for r in rs if float(r["horizon"]) > float(sw["t1"]))
         # against the cell floor of orbits with distinct moduli (equal moduli, as at a cone, give h itself)
         m12 = [(float(r["orbit_multiplier_1"]), float(r["orbit_multiplier_2"]), float(r["cell_size"])) for r in moving]
